@@ -1,0 +1,93 @@
+"""A pedestrian's body dimensions from stature (MODEL.md defaults, each overridable).
+
+Lengths the paper gives for its 1.67 m adult (head radius, half width, half depth) scale in
+proportion to stature; the mass follows a fixed body-mass index that gives exactly 65 kg at
+1.67 m. Any explicitly given value overrides the rule.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+REFERENCE_STATURE = 1.67
+"""Stature of the paper's pedestrian [m]."""
+REFERENCE_MASS = 65.0
+"""Mass of the paper's pedestrian [kg]."""
+BODY_MASS_INDEX = REFERENCE_MASS / REFERENCE_STATURE**2
+"""Body-mass index used to scale mass with stature, M_p = BMI · P_h² [kg/m²] (≈ 23.3)."""
+REFERENCE_HEAD_RADIUS = 0.10
+"""h_w, top of head to head centre, at the reference stature [m]."""
+REFERENCE_HALF_WIDTH = 0.17
+"""b_w for a side impact (half hip breadth) at the reference stature [m]."""
+REFERENCE_HALF_DEPTH = 0.11
+"""b_w for a front or back impact (half body depth) at the reference stature [m]."""
+SIDE_GYRATION_FACTOR = 1.0 / 0.935
+"""k about the antero-posterior axis (side impact) over k about the transverse axis."""
+ORIENTATIONS = ("side", "front")
+
+
+@dataclass(frozen=True)
+class Pedestrian:
+    """The body quantities the model uses, all in SI units.
+
+    stature P_h [m], mass M_p [kg], cg_height [m above ground], gyration k [m] about the
+    axis of rotation for this orientation, half_width b_w [m] (contact point to c.g.,
+    horizontally), head_radius h_w [m].
+    """
+
+    stature: float
+    mass: float
+    cg_height: float
+    gyration: float
+    half_width: float
+    head_radius: float
+
+    @property
+    def head_top_arm(self) -> float:
+        """d_h, c.g. to top of head [m]."""
+        return self.stature - self.cg_height
+
+    @property
+    def head_arm(self) -> float:
+        """d_c = d_h − h_w, c.g. to head centre [m]."""
+        return self.head_top_arm - self.head_radius
+
+
+def scaled_length(reference_length: float, stature: float) -> float:
+    """A body length given at the reference stature, scaled in proportion to stature [m]."""
+    return reference_length * stature / REFERENCE_STATURE
+
+
+def pedestrian_from_stature(
+    stature: float,
+    orientation: str = "side",
+    mass: float | None = None,
+    cg_ratio: float = 0.57,
+    gyration_ratio: float = 0.227,
+    head_radius: float | None = None,
+    half_width: float | None = None,
+    half_depth: float | None = None,
+) -> Pedestrian:
+    """Build a :class:`Pedestrian` of the given stature [m] for a 'side' or 'front' impact.
+
+    gyration_ratio is k / P_h about the transverse axis (front/back impact); a side impact
+    uses k / 0.935, about 6½ % larger (the paper, §2). None means "scale with stature".
+    """
+    if orientation not in ORIENTATIONS:
+        raise ValueError(f"orientation must be 'side' or 'front', not {orientation!r}")
+    gyration = gyration_ratio * stature
+    if orientation == "side":
+        gyration *= SIDE_GYRATION_FACTOR
+        reference_arm, arm = REFERENCE_HALF_WIDTH, half_width
+    else:
+        reference_arm, arm = REFERENCE_HALF_DEPTH, half_depth
+    return Pedestrian(
+        stature=stature,
+        mass=BODY_MASS_INDEX * stature**2 if mass is None else mass,
+        cg_height=cg_ratio * stature,
+        gyration=gyration,
+        half_width=scaled_length(reference_arm, stature) if arm is None else arm,
+        head_radius=(
+            scaled_length(REFERENCE_HEAD_RADIUS, stature) if head_radius is None else head_radius
+        ),
+    )

@@ -1,0 +1,139 @@
+"""One collision set up for the equations: pedestrian, car, dive and impact assumption.
+
+`Collision` holds every quantity the equations use, in SI units, after the braking dive
+(MODEL.md: d_b → d_b + Δd_b, h → h − Δd_b, α → α + Δα) and after the impact assumption
+has chosen the radius of gyration and the lift arm b of eq 4.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import equations as eq
+from .anthropometry import Pedestrian
+from .dive import dive_angle, dive_drop
+
+IMPACT_ASSUMPTIONS = ("paper", "frictionless", "sticking")
+"""paper: eqs 1–4 as printed (V_pv = b_w ω); frictionless: a horizontal impulse only
+(V_pv = 0); sticking: a consistent no-slip impulse (k² → k² + b_w² in eqs 1–3)."""
+
+
+@dataclass(frozen=True)
+class DiveCar:
+    """The car's pitch properties (paper §7): wheelbase [m], front-axle share of static
+    weight [0–1], overhang from front axle to P0 [m], c.g. height [m], bounce frequency [Hz]."""
+
+    wheelbase: float = 2.50
+    front_axle_share: float = 0.58
+    overhang: float = 0.85
+    cg_height: float = 0.52
+    bounce_frequency: float = 1.35
+
+    def pitch(self, braking: float) -> tuple[float, float]:
+        """(Δα [rad], Δd_b [m]) at a steady deceleration `braking` [m/s²]."""
+        d_alpha = float(
+            dive_angle(
+                braking,
+                self.cg_height,
+                self.wheelbase,
+                self.front_axle_share,
+                self.bounce_frequency,
+            )
+        )
+        return d_alpha, float(
+            dive_drop(d_alpha, self.wheelbase, self.front_axle_share, self.overhang)
+        )
+
+
+@dataclass(frozen=True)
+class Collision:
+    """Everything eqs 1–11 need, SI units, after the dive.
+
+    h: c.g. height above P0; half_width b_w; head_arm d_c; gyration k of the body about
+    its c.g.; alpha: secant angle [rad]; bonnet_height d_b; braking μ_c g [m/s²]; stature P_h;
+    impact_assumption, one of IMPACT_ASSUMPTIONS.
+    """
+
+    pedestrian_mass: float
+    car_mass: float
+    gyration: float
+    h: float
+    half_width: float
+    head_arm: float
+    alpha: float
+    bonnet_height: float
+    braking: float
+    stature: float
+    impact_assumption: str = "paper"
+
+    @property
+    def impact_gyration(self) -> float:
+        """The k of eqs 1–3 and 6: k, or √(k² + b_w²) for the sticking assumption [m]."""
+        if self.impact_assumption == "sticking":
+            return float(np.hypot(self.gyration, self.half_width))
+        return self.gyration
+
+    @property
+    def lift_arm(self) -> float:
+        """b of eq 4 and the flight: b_w, or 0 for the frictionless assumption [m]."""
+        return 0.0 if self.impact_assumption == "frictionless" else self.half_width
+
+    @property
+    def tan_alpha(self) -> float:
+        return float(np.tan(self.alpha))
+
+    @property
+    def omega_per_speed(self) -> float:
+        """ω / V_ci = M_c h / D (eq 3) [rad/m]."""
+        return float(eq.angular_velocity(1.0, self.impact_gyration, self.h, *self.masses))
+
+    @property
+    def masses(self) -> tuple[float, float]:
+        """(M_c, M_p) [kg], in the order the equations take them."""
+        return self.car_mass, self.pedestrian_mass
+
+    @property
+    def in_domain(self) -> bool:
+        """The model needs the c.g. above the bonnet edge (h > 0)."""
+        return self.h > 0.0
+
+    @property
+    def line_reachable(self) -> bool:
+        """Gravity can bring the head onto the line only if g (1 − μ_c tanα) > 0; otherwise
+        only the body's rotation can."""
+        return float(eq.effective_gravity(self.braking, self.tan_alpha)) > 0.0
+
+
+def build_collision(
+    pedestrian: Pedestrian,
+    car_mass: float,
+    bonnet_height: float,
+    bonnet_angle: float,
+    braking: float = 0.0,
+    dive_car: DiveCar | None = None,
+    impact_assumption: str = "paper",
+) -> Collision:
+    """Set up a collision. bonnet_height d_b [m] and bonnet_angle α [rad] are static values;
+    with a `dive_car` and braking > 0 [m/s²] the dive is applied to them."""
+    if impact_assumption not in IMPACT_ASSUMPTIONS:
+        raise ValueError(
+            f"impact_assumption must be one of {', '.join(IMPACT_ASSUMPTIONS)}, "
+            f"not {impact_assumption!r}"
+        )
+    d_alpha, d_drop = dive_car.pitch(braking) if dive_car is not None else (0.0, 0.0)
+    bonnet_height = bonnet_height + d_drop
+    return Collision(
+        pedestrian_mass=pedestrian.mass,
+        car_mass=car_mass,
+        gyration=pedestrian.gyration,
+        h=pedestrian.cg_height - bonnet_height,
+        half_width=pedestrian.half_width,
+        head_arm=pedestrian.head_arm,
+        alpha=bonnet_angle + d_alpha,
+        bonnet_height=bonnet_height,
+        braking=braking,
+        stature=pedestrian.stature,
+        impact_assumption=impact_assumption,
+    )

@@ -1,0 +1,80 @@
+"""Text exports of results: CSV with a header naming units and inputs, and JSON-safe dicts."""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from importlib.metadata import PackageNotFoundError, version
+
+import numpy as np
+
+from .impact import INPUT_UNITS
+from .solution import OUTPUT_UNITS, PER_SPEED, ImpactCurves
+
+CURVE_COLUMNS = ("impact_speed", *PER_SPEED, "status")
+
+
+def package_version() -> str:
+    try:
+        return version("pedimpact")
+    except PackageNotFoundError:  # running from a source tree that is not installed
+        return "unknown"
+
+
+def describe_inputs(inputs: dict) -> str:
+    """'name=value unit' for every input, None shown as 'auto' (scaled with height)."""
+    parts = []
+    for name, value in inputs.items():
+        shown = "auto" if value is None else f"{value:g}" if isinstance(value, float) else value
+        unit = INPUT_UNITS.get(name, "")
+        parts.append(f"{name}={shown}" + (f" {unit}" if unit and value is not None else ""))
+    return ", ".join(parts)
+
+
+def curves_to_csv(curves: ImpactCurves, inputs: dict) -> str:
+    """The curves as CSV: '#' lines with the source, inputs and warnings, then one column
+    per output named with its unit; empty cells where there is no head contact."""
+    out = io.StringIO()
+    out.write(f"# pedimpact {package_version()}: single-segment rigid-body pedestrian-car model\n")
+    out.write(f"# inputs: {describe_inputs(inputs)}\n")
+    out.write(
+        f"# after dive: bonnet_height={curves.bonnet_height:.4f} m, "
+        f"bonnet_angle={curves.bonnet_angle:.3f} deg, h={curves.h:.4f} m\n"
+    )
+    for sentence in curves.warnings:
+        out.write(f"# warning: {sentence}\n")
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(
+        [
+            f"{name} [{OUTPUT_UNITS[name]}]" if name in OUTPUT_UNITS else name
+            for name in CURVE_COLUMNS
+        ]
+    )
+    columns = [getattr(curves, name) for name in CURVE_COLUMNS]
+    for row in zip(*columns, strict=True):
+        writer.writerow([_cell(value) for value in row])
+    return out.getvalue()
+
+
+def _cell(value) -> str:
+    if isinstance(value, float | np.floating):
+        return "" if math.isnan(value) else f"{value:.10g}"
+    return str(value)
+
+
+def to_json_value(value):
+    """A JSON-safe version of an output: NaN → None, numpy → Python."""
+    if isinstance(value, np.ndarray):
+        return [to_json_value(v) for v in value.tolist()]
+    if isinstance(value, list | tuple):
+        return [to_json_value(v) for v in value]
+    if isinstance(value, dict):
+        return {k: to_json_value(v) for k, v in value.items()}
+    if isinstance(value, float | np.floating):
+        return None if math.isnan(value) else float(value)
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, np.str_):
+        return str(value)
+    return value

@@ -1,0 +1,230 @@
+"""`ImpactModel`: every input of the model as a documented `param`, and its results.
+
+The class only composes the pure functions: anthropometry → dive → Collision → eqs 1–11.
+Bounds, defaults, units and docs live here once; the CLI and the dashboard are built from
+them.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+import numpy as np
+import param
+from param.parameterized import Undefined
+
+from .anthropometry import (
+    ORIENTATIONS,
+    REFERENCE_HALF_DEPTH,
+    REFERENCE_HALF_WIDTH,
+    REFERENCE_HEAD_RADIUS,
+    Pedestrian,
+    pedestrian_from_stature,
+)
+from .collision import IMPACT_ASSUMPTIONS, Collision, DiveCar, build_collision
+from .solution import ImpactCurves, ImpactResult, solve_curves, solve_point
+
+INPUT_UNITS: dict[str, str] = {}
+"""Unit of every numeric input, by name."""
+
+DEFAULT_SPEEDS = np.linspace(2.0, 25.0, 461)
+"""Impact speeds of `curves()` when none are given: 2–25 m/s in steps of 0.05 m/s."""
+
+
+class Quantity(param.Number):
+    """A param.Number that carries its unit (shown in its label and doc too)."""
+
+    __slots__ = ["unit"]
+    _slot_defaults: ClassVar[dict] = dict(param.Number._slot_defaults, unit=None)
+
+    def __init__(self, default=Undefined, *, unit=Undefined, **params):
+        super().__init__(default, **params)
+        self.unit = unit
+
+
+def _number(default, bounds, unit, label, doc, allow_None=False, softbounds=None):
+    """A Quantity labelled "Label (unit)" with the unit at the end of its doc."""
+    return Quantity(
+        default,
+        unit=unit,
+        bounds=bounds,
+        softbounds=softbounds,
+        allow_None=allow_None,
+        label=f"{label} ({unit})",
+        doc=f"{doc} [{unit}]",
+    )
+
+
+class ImpactModel(param.Parameterized):
+    """The single-segment rigid-body pedestrian-car impact model (MODEL.md).
+
+    Example: ``ImpactModel(impact_speed=10, orientation="front").solve().C_h``.
+    """
+
+    pedestrian_height = _number(
+        1.67, (0.9, 2.2), "m", "Pedestrian height", "Stature P_h of the pedestrian"
+    )
+    pedestrian_mass = _number(
+        None,
+        (10.0, 200.0),
+        "kg",
+        "Pedestrian mass",
+        "Pedestrian mass M_p; unset (None) scales it with height at a fixed body-mass index "
+        "(65 kg at 1.67 m)",
+        allow_None=True,
+        softbounds=(20.0, 120.0),
+    )
+    orientation = param.Selector(
+        default="side",
+        objects=list(ORIENTATIONS),
+        doc="Which side of the body is struck: 'side', or 'front' (front or back)",
+    )
+    car_mass = _number(1100.0, (300.0, 5000.0), "kg", "Car mass", "Car mass M_c")
+    bonnet_height = _number(
+        0.75, (0.2, 1.6), "m", "Bonnet edge height", "Height d_b of the bonnet leading edge P0"
+    )
+    bonnet_angle = _number(
+        10.0,
+        (0.0, 60.0),
+        "deg",
+        "Bonnet angle",
+        "Angle α of the secant line from the bonnet edge to the head contact",
+        softbounds=(0.0, 40.0),
+    )
+    braking = _number(
+        0.0,
+        (0.0, 12.0),
+        "m/s²",
+        "Braking",
+        "Car deceleration μ_c g during the flight; 0 = unbraked, 7.85 = the paper's braked car",
+        softbounds=(0.0, 10.0),
+    )
+    dive = param.Boolean(
+        default=True, doc="Apply the braking dive (bonnet edge drops, bonnet angle rises)"
+    )
+    impact_speed = _number(
+        10.0,
+        (0.1, 60.0),
+        "m/s",
+        "Impact speed",
+        "Car speed V_ci at primary impact",
+        softbounds=(1.0, 30.0),
+    )
+    impact_assumption = param.Selector(
+        default="paper",
+        objects=list(IMPACT_ASSUMPTIONS),
+        doc="Primary impact: 'paper' (eqs 1-4 as printed, V_pv = b_w ω), 'frictionless' "
+        "(V_pv = 0) or 'sticking' (consistent no-slip impulse)",
+    )
+    cg_ratio = _number(
+        0.57, (0.45, 0.7), "1", "C.g. height / stature", "Pedestrian c.g. height over stature"
+    )
+    gyration_ratio = _number(
+        0.227,
+        (0.12, 0.4),
+        "1",
+        "Radius of gyration / stature",
+        "k / P_h about the transverse axis (front impact); a side impact uses it / 0.935",
+    )
+    head_radius = _number(
+        None,
+        (0.03, 0.2),
+        "m",
+        "Head radius",
+        f"h_w, top of head to head centre; unset (None) scales {REFERENCE_HEAD_RADIUS} m at 1.67 m",
+        allow_None=True,
+    )
+    half_width = _number(
+        None,
+        (0.03, 0.4),
+        "m",
+        "Half width",
+        f"b_w for a side impact (half hip breadth); unset (None) scales {REFERENCE_HALF_WIDTH} m "
+        "at 1.67 m",
+        allow_None=True,
+    )
+    half_depth = _number(
+        None,
+        (0.03, 0.3),
+        "m",
+        "Half depth",
+        f"b_w for a front impact (half body depth); unset (None) scales {REFERENCE_HALF_DEPTH} m "
+        "at 1.67 m",
+        allow_None=True,
+    )
+    wheelbase = _number(2.50, (1.5, 4.5), "m", "Wheelbase", "Dive car: wheelbase WB")
+    front_axle_share = _number(
+        0.58,
+        (0.3, 0.8),
+        "1",
+        "Front-axle share",
+        "Dive car: share F.A. of static weight on the front axle",
+    )
+    overhang = _number(
+        0.85,
+        (0.1, 2.0),
+        "m",
+        "Front overhang",
+        "Dive car: front axle to bonnet edge O_h, horizontally",
+    )
+    car_cg_height = _number(
+        0.52, (0.2, 1.5), "m", "Car c.g. height", "Dive car: height h_c of the car's c.g."
+    )
+    bounce_frequency = _number(
+        1.35, (0.5, 4.0), "Hz", "Bounce frequency", "Dive car: suspension bounce frequency f_b"
+    )
+
+    def inputs(self) -> dict:
+        """Every input by name, as set now."""
+        return {name: getattr(self, name) for name in self.param if name != "name"}
+
+    def pedestrian(self) -> Pedestrian:
+        """The pedestrian's body quantities for the current inputs."""
+        return pedestrian_from_stature(
+            self.pedestrian_height,
+            orientation=self.orientation,
+            mass=self.pedestrian_mass,
+            cg_ratio=self.cg_ratio,
+            gyration_ratio=self.gyration_ratio,
+            head_radius=self.head_radius,
+            half_width=self.half_width,
+            half_depth=self.half_depth,
+        )
+
+    def dive_car(self) -> DiveCar | None:
+        """The car's pitch properties, or None when the dive is off or there is no braking."""
+        if not self.dive or self.braking == 0:
+            return None
+        return DiveCar(
+            wheelbase=self.wheelbase,
+            front_axle_share=self.front_axle_share,
+            overhang=self.overhang,
+            cg_height=self.car_cg_height,
+            bounce_frequency=self.bounce_frequency,
+        )
+
+    def collision(self) -> Collision:
+        """The collision set up for the equations (after the dive)."""
+        return build_collision(
+            self.pedestrian(),
+            car_mass=self.car_mass,
+            bonnet_height=self.bonnet_height,
+            bonnet_angle=math.radians(self.bonnet_angle),
+            braking=self.braking,
+            dive_car=self.dive_car(),
+            impact_assumption=self.impact_assumption,
+        )
+
+    def solve(self, speed: float | None = None) -> ImpactResult:
+        """Outputs at one impact speed [m/s] (default: the `impact_speed` input)."""
+        return solve_point(self.collision(), self.impact_speed if speed is None else speed)
+
+    def curves(self, speeds=None) -> ImpactCurves:
+        """Outputs over many impact speeds [m/s] (default: 2–25 m/s)."""
+        return solve_curves(self.collision(), DEFAULT_SPEEDS if speeds is None else speeds)
+
+
+INPUT_UNITS.update(
+    {name: p.unit for name, p in ImpactModel.param.objects().items() if isinstance(p, Quantity)}
+)

@@ -1,0 +1,141 @@
+"""An independent route to the model's results, for checking the closed forms.
+
+`primary_impulse` solves the impact as a linear system (momentum, angular momentum about
+the c.g., the contact constraints of each impact assumption) instead of using eqs 1–4.
+`simulate_flight` integrates the free flight numerically (scipy `solve_ivp`) in the car
+frame, with a terminal event when the head centre meets the secant line, instead of using
+eqs 5–11. Unlike the closed form it also follows the flight after a braked car stops.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .collision import Collision
+from .equations import G
+
+
+@dataclass(frozen=True)
+class Impulse:
+    """Velocities just after the primary impact, ground frame, car moving forwards.
+
+    pedestrian_forward, pedestrian_up: c.g. velocity [m/s]; omega: rotation of the top of
+    the body towards the car [rad/s]; car_speed [m/s]; impulse_x, impulse_y: impulse of the
+    car on the pedestrian, forwards and upwards [N·s].
+    """
+
+    pedestrian_forward: float
+    pedestrian_up: float
+    omega: float
+    car_speed: float
+    impulse_x: float
+    impulse_y: float
+
+
+def primary_impulse(c: Collision, impact_speed: float) -> Impulse:
+    """Solve the primary impact as 6 linear equations in (v_x, v_y, ω, V_c, J_x, J_y).
+
+    The contact point P0 sits at r = (−b_w, −h) from the c.g. (x forwards, y up); the top of
+    the body turning towards the car is a positive ω. All assumptions are plastic in x
+    (P0's forward speed after impact equals the car's).
+    """
+    M_p, M_c, k, h, b_w = c.pedestrian_mass, c.car_mass, c.gyration, c.h, c.half_width
+    torque_from_jy = -b_w
+    vertical = [0.0, 1.0, -b_w, 0.0, 0.0, 0.0]  # no slip vertically: v_y = b_w ω
+    if c.impact_assumption == "frictionless":
+        vertical = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0]  # J_y = 0
+    elif c.impact_assumption == "paper":
+        torque_from_jy = 0.0  # eq 4 adds V_pv kinematically, with no moment
+    rows = [
+        [M_p, 0.0, 0.0, 0.0, -1.0, 0.0],  # M_p v_x = J_x
+        [0.0, M_p, 0.0, 0.0, 0.0, -1.0],  # M_p v_y = J_y
+        [0.0, 0.0, M_p * k**2, 0.0, -h, -torque_from_jy],  # I ω = h J_x − b_w J_y
+        [0.0, 0.0, 0.0, M_c, 1.0, 0.0],  # M_c V_c + J_x = M_c V_ci
+        [1.0, 0.0, h, -1.0, 0.0, 0.0],  # v_x + ω h = V_c (plastic at P0)
+        vertical,
+    ]
+    rhs = [0.0, 0.0, 0.0, M_c * impact_speed, 0.0, 0.0]
+    return Impulse(*np.linalg.solve(np.array(rows), np.array(rhs)))
+
+
+@dataclass(frozen=True)
+class Flight:
+    """Head contact found by integrating the flight; NaN fields where there is none.
+
+    time [s], theta [rad], head_x (= C_h), head_y: head centre in the car frame [m];
+    rearward, downward: head velocity relative to the car at contact [m/s];
+    car_stopped: the car had stopped before the contact (or before the end of the search).
+    """
+
+    contact: bool
+    time: float
+    theta: float
+    head_x: float
+    head_y: float
+    rearward: float
+    downward: float
+    car_stopped: bool
+
+
+def simulate_flight(c: Collision, impact_speed: float, max_angle: float = 2 * np.pi) -> Flight:
+    """Integrate the flight from the primary impact until the head centre meets the secant
+    line Y = X tanα, within `max_angle` of body rotation. Car frame: X rearward, Y up."""
+    impulse = primary_impulse(c, impact_speed)
+    omega, d_c, tan_a = impulse.omega, c.head_arm, c.tan_alpha
+    stop_time = impulse.car_speed / c.braking if c.braking > 0 else np.inf
+
+    def rates(t, y):
+        pull = c.braking if t < stop_time else 0.0
+        return [y[2], y[3], -pull, -G]
+
+    def head(t, y):
+        phi = omega * t
+        return y[0] + d_c * np.sin(phi), y[1] + d_c * np.cos(phi)
+
+    def above_line(t, y):
+        x, y_head = head(t, y)
+        return y_head - x * tan_a
+
+    above_line.terminal, above_line.direction = True, -1
+    end = max_angle / omega
+    state = [
+        -c.half_width,
+        c.h,
+        impulse.car_speed - impulse.pedestrian_forward,
+        impulse.pedestrian_up,
+    ]
+    pieces = [(0.0, min(stop_time, end)), (min(stop_time, end), end)]
+    for start, stop in pieces:
+        if stop <= start:
+            continue
+        run = solve_ivp(
+            rates,
+            (start, stop),
+            state,
+            method="DOP853",
+            rtol=1e-12,
+            atol=1e-13,
+            events=above_line,
+            max_step=(end / 2000),
+            dense_output=False,
+        )
+        if run.t_events[0].size:
+            t, y = run.t_events[0][0], run.y_events[0][0]
+            phi = omega * t
+            x, y_head = head(t, y)
+            return Flight(
+                contact=True,
+                time=t,
+                theta=phi,
+                head_x=x,
+                head_y=y_head,
+                rearward=y[2] + d_c * omega * np.cos(phi),
+                downward=-(y[3] - d_c * omega * np.sin(phi)),
+                car_stopped=t >= stop_time,
+            )
+        state = run.y[:, -1]
+    nan = float("nan")
+    return Flight(False, nan, nan, nan, nan, nan, nan, car_stopped=end >= stop_time)

@@ -1,0 +1,278 @@
+"""Outputs of the model over impact speeds: eqs 1–11 evaluated at the first head contact.
+
+`evaluate` works on an array of speeds; `ImpactResult` (one speed) and `ImpactCurves`
+(many) are what the public API returns. Where there is no head contact, or the setting is
+outside the model, the head-contact outputs are NaN, `head_contact` is False, `status`
+says why and `warnings` says it in words: a NaN is never returned unexplained.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field, fields
+
+import numpy as np
+
+from . import equations as eq
+from .collision import Collision
+from .contact import MAX_ANGLE, first_contact_angle
+
+OUTPUT_UNITS = {
+    "impact_speed": "m/s",
+    "theta": "rad",
+    "theta_deg": "deg",
+    "t_hc": "s",
+    "C_h": "m",
+    "wrap_distance": "m",
+    "wrap_ratio": "1",
+    "V_ph": "m/s",
+    "V_pv": "m/s",
+    "omega": "rad/s",
+    "V_r": "m/s",
+    "V_rh": "m/s",
+    "V_rv": "m/s",
+    "V_t": "m/s",
+    "V_t_ratio": "1",
+    "bonnet_height": "m",
+    "bonnet_angle": "deg",
+    "h": "m",
+}
+"""Unit of every numeric output."""
+
+OUTPUT_DESCRIPTIONS = {
+    "impact_speed": "car speed at primary impact V_ci",
+    "theta": "body rotation from vertical at head contact θ",
+    "theta_deg": "body rotation from vertical at head contact θ",
+    "t_hc": "time from primary impact to head contact (eq 5)",
+    "C_h": "horizontal distance from bonnet edge to head centre at contact (eq 7)",
+    "wrap_distance": "wrap-around distance, ground to head contact (eq 8)",
+    "wrap_ratio": "wrap-around distance / pedestrian height (eq 8)",
+    "V_ph": "pedestrian c.g. horizontal speed after impact (eq 1)",
+    "V_pv": "pedestrian c.g. upward speed after impact (eq 4)",
+    "omega": "body angular velocity after impact (eq 3)",
+    "V_r": "car closing speed on the pedestrian c.g. (eq 2)",
+    "V_rh": "head speed relative to the car at contact, rearward (eq 9)",
+    "V_rv": "head speed relative to the car at contact, downward (eq 10)",
+    "V_t": "head impact speed relative to the car (eq 11)",
+    "V_t_ratio": "head impact speed / car impact speed (eq 11)",
+    "bonnet_height": "bonnet leading-edge height after the braking dive",
+    "bonnet_angle": "secant (bonnet) angle after the braking dive",
+    "h": "height of the pedestrian c.g. above the bonnet edge, after the dive",
+}
+
+PER_SPEED = (
+    "theta",
+    "theta_deg",
+    "t_hc",
+    "C_h",
+    "wrap_distance",
+    "wrap_ratio",
+    "V_ph",
+    "V_pv",
+    "omega",
+    "V_r",
+    "V_rh",
+    "V_rv",
+    "V_t",
+    "V_t_ratio",
+)
+"""Outputs that vary with impact speed, in the order they are reported."""
+
+CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL = (
+    "contact",
+    "no_contact",
+    "car_stopped",
+    "outside_model",
+)
+STATUSES = (CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL)
+
+
+def check_speeds(speeds) -> np.ndarray:
+    """Impact speeds as a float array; ValueError unless all are finite and > 0 [m/s]."""
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if speeds.ndim != 1 or speeds.size == 0:
+        raise ValueError("speeds must be a non-empty one-dimensional list of numbers (m/s)")
+    if not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
+        raise ValueError("impact speeds must be finite and greater than 0 m/s")
+    return speeds
+
+
+def evaluate(c: Collision, speeds: np.ndarray) -> tuple[dict, np.ndarray]:
+    """All per-speed outputs as arrays, and the status of each speed."""
+    nan = np.full(speeds.shape, np.nan)
+    if not c.in_domain:
+        return {name: nan for name in PER_SPEED}, np.full(speeds.shape, OUTSIDE_MODEL)
+    k, h, b_w, b, d_c = c.impact_gyration, c.h, c.half_width, c.lift_arm, c.head_arm
+    V_ph = eq.pedestrian_horizontal_velocity(speeds, k, h, *c.masses)
+    omega = eq.angular_velocity(speeds, k, h, *c.masses)
+    out = {
+        "V_ph": V_ph,
+        "V_pv": eq.vertical_velocity(omega, b),
+        "omega": omega,
+        "V_r": eq.closing_speed(speeds, k, h, *c.masses),
+    }
+    theta = first_contact_angle(c, speeds)
+    t_hc = eq.head_contact_time(
+        eq.contact_numerator(theta, h, b, b_w, d_c, c.tan_alpha), c.braking, c.tan_alpha
+    )
+    status = np.where(np.isnan(theta), NO_CONTACT, CONTACT).astype("U16")
+    if c.braking > 0:
+        stop_time = eq.car_speed_after_impact(speeds, V_ph, *c.masses) / c.braking
+        # no contact within one revolution is only known if the car still brakes by then
+        revolution_time = MAX_ANGLE / omega
+        stopped = ((status == CONTACT) & (t_hc >= stop_time)) | (
+            (status == NO_CONTACT) & (revolution_time >= stop_time)
+        )
+        status[stopped] = CAR_STOPPED
+        theta = np.where(stopped, np.nan, theta)
+        t_hc = np.where(stopped, np.nan, t_hc)
+    C_h = eq.head_contact_distance(theta, t_hc, h, b_w, d_c, c.braking)
+    V_rh = eq.head_velocity_rearward(omega, theta, t_hc, h, d_c, c.braking)
+    V_rv = eq.head_velocity_downward(omega, theta, t_hc, b, d_c)
+    V_t = eq.head_impact_speed(V_rh, V_rv)
+    wrap = eq.wrap_around_distance(C_h, c.bonnet_height, c.alpha)
+    out |= {
+        "theta": theta,
+        "theta_deg": np.degrees(theta),
+        "t_hc": t_hc,
+        "C_h": C_h,
+        "wrap_distance": wrap,
+        "wrap_ratio": wrap / c.stature,
+        "V_rh": V_rh,
+        "V_rv": V_rv,
+        "V_t": V_t,
+        "V_t_ratio": V_t / speeds,
+    }
+    return {name: out[name] for name in PER_SPEED}, status
+
+
+def _speed_span(speeds: np.ndarray, mask: np.ndarray) -> str:
+    chosen = speeds[mask]
+    low, high = chosen.min(), chosen.max()
+    return f"at {low:.3g} m/s" if low == high else f"from {low:.3g} to {high:.3g} m/s"
+
+
+def explain(c: Collision, speeds: np.ndarray, status: np.ndarray) -> list[str]:
+    """Plain-language sentences for every status other than contact."""
+    if not c.in_domain:
+        return [
+            f"Bonnet edge above the pedestrian's centre of gravity (h = {c.h:.3f} m): outside this "
+            "model, which needs the c.g. above the bonnet edge."
+        ]
+    sentences = []
+    no_contact = status == NO_CONTACT
+    if no_contact.any():
+        span = _speed_span(speeds, no_contact)
+        if not c.line_reachable:
+            sentences.append(
+                f"No head contact {span}: braking at {c.braking:.3g} m/s² pulls the pedestrian "
+                "forwards faster than gravity brings the head down onto a bonnet line at "
+                f"{math.degrees(c.alpha):.3g}°, and the body's rotation does not bring it there."
+            )
+        else:
+            sentences.append(
+                f"No head contact {span}: the body rotates over the car before the head reaches "
+                "the bonnet line."
+            )
+    stopped = status == CAR_STOPPED
+    if stopped.any():
+        sentences.append(
+            f"The car stops before the head reaches it {_speed_span(speeds, stopped)}: outside "
+            "this model, which assumes the car is still braking at head contact."
+        )
+    return sentences
+
+
+@dataclass(frozen=True)
+class ImpactResult:
+    """The model's outputs at one impact speed (SI units; angles in rad, `theta_deg` and
+    `bonnet_angle` in degrees). See OUTPUT_UNITS and OUTPUT_DESCRIPTIONS."""
+
+    impact_speed: float
+    theta: float
+    theta_deg: float
+    t_hc: float
+    C_h: float
+    wrap_distance: float
+    wrap_ratio: float
+    V_ph: float
+    V_pv: float
+    omega: float
+    V_r: float
+    V_rh: float
+    V_rv: float
+    V_t: float
+    V_t_ratio: float
+    head_contact: bool
+    status: str
+    bonnet_height: float
+    bonnet_angle: float
+    h: float
+    warnings: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        """Plain dict of the outputs (NaN stays NaN; see `to_json_dict`)."""
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class ImpactCurves:
+    """The model's outputs over many impact speeds: the names of ImpactResult, as arrays
+    aligned with `impact_speed`; `head_contact` is the mask of valid head-contact values."""
+
+    impact_speed: np.ndarray
+    theta: np.ndarray
+    theta_deg: np.ndarray
+    t_hc: np.ndarray
+    C_h: np.ndarray
+    wrap_distance: np.ndarray
+    wrap_ratio: np.ndarray
+    V_ph: np.ndarray
+    V_pv: np.ndarray
+    omega: np.ndarray
+    V_r: np.ndarray
+    V_rh: np.ndarray
+    V_rv: np.ndarray
+    V_t: np.ndarray
+    V_t_ratio: np.ndarray
+    head_contact: np.ndarray
+    status: np.ndarray
+    bonnet_height: float
+    bonnet_angle: float
+    h: float
+    warnings: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        """Dict of the outputs; arrays stay numpy arrays."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def solve_curves(c: Collision, speeds) -> ImpactCurves:
+    """Evaluate the collision over the given impact speeds [m/s]."""
+    speeds = check_speeds(speeds)
+    out, status = evaluate(c, speeds)
+    return ImpactCurves(
+        impact_speed=speeds,
+        **out,
+        head_contact=status == CONTACT,
+        status=status,
+        bonnet_height=c.bonnet_height,
+        bonnet_angle=math.degrees(c.alpha),
+        h=c.h,
+        warnings=explain(c, speeds, status),
+    )
+
+
+def solve_point(c: Collision, speed: float) -> ImpactResult:
+    """Evaluate the collision at one impact speed [m/s]."""
+    curves = solve_curves(c, [speed])
+    values = {name: float(getattr(curves, name)[0]) for name in ("impact_speed", *PER_SPEED)}
+    return ImpactResult(
+        **values,
+        head_contact=bool(curves.head_contact[0]),
+        status=str(curves.status[0]),
+        bonnet_height=curves.bonnet_height,
+        bonnet_angle=curves.bonnet_angle,
+        h=curves.h,
+        warnings=curves.warnings,
+    )

@@ -1,0 +1,90 @@
+"""The command line, run as a user runs it."""
+
+import csv
+import io
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from model import ImpactModel
+
+
+def run(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "model", *args], capture_output=True, text=True, check=False
+    )
+
+
+def test_solve_json_matches_the_python_api():
+    done = run(
+        "solve", "--impact-speed", "10", "--orientation", "front", "--braking", "7.85", "--json"
+    )
+    assert done.returncode == 0, done.stderr
+    printed = json.loads(done.stdout)
+    expected = ImpactModel(impact_speed=10, orientation="front", braking=7.85).solve()
+    for name, value in expected.to_dict().items():
+        assert printed[name] == (
+            pytest.approx(value, rel=1e-12) if isinstance(value, float) else value
+        )
+
+
+def test_solve_json_reports_no_contact_as_null_with_a_warning():
+    done = run("solve", "--pedestrian-height", "1.1", "--json")
+    printed = json.loads(done.stdout)
+    assert printed["head_contact"] is False and printed["C_h"] is None
+    assert "outside this model" in printed["warnings"][0]
+
+
+def test_curves_csv_has_units_inputs_and_the_model_values():
+    done = run("curves", "--speeds", "2:25:0.5", "--csv", "--car-mass", "1500")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0].startswith("# pedimpact")
+    assert "car_mass=1500 kg" in lines[1]
+    rows = list(csv.DictReader(io.StringIO("\n".join(x for x in lines if not x.startswith("#")))))
+    assert len(rows) == 47 and float(rows[-1]["impact_speed [m/s]"]) == 25.0
+    curves = ImpactModel(car_mass=1500).curves(np.arange(2, 25.01, 0.5))
+    assert [float(r["C_h [m]"]) for r in rows] == pytest.approx(curves.C_h, rel=1e-9)
+
+
+def test_curves_json():
+    done = run("curves", "--speeds", "5,10,15", "--json", "--no-dive", "--braking", "7.85")
+    printed = json.loads(done.stdout)
+    assert printed["impact_speed"] == [5.0, 10.0, 15.0]
+    assert printed["inputs"]["dive"] is False and printed["units"]["C_h"] == "m"
+    expected = ImpactModel(dive=False, braking=7.85).curves([5, 10, 15])
+    assert printed["t_hc"] == pytest.approx(expected.t_hc.tolist(), rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("args", "says"),
+    [
+        (["solve", "--car-mass", "-5"], "--car-mass must be from 300 to 5000 kg"),
+        (["solve", "--bonnet-angle", "95"], "--bonnet-angle must be from 0 to 60 deg"),
+        (["solve", "--orientation", "sidee"], "invalid choice: 'sidee'"),
+        (["solve", "--impact-speed", "fast"], "'fast' is not a number"),
+        (["solve", "--impact-speed", "nan"], "not a finite number"),
+        (["curves", "--speeds", "9:2:1"], "is not A:B:STEP"),
+        (["curves", "--speeds", "0:5:1"], "greater than 0"),
+        (["solve", "--no-such-flag"], "unrecognized arguments"),
+    ],
+)
+def test_bad_values_exit_2_with_one_clear_line(args, says):
+    done = run(*args)
+    assert done.returncode == 2
+    assert done.stdout == ""
+    assert len(done.stderr.strip().splitlines()) == 1
+    assert says in done.stderr
+
+
+def test_help_lists_every_input_with_unit_and_default():
+    done = run("solve", "--help")
+    assert done.returncode == 0
+    text = " ".join(done.stdout.split())
+    for name in ImpactModel.param.objects():
+        if name != "name":
+            assert "--" + name.replace("_", "-") in text
+    assert "300 to 5000 kg, default 1100" in text

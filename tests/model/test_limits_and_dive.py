@@ -1,0 +1,130 @@
+"""Limits derivable by hand, the braking dive, anthropometry and domain checks."""
+
+import math
+
+import numpy as np
+import pytest
+
+from model import G, ImpactModel
+from model.anthropometry import BODY_MASS_INDEX, pedestrian_from_stature
+from model.collision import DiveCar
+from model.simulate import simulate_flight
+
+
+def test_dive_of_the_default_car():
+    d_alpha, d_drop = DiveCar().pitch(0.8 * G)
+    assert math.degrees(d_alpha) == pytest.approx(2.13, abs=0.005)
+    assert d_drop == pytest.approx(-0.071, abs=0.0005)
+
+
+def test_dive_is_applied_to_the_collision():
+    static = ImpactModel(braking=7.85, dive=False).solve()
+    dived = ImpactModel(braking=7.85, dive=True).solve()
+    assert static.bonnet_height == pytest.approx(0.75)
+    assert dived.bonnet_height == pytest.approx(0.75 - 0.0708, abs=5e-4)
+    assert dived.bonnet_angle == pytest.approx(10 + 2.13, abs=0.01)
+    assert dived.h - static.h == pytest.approx(static.bonnet_height - dived.bonnet_height)
+    assert ImpactModel(braking=0.0, dive=True).solve().bonnet_height == 0.75
+
+
+def test_stiffer_suspension_dives_less():
+    soft, stiff = DiveCar(bounce_frequency=1.0), DiveCar(bounce_frequency=2.0)
+    assert math.tan(stiff.pitch(7.85)[0]) == pytest.approx(math.tan(soft.pitch(7.85)[0]) / 4)
+
+
+def test_slow_impact_the_head_falls_without_rotating():
+    """V → 0: ω → 0, so the head centre falls from d_c above the c.g. straight down onto
+    the line: t_hc → (2 N(0) / g′)^½ with N(0) = h + b_w tanα + d_c."""
+    model = ImpactModel(impact_speed=0.1)
+    c = model.collision()
+    result = model.solve()
+    drop = c.h + c.half_width * c.tan_alpha + c.head_arm
+    assert result.t_hc == pytest.approx(math.sqrt(2 * drop / G), rel=2e-3)
+    first_order = -c.half_width + (c.h + c.head_arm) * result.omega * result.t_hc
+    assert result.C_h == pytest.approx(first_order, abs=1e-3)
+    assert result.theta < 0.05
+
+
+def test_unbraked_car_has_no_braking_terms():
+    """μ_c = 0: eq 5 is free fall through N(θ); V_rh is pure rotation and sliding."""
+    model = ImpactModel(braking=0.0)
+    c = model.collision()
+    r = model.solve(8.0)
+    assert r.V_rh == pytest.approx(r.omega * (c.h + c.head_arm * math.cos(r.theta)), rel=1e-12)
+    assert r.V_rv == pytest.approx(
+        r.omega * (c.head_arm * math.sin(r.theta) - c.half_width) + G * r.t_hc, rel=1e-12
+    )
+    assert r.t_hc == pytest.approx(r.theta / r.omega, rel=1e-10)
+
+
+def test_wrap_distance_is_bonnet_height_plus_slant_length():
+    r = ImpactModel(bonnet_angle=20.0).solve(10.0)
+    assert r.wrap_distance == pytest.approx(0.75 + r.C_h / math.cos(math.radians(20)), rel=1e-12)
+    assert r.wrap_ratio == pytest.approx(r.wrap_distance / 1.67, rel=1e-12)
+    assert r.V_t_ratio == pytest.approx(math.hypot(r.V_rh, r.V_rv) / 10.0, rel=1e-12)
+
+
+def test_paper_findings_for_head_contact_distance():
+    """Unbraked side impact: C_h peaks near 10 m/s then slowly falls and is nearly constant
+    above 7 m/s; braked: shorter contact time, nearer the front at low speed and further
+    back at high speed (paper §7)."""
+    speeds = np.linspace(3.0, 25.0, 221)
+    unbraked = ImpactModel().curves(speeds)
+    braked = ImpactModel(braking=7.85).curves(speeds)
+    peak = speeds[np.nanargmax(unbraked.C_h)]
+    assert 8.5 < peak < 11.5
+    fast = speeds > 7
+    assert np.ptp(unbraked.C_h[fast]) < 0.06
+    assert np.all(np.diff(unbraked.C_h[speeds > 11]) < 0)
+    assert braked.C_h[10] < unbraked.C_h[10], "4 m/s"
+    assert braked.C_h[-1] > unbraked.C_h[-1]
+    assert np.all((braked.t_hc < unbraked.t_hc)[speeds > 4.5])
+
+
+def test_anthropometry_defaults_and_scaling():
+    adult = pedestrian_from_stature(1.67, "side")
+    assert adult.mass == pytest.approx(65.0)
+    assert adult.gyration == pytest.approx(0.227 * 1.67 / 0.935)
+    assert adult.half_width == pytest.approx(0.17)
+    assert adult.head_arm == pytest.approx(1.67 * 0.43 - 0.10)
+    front = pedestrian_from_stature(1.67, "front")
+    assert front.gyration == pytest.approx(0.227 * 1.67) and front.half_width == 0.11
+    tall = pedestrian_from_stature(1.90, "side")
+    assert tall.mass == pytest.approx(BODY_MASS_INDEX * 1.9**2)
+    assert tall.head_radius == pytest.approx(0.10 * 1.9 / 1.67)
+    assert pedestrian_from_stature(1.90, "side", mass=70.0, head_radius=0.09).mass == 70.0
+
+
+def test_bonnet_edge_above_cg_is_outside_the_model():
+    result = ImpactModel(pedestrian_height=1.1).solve()
+    assert result.status == "outside_model" and not result.head_contact
+    assert all(math.isnan(getattr(result, n)) for n in ("C_h", "V_ph", "omega", "t_hc"))
+    assert "outside this model" in result.warnings[0]
+    curves = ImpactModel(pedestrian_height=1.1).curves()
+    assert not curves.head_contact.any() and np.isnan(curves.C_h).all()
+
+
+def test_braking_that_outpulls_gravity_along_the_line():
+    """μ_c tanα ≥ 1: gravity cannot bring the head onto the line, but the body's rotation
+    still can, if fast enough (MODEL.md says "none" here; the integrated flight disagrees)."""
+    model = ImpactModel(braking=12.0, bonnet_angle=45.0)
+    c = model.collision()
+    assert not c.line_reachable
+    fast = model.solve(12.0)
+    flight = simulate_flight(c, 12.0)
+    assert fast.head_contact and flight.contact
+    assert fast.theta == pytest.approx(flight.theta, rel=1e-8)
+    slow = model.solve(2.0)
+    assert slow.status == "car_stopped" and math.isnan(slow.C_h) and slow.warnings
+    assert not math.isnan(slow.V_ph), "the primary impact is still valid"
+
+
+def test_invalid_inputs_raise_value_error():
+    with pytest.raises(ValueError, match="car_mass"):
+        ImpactModel(car_mass=-1.0)
+    with pytest.raises(ValueError):
+        ImpactModel(orientation="sideways")
+    with pytest.raises(ValueError, match="greater than 0"):
+        ImpactModel().solve(0.0)
+    with pytest.raises(ValueError, match="finite"):
+        ImpactModel().curves([5.0, float("nan")])
