@@ -8,6 +8,7 @@ has chosen the radius of gyration and the lift arm b of eq 4.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -80,11 +81,16 @@ class Collision:
         """b of eq 4 and the flight: b_w, or 0 for the frictionless assumption [m]."""
         return 0.0 if self.impact_assumption == "frictionless" else self.half_width
 
-    @property
+    @cached_property
     def tan_alpha(self) -> float:
         return float(np.tan(self.alpha))
 
-    @property
+    @cached_property
+    def line_gravity(self) -> float:
+        """g' = g (1 − μ_c tanα) [m/s²], gravity less the braking pull along the line."""
+        return float(eq.effective_gravity(self.braking, self.tan_alpha))
+
+    @cached_property
     def omega_per_speed(self) -> float:
         """ω / V_ci = M_c h / D (eq 3) [rad/m]."""
         return float(eq.angular_velocity(1.0, self.impact_gyration, self.h, *self.masses))
@@ -103,7 +109,7 @@ class Collision:
     def line_reachable(self) -> bool:
         """Gravity can bring the head onto the line only if g (1 − μ_c tanα) > 0; otherwise
         only the body's rotation can."""
-        return float(eq.effective_gravity(self.braking, self.tan_alpha)) > 0.0
+        return self.line_gravity > 0.0
 
 
 def build_collision(

@@ -21,14 +21,18 @@ SCAN_POINTS = 4096
 MAX_ANGLE = 2.0 * np.pi
 """Contact is looked for within one revolution of the body."""
 _REFINE_STEPS = 60
+_GRID = np.linspace(0.0, MAX_ANGLE, SCAN_POINTS)
+_GRID_SIN_COS = (np.sin(_GRID), np.cos(_GRID))
 
 
-def _numerator(collision: Collision, theta):
+def _numerator(collision: Collision, theta, sin_cos=None):
     c = collision
-    return eq.contact_numerator(theta, c.h, c.lift_arm, c.half_width, c.head_arm, c.tan_alpha)
+    return eq.contact_numerator(
+        theta, c.h, c.lift_arm, c.half_width, c.head_arm, c.tan_alpha, sin_cos
+    )
 
 
-def speed_sweep(collision: Collision, points: int = SCAN_POINTS):
+def speed_sweep(collision: Collision):
     """θ grid over one revolution, and the signed contact key u(θ) [m/s] such that the head
     is at or below the line at θ, F(θ; V) < 0, exactly when u(θ) > u(V).
 
@@ -39,9 +43,9 @@ def speed_sweep(collision: Collision, points: int = SCAN_POINTS):
     elsewhere, and u(V) = −V. With g' = 0, F = N.
     """
     c = collision
-    theta = np.linspace(0.0, MAX_ANGLE, points)
-    numerator = _numerator(c, theta)
-    g_line = eq.effective_gravity(c.braking, c.tan_alpha)
+    theta = _GRID
+    numerator = _numerator(c, theta, _GRID_SIN_COS)
+    g_line = c.line_gravity
     if g_line == 0:
         return theta, np.where(numerator < 0, np.inf, -np.inf)
     falls = numerator * g_line > 0
@@ -57,8 +61,7 @@ def speed_sweep(collision: Collision, points: int = SCAN_POINTS):
 
 def _speed_key(collision: Collision, speeds):
     """u(V) of `speed_sweep` for the given speeds."""
-    positive = eq.effective_gravity(collision.braking, collision.tan_alpha) > 0
-    return speeds if positive else -speeds
+    return speeds if collision.line_gravity > 0 else -speeds
 
 
 def first_contact_angle(collision: Collision, speeds) -> np.ndarray:
@@ -80,17 +83,16 @@ def first_contact_angle(collision: Collision, speeds) -> np.ndarray:
 def _refine(c: Collision, speeds, low, high):
     """Bracketed Newton on F(θ; V) with F(low) > 0 ≥ F(high); bisects when a step leaves
     the bracket. Vectorised over speeds."""
-    curvature = eq.effective_gravity(c.braking, c.tan_alpha) / (
-        2.0 * (c.omega_per_speed * speeds) ** 2
-    )
+    curvature = c.line_gravity / (2.0 * (c.omega_per_speed * speeds) ** 2)
     theta = 0.5 * (low + high)
     for _ in range(_REFINE_STEPS):
-        residual = _numerator(c, theta) - curvature * theta**2
+        sin_cos = (np.sin(theta), np.cos(theta))
+        residual = _numerator(c, theta, sin_cos) - curvature * theta**2
         positive = residual > 0
         low = np.where(positive, theta, low)
         high = np.where(positive, high, theta)
         slope = (
-            eq.contact_numerator_slope(theta, c.h, c.lift_arm, c.head_arm, c.tan_alpha)
+            eq.contact_numerator_slope(theta, c.h, c.lift_arm, c.head_arm, c.tan_alpha, sin_cos)
             - 2.0 * curvature * theta
         )
         with np.errstate(divide="ignore", invalid="ignore"):

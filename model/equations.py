@@ -56,24 +56,25 @@ def car_speed_after_impact(impact_speed, pedestrian_horizontal_speed, car_mass, 
     return impact_speed - pedestrian_mass * pedestrian_horizontal_speed / car_mass
 
 
-def contact_numerator(theta, h, lift_arm, half_width, head_arm, tan_alpha):
+def contact_numerator(theta, h, lift_arm, half_width, head_arm, tan_alpha, sin_cos=None):
     """N(θ) = (b − h tanα)θ + h + b_w tanα − d_c tanα sinθ + d_c cosθ [m] (numerator of eq 5).
 
     It is the height of the head centre above the secant line Y = X tanα at rotation θ,
     not counting the fall under gravity. head_arm d_c is the c.g. to head-centre distance.
+    sin_cos: (sin θ, cos θ) when the caller has them already (a fixed grid of θ).
     """
+    sin_theta, cos_theta = (np.sin(theta), np.cos(theta)) if sin_cos is None else sin_cos
     return (
         (lift_arm - h * tan_alpha) * theta
-        + h
-        + half_width * tan_alpha
-        - head_arm * tan_alpha * np.sin(theta)
-        + head_arm * np.cos(theta)
+        + (h + half_width * tan_alpha)
+        + head_arm * (cos_theta - tan_alpha * sin_theta)
     )
 
 
-def contact_numerator_slope(theta, h, lift_arm, head_arm, tan_alpha):
-    """dN/dθ [m/rad], for Newton steps on the contact condition."""
-    return (lift_arm - h * tan_alpha) - head_arm * (tan_alpha * np.cos(theta) + np.sin(theta))
+def contact_numerator_slope(theta, h, lift_arm, head_arm, tan_alpha, sin_cos=None):
+    """dN/dθ [m/rad], for Newton steps on the contact condition (sin_cos as above)."""
+    sin_theta, cos_theta = (np.sin(theta), np.cos(theta)) if sin_cos is None else sin_cos
+    return (lift_arm - h * tan_alpha) - head_arm * (tan_alpha * cos_theta + sin_theta)
 
 
 def effective_gravity(braking, tan_alpha):
