@@ -56,6 +56,22 @@ def car_speed_after_impact(impact_speed, pedestrian_horizontal_speed, car_mass, 
     return impact_speed - pedestrian_mass * pedestrian_horizontal_speed / car_mass
 
 
+def flight_cg(time, closing, rise, h, half_width, braking):
+    """C.g. position after impact in the car frame [m] (MODEL.md, free flight):
+    X_G = −b_w + V_r t − ½ μ_c g t², Y_G = h + V_pv t − ½ g t².
+
+    closing V_r and rise V_pv [m/s] from eqs 2 and 4; time t [s]; braking μ_c g [m/s²].
+    """
+    x = -half_width + closing * time - 0.5 * braking * time**2
+    y = h + rise * time - 0.5 * G * time**2
+    return x, y
+
+
+def head_centre(cg_x, cg_y, theta, head_arm):
+    """Head centre in the car frame [m]: X_H = X_G + d_c sinθ, Y_H = Y_G + d_c cosθ."""
+    return cg_x + head_arm * np.sin(theta), cg_y + head_arm * np.cos(theta)
+
+
 def contact_numerator(theta, h, lift_arm, half_width, head_arm, tan_alpha, sin_cos=None):
     """N(θ) = (b − h tanα)θ + h + b_w tanα − d_c tanα sinθ + d_c cosθ [m] (numerator of eq 5).
 

@@ -24,6 +24,7 @@ from .anthropometry import (
 )
 from .collision import IMPACT_ASSUMPTIONS, Collision, DiveCar, build_collision
 from .solution import ImpactCurves, ImpactResult, solve_curves, solve_point
+from .trajectory import Trajectory, flight_trajectory
 
 INPUT_UNITS: dict[str, str] = {}
 """Unit of every numeric input, by name."""
@@ -192,10 +193,8 @@ class ImpactModel(param.Parameterized):
             half_depth=self.half_depth,
         )
 
-    def dive_car(self) -> DiveCar | None:
-        """The car's pitch properties, or None when the dive is off or there is no braking."""
-        if not self.dive or self.braking == 0:
-            return None
+    def car(self) -> DiveCar:
+        """The car's pitch properties (wheelbase, axle load, overhang, c.g., bounce)."""
         return DiveCar(
             wheelbase=self.wheelbase,
             front_axle_share=self.front_axle_share,
@@ -203,6 +202,10 @@ class ImpactModel(param.Parameterized):
             cg_height=self.car_cg_height,
             bounce_frequency=self.bounce_frequency,
         )
+
+    def dive_car(self) -> DiveCar | None:
+        """The car whose dive applies, or None when the dive is off or there is no braking."""
+        return self.car() if self.dive and self.braking > 0 else None
 
     def collision(self) -> Collision:
         """The collision set up for the equations (after the dive)."""
@@ -223,6 +226,12 @@ class ImpactModel(param.Parameterized):
     def curves(self, speeds=None) -> ImpactCurves:
         """Outputs over many impact speeds [m/s] (default: 2–25 m/s)."""
         return solve_curves(self.collision(), DEFAULT_SPEEDS if speeds is None else speeds)
+
+    def trajectory(self, speed: float | None = None, frames: int = 90) -> Trajectory:
+        """The flight sampled at `frames` times from impact to head contact [m, s, rad]."""
+        collision = self.collision()
+        result = solve_point(collision, self.impact_speed if speed is None else speed)
+        return flight_trajectory(collision, self.pedestrian(), result, frames)
 
 
 INPUT_UNITS.update(

@@ -128,3 +128,16 @@ def test_invalid_inputs_raise_value_error():
         ImpactModel().solve(0.0)
     with pytest.raises(ValueError, match="finite"):
         ImpactModel().curves([5.0, float("nan")])
+
+
+def test_trajectory_ends_at_the_head_contact():
+    model = ImpactModel(braking=7.85, orientation="front")
+    path = model.trajectory(frames=50)
+    result = model.solve()
+    assert path.time[0] == 0 and path.time[-1] == pytest.approx(result.t_hc)
+    assert path.head_x[-1] == pytest.approx(result.C_h, rel=1e-12)
+    line_height = path.head_x[-1] * math.tan(math.radians(result.bonnet_angle))
+    assert path.head_y[-1] == pytest.approx(line_height, abs=1e-12)
+    assert path.cg_x[0] == pytest.approx(-model.collision().half_width)
+    above = path.head_y[:-1] - path.head_x[:-1] * math.tan(math.radians(result.bonnet_angle))
+    assert np.all(above > 0), "the head stays above the line until contact"

@@ -1,0 +1,297 @@
+"""Side view in the car's frame and the stick-figure animation, played in the browser.
+
+The server computes every frame (body segments, head, c.g., head path, clock) when an input
+changes and stores them in one ColumnDataSource, `frames`, whose columns are named
+"<target>.<column>". The browser copies frame i into the target sources in place and emits
+their change signal: nothing is sent back to the server while the animation plays.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from bokeh.core.properties import value
+from bokeh.layouts import column, row
+from bokeh.models import Button, ColumnDataSource, CustomJS, Legend, LegendItem, Range1d, Slider
+from bokeh.plotting import figure
+
+from model.collision import Collision, DiveCar
+from model.trajectory import Trajectory
+
+from .style import CAR_FILL, CURRENT, FONT, MARKER, OKABE_ITO, style_figure
+
+FRAMES = 121
+"""Frames per flight; played over PLAY_SECONDS whatever the flight time (slow motion)."""
+PLAY_SECONDS = 2.0
+X_RANGE, Y_RANGE = (-1.3, 3.7), (-0.05, 2.45)
+"""Metres, in the 2:1 aspect of the frame so that a circle stays round."""
+FRAME_SIZE = (560, 280)
+BORDERS = {"left": 70, "right": 10, "top": 8, "bottom": 55}
+"""Fixed borders around the frame (axes and labels), so the frame keeps FRAME_SIZE."""
+
+# Stick figure, fractions of stature measured from the ground when standing.
+_HIP, _SHOULDER, _HAND, _NECK = 0.53, 0.81, 0.46, 0.86
+_LIMB_SPREAD = 0.045
+WHEEL_RADIUS = 0.30
+
+PLAY_JS = """
+const state = frames.__pedimpact || (frames.__pedimpact = {playing: false, index: null, painted: 0})
+const targets = {body, head, cg, trace, clock}
+const n = frames.data['clock.text'].length
+function show(i) {
+  for (const [key, values] of Object.entries(frames.data)) {
+    const [name, field] = key.split('.')
+    targets[name].data[field] = values[i]
+  }
+  for (const source of Object.values(targets)) source.change.emit()
+  state.index = i
+}
+state.show = show
+if (mode === 'pause') {
+  state.playing = false
+  if (state.index !== null) slider.value = state.index
+  return
+}
+if (mode === 'scrub') {
+  if (!state.playing) show(Math.min(slider.value, n - 1))
+  return
+}
+if (state.playing) return
+state.playing = true
+let first = (state.index === null || state.index >= n - 1) ? 0 : state.index
+const start = performance.now() - first / (n - 1) * duration_ms
+function tick(now) {
+  if (!state.playing) return
+  state.painted += 1
+  const i = Math.min(n - 1, Math.floor((now - start) / duration_ms * (n - 1)))
+  if (i !== state.index) show(i)
+  if (i >= n - 1) {
+    state.playing = false
+    slider.value = i
+    return
+  }
+  requestAnimationFrame(tick)
+}
+show(first)
+requestAnimationFrame(tick)
+"""
+
+
+def body_points(path: Trajectory, bonnet_height: float) -> dict:
+    """Frame columns for every pose of the trajectory, in display coordinates (x rearward
+    from the bonnet edge, y above the ground) [m]."""
+    ped = path.pedestrian
+    stature, cg = ped.stature, ped.cg_height
+    axis = np.stack([np.sin(path.theta), np.cos(path.theta)], axis=-1)[:, None, :]
+    normal = np.stack([np.cos(path.theta), -np.sin(path.theta)], axis=-1)[:, None, :]
+    origin = np.stack([path.cg_x, path.cg_y + bonnet_height], axis=-1)[:, None, :]
+    spread = _LIMB_SPREAD * stature
+    # (distance along the body from the c.g., offset across it) for each segment's two ends
+    hip, shoulder = _HIP * stature - cg, _SHOULDER * stature - cg
+    neck, feet, hand = _NECK * stature - cg, -cg, _HAND * stature - cg
+    segments = [
+        ((hip, 0.0), (feet, spread)),
+        ((hip, 0.0), (feet, -spread)),
+        ((hip, 0.0), (neck, 0.0)),
+        ((shoulder, 0.0), (hand, spread)),
+        ((shoulder, 0.0), (hand, -spread)),
+    ]
+    along = np.array([[a for a, _ in ends] for ends in segments])[None, :, :, None]
+    across = np.array([[b for _, b in ends] for ends in segments])[None, :, :, None]
+    points = origin[:, :, None, :] + along * axis[:, :, None, :] + across * normal[:, :, None, :]
+    head_x, head_y = path.head_x, path.head_y + bonnet_height
+    total = path.time[-1]
+    return {
+        "body.xs": points[..., 0].tolist(),
+        "body.ys": points[..., 1].tolist(),
+        "head.x": head_x[:, None].tolist(),
+        "head.y": head_y[:, None].tolist(),
+        "head.radius": np.full((path.time.size, 1), ped.head_radius).tolist(),
+        "cg.x": path.cg_x[:, None].tolist(),
+        "cg.y": (path.cg_y + bonnet_height)[:, None].tolist(),
+        "trace.x": [head_x[: i + 1].tolist() for i in range(path.time.size)],
+        "trace.y": [head_y[: i + 1].tolist() for i in range(path.time.size)],
+        "clock.text": [[clock_text(t, total, path)] for t in path.time],
+    }
+
+
+def clock_text(time: float, total: float, path: Trajectory) -> str:
+    if path.time.size == 1:
+        return "standing: outside the model"
+    slow = PLAY_SECONDS / total
+    suffix = "" if path.result.head_contact else "  (no head contact)"
+    return f"t = {time * 1e3:.0f} ms of {total * 1e3:.0f} ms, shown {slow:.0f}× slower{suffix}"
+
+
+def car_outline(c: Collision, dive_car: DiveCar) -> dict:
+    """A schematic car whose bonnet top is the secant line, in display coordinates [m]."""
+    d_b, tan_a = c.bonnet_height, c.tan_alpha
+    bonnet_end = 1.3
+    screen_y = d_b + bonnet_end * tan_a
+    roof_y = max(1.42, screen_y + 0.25)
+    x = [0.06, -0.03, 0.0, bonnet_end, bonnet_end + 0.8, bonnet_end + 2.0, bonnet_end + 2.6]
+    y = [0.22, 0.42, d_b, screen_y, roof_y, roof_y, 0.95]
+    x += [bonnet_end + 2.7, 0.06]
+    y += [0.22, 0.22]
+    wheels = [dive_car.overhang, dive_car.overhang + dive_car.wheelbase]
+    return {"car": {"x": x, "y": y}, "wheels": {"x": wheels, "y": [WHEEL_RADIUS] * 2}}
+
+
+class SideView:
+    """The animated side view with Play, Pause and a scrub slider (all browser-side)."""
+
+    def __init__(self):
+        self.frames = ColumnDataSource(data={})
+        self.body = ColumnDataSource(data={"xs": [], "ys": []})
+        self.head = ColumnDataSource(data={"x": [], "y": [], "radius": []})
+        self.cg = ColumnDataSource(data={"x": [], "y": []})
+        self.trace = ColumnDataSource(data={"x": [], "y": []})
+        self.clock = ColumnDataSource(data={"text": []})
+        self.car = ColumnDataSource(data={"x": [], "y": []})
+        self.wheels = ColumnDataSource(data={"x": [], "y": []})
+        self.secant = ColumnDataSource(data={"x": [], "y": []})
+        self.wrap = ColumnDataSource(data={"x": [], "y": []})
+        self.contact = ColumnDataSource(data={"x": [], "y": [], "text": []})
+        self.figure = self._figure()
+        self.slider = Slider(
+            start=0,
+            end=FRAMES - 1,
+            value=FRAMES - 1,
+            step=1,
+            title="Frame",
+            sizing_mode="stretch_width",
+            name="frame-slider",
+        )
+        self.play = Button(label="▶ Play", button_type="primary", width=90, name="play")
+        self.pause = Button(label="❚❚ Pause", width=90, name="pause")
+        for widget, mode in ((self.play, "play"), (self.pause, "pause")):
+            widget.js_on_event("button_click", self._callback(mode))
+        self.slider.js_on_change("value", self._callback("scrub"))
+        self.controls = column(row(self.play, self.pause), self.slider, sizing_mode="stretch_width")
+
+    def _callback(self, mode: str) -> CustomJS:
+        args = {
+            "frames": self.frames,
+            "body": self.body,
+            "head": self.head,
+            "cg": self.cg,
+            "trace": self.trace,
+            "clock": self.clock,
+            "slider": self.slider,
+            "mode": mode,
+            "duration_ms": PLAY_SECONDS * 1000,
+        }
+        return CustomJS(args=args, code=PLAY_JS)
+
+    def _figure(self):
+        fig = figure(
+            width=FRAME_SIZE[0] + BORDERS["left"] + BORDERS["right"],
+            height=FRAME_SIZE[1] + BORDERS["top"] + BORDERS["bottom"],
+            sizing_mode="fixed",
+            x_range=Range1d(*X_RANGE),
+            y_range=Range1d(*Y_RANGE),
+            toolbar_location=None,
+            tools="",
+            output_backend="canvas",
+            name="animation",
+            **{f"min_border_{side}": size for side, size in BORDERS.items()},
+        )
+        style_figure(fig)
+        fig.xaxis.axis_label = "distance behind the bonnet edge, car frame (m)"
+        fig.yaxis.axis_label = "height (m)"
+        fig.hspan(y=[0.0], line_color="#555555", line_width=2)
+        fig.patch(
+            "x", "y", source=self.car, fill_color=CAR_FILL, line_color="#4D4D4D", line_width=2
+        )
+        fig.circle(
+            "x", "y", radius=WHEEL_RADIUS, source=self.wheels, fill_color="#4D4D4D", line_alpha=0
+        )
+        secant = fig.line(
+            "x",
+            "y",
+            source=self.secant,
+            line_dash="dashed",
+            line_color=OKABE_ITO["black"],
+            line_width=2,
+        )
+        wrap = fig.line(
+            "x", "y", source=self.wrap, line_color=OKABE_ITO["orange"], line_width=6, alpha=0.8
+        )
+        trace = fig.line(
+            "x", "y", source=self.trace, line_color=OKABE_ITO["purple"], line_width=2.5
+        )
+        fig.multi_line("xs", "ys", source=self.body, line_color=CURRENT, line_width=5)
+        fig.circle(
+            "x",
+            "y",
+            radius="radius",
+            source=self.head,
+            fill_color="white",
+            line_color=CURRENT,
+            line_width=4,
+        )
+        fig.scatter("x", "y", source=self.cg, size=10, color=OKABE_ITO["black"])
+        fig.scatter("x", "y", source=self.contact, marker="x", size=18, line_width=4, color=MARKER)
+        fig.text(
+            "x",
+            "y",
+            text="text",
+            source=self.contact,
+            text_font_size="14px",
+            text_font=value(FONT),
+            y_offset=18,
+            text_baseline="top",
+            text_color=MARKER,
+        )
+        fig.text(
+            x=X_RANGE[0] + 0.08,
+            y=Y_RANGE[1] - 0.08,
+            text="text",
+            source=self.clock,
+            text_font_size="14px",
+            text_font=value(FONT),
+            text_baseline="top",
+        )
+        legend = Legend(
+            items=[
+                LegendItem(label="secant line (bonnet, straightened)", renderers=[secant]),
+                LegendItem(label="wrap-around distance", renderers=[wrap]),
+                LegendItem(label="head centre path", renderers=[trace]),
+            ],
+            location="top_right",
+            label_text_font_size="12px",
+            background_fill_alpha=0.8,
+            padding=4,
+            spacing=0,
+            glyph_height=14,
+        )
+        fig.add_layout(legend)
+        return fig
+
+    def show(self, path: Trajectory, collision: Collision, dive_car: DiveCar) -> None:
+        """New frames and scene for a new setting; shows the last frame (head contact)."""
+        d_b, tan_a = collision.bonnet_height, collision.tan_alpha
+        frames = body_points(path, d_b)
+        self.frames.data = frames
+        last = path.time.size - 1
+        for name in ("body", "head", "cg", "trace", "clock"):
+            source = getattr(self, name)
+            source.data = {
+                key.split(".")[1]: values[last]
+                for key, values in frames.items()
+                if key.startswith(name + ".")
+            }
+        outline = car_outline(collision, dive_car)
+        self.car.data = outline["car"]
+        self.wheels.data = outline["wheels"]
+        result = path.result
+        reach = max(1.3, result.C_h + 0.3) if result.head_contact else 1.3
+        self.secant.data = {"x": [0.0, reach], "y": [d_b, d_b + reach * tan_a]}
+        if result.head_contact:
+            contact_y = d_b + result.C_h * tan_a
+            self.wrap.data = {"x": [0.0, 0.0, result.C_h], "y": [0.0, d_b, contact_y]}
+            label = f"head contact: C_h {result.C_h:.2f} m, WAD {result.wrap_distance:.2f} m"
+            self.contact.data = {"x": [result.C_h], "y": [contact_y], "text": [label]}
+        else:
+            self.wrap.data = {"x": [], "y": []}
+            self.contact.data = {"x": [], "y": [], "text": []}
+        self.slider.update(end=last if last > 0 else 1, value=last)

@@ -1,0 +1,179 @@
+"""The four live plots against impact speed, fed by ColumnDataSources updated in place."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from bokeh.models import ColumnDataSource, HoverTool, Legend, LegendItem, Range1d, Span
+from bokeh.plotting import figure
+
+from model import ImpactCurves, ImpactResult
+
+from .style import CURRENT, MARKER, SHADE, style_figure
+from .units import speed_in
+
+WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
+
+
+@dataclass(frozen=True)
+class PlotSpec:
+    key: str
+    title: str
+    y_label: str
+    unit: str
+    digits: int
+
+
+PLOTS = (
+    PlotSpec("C_h", "Where: head contact distance C_h", "C_h (m)", "m", 3),
+    PlotSpec("t_hc", "When: time to head contact t_hc", "t_hc (s)", "s", 3),
+    PlotSpec("V_t_ratio", "How hard: head impact speed / car speed", "V_t / V_ci", "", 2),
+    PlotSpec("wrap", "Wrap-around distance WAD, ground to head", "WAD (m)", "m", 3),
+)
+KEYS = tuple(spec.key for spec in PLOTS)
+
+
+def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
+    """The wrap-around column in the chosen mode: distance [m] or ratio to height [1]."""
+    return curves.wrap_distance if mode == "distance" else curves.wrap_ratio
+
+
+def curve_columns(curves: ImpactCurves, unit: str, mode: str) -> dict:
+    """Columns of a curve source: speed in the display unit and one column per plot."""
+    return {
+        "speed": speed_in(curves.impact_speed, unit),
+        "C_h": curves.C_h,
+        "t_hc": curves.t_hc,
+        "V_t_ratio": curves.V_t_ratio,
+        "wrap": wrap_values(curves, mode),
+    }
+
+
+def no_contact_bands(curves: ImpactCurves, unit: str) -> dict:
+    """Speed intervals without a valid head contact, as vstrip edges in the display unit."""
+    speed = speed_in(curves.impact_speed, unit)
+    bad = ~curves.head_contact
+    if not bad.any():
+        return {"x0": [], "x1": []}
+    edges = np.diff(np.concatenate([[0], bad.astype(int), [0]]))
+    starts, stops = np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0] - 1
+    step = np.median(np.diff(speed)) / 2 if speed.size > 1 else 0.5
+    return {"x0": speed[starts] - step, "x1": speed[stops] + step}
+
+
+class CurvePlots:
+    """Four figures sharing one speed axis: the current curve (solid), pinned curves
+    (dashed), the current speed (marker and vertical line), and grey bands where there is no
+    head contact or the setting is outside the model."""
+
+    def __init__(self, height: int = 160):
+        empty = {name: [] for name in ("speed", *KEYS)}
+        self.curve = ColumnDataSource(data=dict(empty))
+        self.marker = ColumnDataSource(data=dict(empty))
+        self.bands = ColumnDataSource(data={"x0": [], "x1": []})
+        self.pins = ColumnDataSource(
+            data={"xs": [], "label": [], "colour": [], **{k: [] for k in KEYS}}
+        )
+        self.min_height = height
+        self.x_range = Range1d(2.0, 25.0)
+        self.figures = {}
+        self.hovers = {}
+        self.spans = []
+        for spec in PLOTS:
+            self.figures[spec.key] = self._figure(spec, height)
+
+    def _figure(self, spec: PlotSpec, height: int):
+        fig = figure(
+            title=spec.title,
+            height=height,
+            min_height=height,
+            sizing_mode="stretch_both",
+            x_range=self.x_range,
+            tools="pan,wheel_zoom,box_zoom,reset,save",
+            toolbar_location="right",
+            output_backend="canvas",
+            name=f"plot-{spec.key}",
+        )
+        strips = fig.vstrip(
+            x0="x0", x1="x1", source=self.bands, fill_color=SHADE, fill_alpha=0.3, line_alpha=0
+        )
+        pinned = fig.multi_line(
+            xs="xs",
+            ys=spec.key,
+            source=self.pins,
+            line_color="colour",
+            line_dash="dashed",
+            line_width=2.5,
+        )
+        line = fig.line("speed", spec.key, source=self.curve, line_width=3.5, color=CURRENT)
+        fig.scatter(
+            "speed", spec.key, source=self.marker, size=13, color=MARKER, line_color="white"
+        )
+        span = Span(dimension="height", line_color=MARKER, line_dash="dotted", line_width=2)
+        fig.add_layout(span)
+        self.spans.append(span)
+        hover = HoverTool(renderers=[line], mode="vline")
+        fig.add_tools(hover)
+        self.hovers[spec.key] = (hover, spec)
+        fig.yaxis.axis_label = spec.y_label
+        fig.xaxis.axis_label = "Impact speed (m/s)"
+        style_figure(fig)
+        legend = Legend(
+            items=[
+                LegendItem(label="current", renderers=[line]),
+                LegendItem(label={"field": "label"}, renderers=[pinned]),
+                LegendItem(label="no head contact", renderers=[strips]),
+            ],
+            location="bottom_right",
+            label_text_font_size="12px",
+            background_fill_alpha=0.75,
+            padding=4,
+            spacing=0,
+            glyph_height=14,
+        )
+        fig.add_layout(legend)
+        legend.visible = spec.key == "C_h"
+        return fig
+
+    def show(self, curves: ImpactCurves, result: ImpactResult, unit: str, mode: str) -> None:
+        """Put a new curve, bands and marker on every plot (call inside pn.io.hold)."""
+        self.curve.data = curve_columns(curves, unit, mode)
+        self.bands.data = no_contact_bands(curves, unit)
+        self.show_marker(result, unit, mode)
+        low, high = speed_in(curves.impact_speed[[0, -1]], unit)
+        self.x_range.update(start=float(low), end=float(high))
+        self._label(unit, mode)
+
+    def show_marker(self, result: ImpactResult, unit: str, mode: str) -> None:
+        speed = float(speed_in(result.impact_speed, unit))
+        self.marker.data = {
+            "speed": [speed],
+            "C_h": [result.C_h],
+            "t_hc": [result.t_hc],
+            "V_t_ratio": [result.V_t_ratio],
+            "wrap": [wrap_values(result, mode)],
+        }
+        for span in self.spans:
+            span.location = speed
+
+    def show_pins(self, pins: list, unit: str, mode: str) -> None:
+        """pins: (label, colour, ImpactCurves) triples, drawn dashed."""
+        columns = [curve_columns(curves, unit, mode) for _, _, curves in pins]
+        self.pins.data = {
+            "xs": [c["speed"] for c in columns],
+            "label": [label for label, _, _ in pins],
+            "colour": [colour for _, colour, _ in pins],
+            **{key: [c[key] for c in columns] for key in KEYS},
+        }
+
+    def _label(self, unit: str, mode: str) -> None:
+        for key, fig in self.figures.items():
+            fig.xaxis.axis_label = f"Impact speed ({unit})"
+            hover, spec = self.hovers[key]
+            y_unit = spec.unit
+            if key == "wrap":
+                fig.yaxis.axis_label = WRAP_MODES[mode]
+                y_unit = "m" if mode == "distance" else ""
+            value = f"@{key}{{0.{'0' * spec.digits}}}" + (f" {y_unit}" if y_unit else "")
+            hover.tooltips = [("impact speed", f"@speed{{0.0}} {unit}"), (spec.y_label, value)]

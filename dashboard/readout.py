@@ -1,0 +1,60 @@
+"""The readout at the current speed: every output with its unit, as an HTML table."""
+
+from __future__ import annotations
+
+import html
+import math
+
+from model import OUTPUT_DESCRIPTIONS, ImpactResult
+
+from .units import speed_in
+
+# (label, output name, kind, digits): kind "speed" follows the display unit
+ROWS = (
+    ("V<sub>ph</sub> c.g. forward speed", "V_ph", "speed", 2),
+    ("V<sub>pv</sub> c.g. upward speed", "V_pv", "speed", 2),
+    ("ω rotation rate", "omega", "rad/s", 2),
+    ("V<sub>r</sub> car closing on c.g.", "V_r", "speed", 2),
+    ("θ body angle at contact", "theta_deg", "°", 1),
+    ("t<sub>hc</sub> time to head contact", "t_hc", "ms", 0),
+    ("C<sub>h</sub> head contact distance", "C_h", "m", 3),
+    ("WAD wrap-around distance", "wrap_distance", "m", 2),
+    ("V<sub>t</sub> head impact speed", "V_t", "speed", 2),
+    ("V<sub>t</sub> / V<sub>ci</sub>", "V_t_ratio", "", 2),
+)
+
+
+def format_value(value: float, kind: str, digits: int, unit: str) -> tuple[str, str]:
+    """(number, unit) as shown; an em dash where there is no value."""
+    if kind == "speed":
+        value, kind = speed_in(value, unit), unit
+    elif kind == "ms":
+        value = value * 1e3
+    if value is None or math.isnan(value):
+        return "—", kind
+    return f"{value:.{digits}f}", kind
+
+
+def readout_html(result: ImpactResult, unit: str) -> str:
+    """The readout table for one result, speeds in `unit`."""
+    speed, _ = format_value(result.impact_speed, "speed", 1, unit)
+    rows = [
+        f'<tr title="{html.escape(OUTPUT_DESCRIPTIONS[name])}"><th scope="row">{label}</th>'
+        f'<td class="num">{number}</td><td>{html.escape(u)}</td></tr>'
+        for label, name, kind, digits in ROWS
+        for number, u in [format_value(getattr(result, name), kind, digits, unit)]
+    ]
+    after_dive = (
+        f"bonnet edge {result.bonnet_height:.3f} m, angle {result.bonnet_angle:.1f}°, "
+        f"c.g. {result.h:.3f} m above it"
+    )
+    return (
+        f'<div class="readout"><div class="readout-title">At impact speed {speed} '
+        f"{html.escape(unit)}</div>"
+        f"<table>{''.join(rows)}</table>"
+        f'<div class="readout-note">{html.escape(after_dive)}</div></div>'
+    )
+
+
+def warnings_html(result: ImpactResult) -> str:
+    return "<br>".join(html.escape(sentence) for sentence in result.warnings)

@@ -1,0 +1,215 @@
+"""One browser session of the dashboard: its own ImpactModel, figures and sources.
+
+Every input change schedules one refresh; changes that arrive while a refresh is pending
+are coalesced into it. The refresh recomputes the curves (only when an input other than the
+speed changed), the readout and the animation frames, and updates every ColumnDataSource in
+place inside one `pn.io.hold()`, so the browser receives one batched message.
+"""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import panel as pn
+import param
+
+from model import ImpactModel
+from model.export import curves_to_csv
+from model.impact import INPUT_UNITS
+
+from .about import ABOUT_HTML
+from .animation import FRAMES, SideView
+from .controls import Controls
+from .plots import WRAP_MODES, CurvePlots
+from .readout import readout_html, warnings_html
+from .style import PIN_COLOURS
+from .units import SPEED_UNITS
+
+CSS = (Path(__file__).resolve().parent.parent / "assets" / "dashboard.css").read_text()
+INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
+MAX_PINS = len(PIN_COLOURS)
+
+
+def difference_label(model: ImpactModel) -> str:
+    """What differs from the default inputs, in words: 'braking 7.85 m/s², front'."""
+    parts = []
+    for name in INPUT_NAMES:
+        parameter = model.param[name]
+        value = getattr(model, name)
+        if name == "impact_speed" or value == parameter.default:
+            continue
+        if isinstance(value, bool):
+            parts.append(("" if value else "no ") + name.replace("_", " "))
+        elif isinstance(value, str):
+            parts.append(value)
+        else:
+            parts.append(f"{name.replace('_', ' ')} {value:g} {INPUT_UNITS[name]}")
+    return ", ".join(parts) or "default inputs"
+
+
+class Dashboard(param.Parameterized):
+    """The page of one session. `layout` is what the server shows."""
+
+    speed_unit = param.Selector(default="m/s", objects=list(SPEED_UNITS), doc="Speed unit shown")
+    wrap_mode = param.Selector(
+        default="distance", objects=list(WRAP_MODES), doc="Wrap-around plot: distance or ratio"
+    )
+
+    def __init__(self, model: ImpactModel | None = None, **params):
+        super().__init__(**params)
+        self.model = model or ImpactModel()
+        self.plots = CurvePlots()
+        self.side_view = SideView()
+        self.controls = Controls(self.model, self.speed_unit)
+        self.readout = pn.pane.HTML(sizing_mode="stretch_width", name="readout")
+        self.alert = pn.pane.Alert(
+            alert_type="warning", visible=False, sizing_mode="stretch_width", name="warnings"
+        )
+        self.pins: list[tuple[str, str, object]] = []
+        self.template = None
+        self.curves = None
+        self.result = None
+        self._curve_inputs = None
+        self._pending = False
+        self.model.param.watch(self._input_changed, INPUT_NAMES)
+        self.param.watch(self._display_changed, ["speed_unit", "wrap_mode"])
+        self.refresh()
+
+    # --- updating -------------------------------------------------------------------------
+    def _input_changed(self, *_events) -> None:
+        if self._pending:
+            return
+        self._pending = True
+        if pn.state.curdoc is not None and pn.state.curdoc.session_context is not None:
+            pn.state.execute(self.refresh, schedule=True)
+        else:
+            self.refresh()
+
+    def _display_changed(self, event) -> None:
+        if event.name == "speed_unit":
+            self.controls.speed.set_unit(event.new)
+        self._curve_inputs = None  # redraw the curves in the new unit or mode
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Recompute what the inputs changed and update every source in one batch."""
+        self._pending = False
+        model, unit, mode = self.model, self.speed_unit, self.wrap_mode
+        inputs = model.inputs()
+        curve_inputs = {k: v for k, v in inputs.items() if k != "impact_speed"}
+        new_curves = curve_inputs != self._curve_inputs
+        if new_curves:
+            self.curves = model.curves()
+        path = model.trajectory(frames=FRAMES)
+        self.result = path.result
+        with pn.io.hold():
+            if new_curves:
+                self.plots.show(self.curves, self.result, unit, mode)
+                self.plots.show_pins(self.pins, unit, mode)
+                self._curve_inputs = curve_inputs
+            else:
+                self.plots.show_marker(self.result, unit, mode)
+            self.side_view.show(path, model.collision(), model.car())
+            self.readout.object = readout_html(self.result, unit)
+            self.alert.object = warnings_html(self.result)
+            self.alert.visible = bool(self.result.warnings)
+
+    # --- actions --------------------------------------------------------------------------
+    def pin(self, *_events) -> None:
+        """Keep the current curves as a dashed reference."""
+        if len(self.pins) == MAX_PINS:
+            self.pins.pop(0)
+        used = {colour for _, colour, _ in self.pins}
+        colour = next(c for c in PIN_COLOURS if c not in used)
+        self.pins.append((difference_label(self.model), colour, self.curves))
+        self.plots.show_pins(self.pins, self.speed_unit, self.wrap_mode)
+
+    def clear_pins(self, *_events) -> None:
+        self.pins.clear()
+        self.plots.show_pins(self.pins, self.speed_unit, self.wrap_mode)
+
+    def reset(self, *_events) -> None:
+        with pn.io.hold():
+            self.controls.reset()
+            self.param.update(speed_unit="m/s", wrap_mode="distance")
+
+    def csv(self) -> str:
+        """The current curves as CSV, with units and inputs in the header."""
+        return curves_to_csv(self.curves, self.model.inputs())
+
+    # --- page -----------------------------------------------------------------------------
+    def sync_url(self) -> None:
+        """Mirror every input, the unit and the wrap mode in the page URL's query string."""
+        location = pn.state.location
+        if location is None:
+            return
+        location.sync(self.model, {name: name for name in INPUT_NAMES})
+        location.sync(self, {"speed_unit": "unit", "wrap_mode": "wrap"})
+
+    def sidebar(self) -> pn.Column:
+        unit_switch = pn.widgets.RadioButtonGroup.from_param(
+            self.param.speed_unit, name="", button_type="primary", button_style="outline"
+        )
+        wrap_switch = pn.widgets.RadioButtonGroup.from_param(
+            self.param.wrap_mode, name="", button_type="primary", button_style="outline"
+        )
+        pin = pn.widgets.Button(name="Pin curves", button_type="primary")
+        pin.on_click(self.pin)
+        clear = pn.widgets.Button(name="Clear pins")
+        clear.on_click(self.clear_pins)
+        reset = pn.widgets.Button(name="Reset all", button_type="warning", button_style="outline")
+        reset.on_click(self.reset)
+        download = pn.widgets.FileDownload(
+            callback=lambda: io.StringIO(self.csv()),
+            filename="pedimpact_curves.csv",
+            label="⬇ Curves as CSV",
+            button_type="success",
+            button_style="outline",
+            sizing_mode="stretch_width",
+        )
+        about = pn.widgets.Button(name="About the model", button_type="light")
+        about.on_click(self.open_about)
+        buttons = [pn.Row(pin, clear, reset), download, about]
+        self.buttons = {"pin": pin, "clear": clear, "reset": reset, "download": download}
+        return self.controls.panel(unit_switch, wrap_switch, buttons)
+
+    def main(self) -> pn.Column:
+        plots = pn.GridBox(
+            *(
+                pn.pane.Bokeh(fig, sizing_mode="stretch_both")
+                for fig in self.plots.figures.values()
+            ),
+            ncols=2,
+            sizing_mode="stretch_both",
+            min_height=2 * self.plots.min_height,
+        )
+        top = pn.Row(
+            pn.pane.Bokeh(self.side_view.figure, sizing_mode="fixed"),
+            pn.Column(
+                pn.pane.Bokeh(self.side_view.controls, sizing_mode="stretch_width"),
+                self.readout,
+                self.alert,
+                sizing_mode="stretch_width",
+            ),
+            sizing_mode="stretch_width",
+        )
+        return pn.Column(top, plots, sizing_mode="stretch_both")
+
+    def open_about(self, *_events) -> None:
+        if self.template is not None:
+            self.template.open_modal()
+
+    def page(self) -> pn.template.BootstrapTemplate:
+        self.template = pn.template.BootstrapTemplate(
+            title="pedimpact: where, when and how hard the pedestrian's head strikes the car",
+            sidebar=[self.sidebar()],
+            main=[self.main()],
+            modal=[pn.pane.HTML(ABOUT_HTML, sizing_mode="stretch_width")],
+            sidebar_width=340,
+            header_background="#0072B2",
+            busy_indicator=None,
+            raw_css=[CSS],
+        )
+        self.sync_url()
+        return self.template

@@ -1,0 +1,39 @@
+"""Colours and text sizes shared by every figure: Okabe-Ito (colour-blind safe), large type
+for projection in a lecture hall."""
+
+OKABE_ITO = {
+    "black": "#000000",
+    "orange": "#E69F00",
+    "sky": "#56B4E9",
+    "green": "#009E73",
+    "yellow": "#F0E442",
+    "blue": "#0072B2",
+    "vermillion": "#D55E00",
+    "purple": "#CC79A7",
+}
+CURRENT = OKABE_ITO["blue"]
+MARKER = OKABE_ITO["vermillion"]
+PIN_COLOURS = [OKABE_ITO[name] for name in ("orange", "green", "purple", "sky", "black")]
+SHADE = "#999999"
+CAR_FILL = "#D9E6F2"
+FONT = "'DejaVu Sans', 'Liberation Sans', Arial, sans-serif"
+LABEL_SIZE = "15px"
+TICK_SIZE = "13px"
+TITLE_SIZE = "16px"
+
+
+def style_figure(fig) -> None:
+    """Large, offline-safe type and a quiet grid on a Bokeh figure."""
+    fig.title.text_font_size = TITLE_SIZE
+    fig.title.text_font = FONT
+    for axis in (*fig.xaxis, *fig.yaxis):
+        axis.axis_label_text_font_size = LABEL_SIZE
+        axis.axis_label_text_font = FONT
+        axis.axis_label_text_font_style = "normal"
+        axis.major_label_text_font_size = TICK_SIZE
+        axis.major_label_text_font = FONT
+    fig.grid.grid_line_alpha = 0.4
+    fig.toolbar.logo = None
+    fig.outline_line_color = None
+    fig.background_fill_color = "#FFFFFF"
+    fig.border_fill_color = "#FFFFFF"
