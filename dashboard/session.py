@@ -18,7 +18,6 @@ from model import ImpactModel
 from model.export import curves_to_csv
 from model.impact import INPUT_UNITS
 
-from .about import ABOUT_HTML
 from .animation import FRAMES, SideView
 from .controls import Controls
 from .plots import WRAP_MODES, CurvePlots
@@ -26,7 +25,10 @@ from .readout import readout_html, warnings_html
 from .style import PIN_COLOURS
 from .units import SPEED_UNITS
 
-CSS = (Path(__file__).resolve().parent.parent / "assets" / "dashboard.css").read_text()
+ASSETS = Path(__file__).resolve().parent.parent / "assets"
+CSS = (ASSETS / "dashboard.css").read_text(encoding="utf-8")
+ABOUT_HTML = (ASSETS / "about.html").read_text(encoding="utf-8")
+"""The About panel: the model in words and equations, plain HTML (rendered offline)."""
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
 MAX_PINS = len(PIN_COLOURS)
 
