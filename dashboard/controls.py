@@ -71,7 +71,7 @@ class SpeedSlider:
         self.unit = unit
         low, high = model.param.impact_speed.softbounds
         self.widget = pn.widgets.FloatSlider(
-            name=f"Impact speed ({unit})",
+            label=f"Impact speed ({unit})",
             start=low,
             end=high,
             step=0.1,
@@ -85,7 +85,7 @@ class SpeedSlider:
         self.unit = unit
         low, high = self.model.param.impact_speed.softbounds
         self.widget.param.update(
-            name=f"Impact speed ({unit})",
+            label=f"Impact speed ({unit})",
             start=round(float(speed_in(low, unit)), 1),
             end=round(float(speed_in(high, unit)), 1),
             value=round(float(speed_in(self.model.impact_speed, unit)), 2),
@@ -107,13 +107,13 @@ class BodySizes:
 
     def __init__(self, model: ImpactModel):
         self.model = model
-        self.follow = pn.widgets.Checkbox(name="Mass and body sizes follow height", value=True)
+        self.follow = pn.widgets.Checkbox(label="Mass and body sizes follow height", value=True)
         self.sliders = {}
         for name, step in BODY_SIZES.items():
             parameter = model.param[name]
             low, high = parameter.softbounds or parameter.bounds
             self.sliders[name] = pn.widgets.FloatSlider(
-                name=parameter.label,
+                label=parameter.label,
                 start=low,
                 end=high,
                 step=step,
@@ -186,18 +186,18 @@ class Controls:
                 "bounce_frequency",
             )
         }
-        self.dive = pn.widgets.Switch.from_param(model.param.dive, name="Braking dive")
+        self.dive = pn.widgets.Switch.from_param(model.param.dive, label="Braking dive")
         self.orientation = pn.widgets.RadioButtonGroup.from_param(
-            model.param.orientation, button_type="primary", button_style="outline"
+            model.param.orientation, color="primary", variant="outline"
         )
         self.assumption = pn.widgets.Select.from_param(
             model.param.impact_assumption,
-            name="Primary impact assumption",
+            label="Primary impact assumption",
             description=model.param.impact_assumption.doc,
         )
         self.body = BodySizes(model)
         self.preset = pn.widgets.Select(
-            name="Car preset", options=list(car_presets()), value=DEFAULT_PRESET
+            label="Car preset", options=list(car_presets()), value=DEFAULT_PRESET
         )
         self.preset_note = pn.pane.HTML(
             car_presets()[DEFAULT_PRESET]["note"], css_classes=["note"], margin=(0, 10)

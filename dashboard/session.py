@@ -141,9 +141,10 @@ class Dashboard(param.Parameterized):
         return curves_to_csv(self.curves, self.model.inputs())
 
     # --- page -----------------------------------------------------------------------------
-    def sync_url(self) -> None:
-        """Mirror every input, the unit and the wrap mode in the page URL's query string."""
-        location = pn.state.location
+    def sync_url(self, location=None) -> None:
+        """Mirror every input, the unit and the wrap mode in the page URL's query string
+        (of this session's page, or of the given panel Location)."""
+        location = location or pn.state.location
         if location is None:
             return
         location.sync(self.model, {name: name for name in INPUT_NAMES})
@@ -151,26 +152,26 @@ class Dashboard(param.Parameterized):
 
     def sidebar(self) -> pn.Column:
         unit_switch = pn.widgets.RadioButtonGroup.from_param(
-            self.param.speed_unit, name="", button_type="primary", button_style="outline"
+            self.param.speed_unit, label="", color="primary", variant="outline"
         )
         wrap_switch = pn.widgets.RadioButtonGroup.from_param(
-            self.param.wrap_mode, name="", button_type="primary", button_style="outline"
+            self.param.wrap_mode, label="", color="primary", variant="outline"
         )
-        pin = pn.widgets.Button(name="Pin curves", button_type="primary")
+        pin = pn.widgets.Button(label="Pin curves", color="primary")
         pin.on_click(self.pin)
-        clear = pn.widgets.Button(name="Clear pins")
+        clear = pn.widgets.Button(label="Clear pins")
         clear.on_click(self.clear_pins)
-        reset = pn.widgets.Button(name="Reset all", button_type="warning", button_style="outline")
+        reset = pn.widgets.Button(label="Reset all", color="warning", variant="outline")
         reset.on_click(self.reset)
         download = pn.widgets.FileDownload(
             callback=lambda: io.StringIO(self.csv()),
             filename="pedimpact_curves.csv",
             label="⬇ Curves as CSV",
-            button_type="success",
-            button_style="outline",
+            color="success",
+            variant="outline",
             sizing_mode="stretch_width",
         )
-        about = pn.widgets.Button(name="About the model", button_type="light")
+        about = pn.widgets.Button(label="About the model", color="light")
         about.on_click(self.open_about)
         buttons = [pn.Row(pin, clear, reset), download, about]
         self.buttons = {"pin": pin, "clear": clear, "reset": reset, "download": download}

@@ -1,0 +1,178 @@
+"""The dashboard without a browser: widgets drive the model, sources and readouts follow."""
+
+import csv
+import io
+
+import numpy as np
+import pytest
+from panel.io.location import Location
+
+from dashboard.animation import FRAMES
+from dashboard.session import Dashboard
+from model import ImpactModel
+
+
+@pytest.fixture
+def board():
+    dashboard = Dashboard()
+    dashboard.page()  # builds every widget, as the server does
+    return dashboard
+
+
+def curve(board, key):
+    return np.asarray(board.plots.curve.data[key], dtype=float)
+
+
+def test_initial_sources_show_the_default_model(board):
+    expected = ImpactModel().curves()
+    assert curve(board, "C_h") == pytest.approx(expected.C_h, rel=1e-12)
+    assert curve(board, "t_hc") == pytest.approx(expected.t_hc, rel=1e-12)
+    assert curve(board, "speed") == pytest.approx(expected.impact_speed)
+    assert board.plots.marker.data["C_h"] == pytest.approx([ImpactModel().solve().C_h])
+    assert "0.798" in board.readout.object and "m/s" in board.readout.object
+    assert not board.alert.visible
+
+
+def test_slider_changes_every_plot_and_the_readout(board):
+    board.controls.sliders["car_mass"].value = 1500.0
+    expected = ImpactModel(car_mass=1500.0)
+    curves, result = expected.curves(), expected.solve()
+    for key, values in (("C_h", curves.C_h), ("t_hc", curves.t_hc), ("wrap", curves.wrap_distance)):
+        assert curve(board, key) == pytest.approx(values, rel=1e-12)
+    assert curve(board, "V_t_ratio") == pytest.approx(curves.V_t_ratio, rel=1e-12)
+    assert f"{result.C_h:.3f}" in board.readout.object
+    frames = board.side_view.frames.data
+    assert len(frames["head.x"]) == FRAMES
+    assert frames["head.x"][-1][0] == pytest.approx(result.C_h, rel=1e-12)
+
+
+def test_speed_slider_moves_the_marker_without_recomputing_curves(board):
+    before = board.plots.curve.data
+    board.controls.speed.widget.value = 15.0
+    assert board.model.impact_speed == 15.0
+    assert board.plots.curve.data is before
+    assert board.plots.marker.data["speed"] == [15.0]
+    assert board.plots.marker.data["C_h"] == pytest.approx([ImpactModel().solve(15.0).C_h])
+    assert board.plots.spans[0].location == 15.0
+
+
+def test_units_switch_changes_axis_marker_slider_and_readout(board):
+    board.speed_unit = "km/h"
+    assert curve(board, "speed")[0] == pytest.approx(2.0 * 3.6)
+    assert board.plots.figures["C_h"].xaxis[0].axis_label == "Impact speed (km/h)"
+    assert board.controls.speed.widget.value == pytest.approx(36.0)
+    assert board.controls.speed.widget.label == "Impact speed (km/h)"
+    assert "km/h" in board.readout.object and "36.0" in board.readout.object
+    board.controls.speed.widget.value = 54.0
+    assert board.model.impact_speed == pytest.approx(15.0)
+    board.speed_unit = "mph"
+    assert board.controls.speed.widget.value == pytest.approx(15.0 * 2.236936, abs=0.006)
+
+
+def test_outside_the_model_warns_shades_and_recovers(board):
+    board.controls.sliders["pedestrian_height"].value = 1.1
+    assert board.alert.visible
+    assert "outside this model" in board.alert.object
+    assert np.isnan(curve(board, "C_h")).all()
+    bands = board.plots.bands.data
+    assert bands["x0"][0] <= 2.0 and bands["x1"][-1] >= 25.0
+    assert "—" in board.readout.object
+    board.controls.sliders["pedestrian_height"].value = 1.67
+    assert not board.alert.visible
+    assert np.isfinite(curve(board, "C_h")).all()
+    assert len(board.plots.bands.data["x0"]) == 0
+
+
+def test_no_contact_band_covers_exactly_the_speeds_without_contact(board):
+    board.model.param.update(bonnet_angle=6.0, bonnet_height=0.65)
+    curves = ImpactModel(bonnet_angle=6.0, bonnet_height=0.65).curves()
+    first_bad = curves.impact_speed[~curves.head_contact][0]
+    bands = board.plots.bands.data
+    assert len(bands["x0"]) == 1
+    assert curves.impact_speed[curves.head_contact][-1] < bands["x0"][0] < first_bad
+    board.model.impact_speed = 20.0
+    assert "No head contact" in board.alert.object
+
+
+def test_pins_keep_curves_with_a_label_naming_the_difference(board):
+    board.pin()
+    board.controls.sliders["braking"].value = 7.85
+    board.pin()
+    pins = board.plots.pins.data
+    assert pins["label"] == ["default inputs", "braking 7.85 m/s²"]
+    assert np.asarray(pins["C_h"][0]) == pytest.approx(ImpactModel().curves().C_h)
+    assert np.asarray(pins["C_h"][1], dtype=float) == pytest.approx(
+        ImpactModel(braking=7.85).curves().C_h, nan_ok=True
+    )
+    assert pins["colour"][0] != pins["colour"][1]
+    board.speed_unit = "km/h"
+    assert board.plots.pins.data["xs"][0][0] == pytest.approx(7.2)
+    board.clear_pins()
+    assert board.plots.pins.data["label"] == []
+
+
+def test_two_sessions_are_independent():
+    first, second = Dashboard(), Dashboard()
+    first.controls.sliders["car_mass"].value = 2000.0
+    first.speed_unit = "mph"
+    assert second.model.car_mass == 1100.0 and second.speed_unit == "m/s"
+    assert curve(second, "C_h") == pytest.approx(ImpactModel().curves().C_h)
+
+
+def test_query_string_round_trip():
+    location = Location(search="?car_mass=1500.0&orientation=front&braking=7.85&unit=km%2Fh")
+    board = Dashboard()
+    board.sync_url(location)
+    assert board.model.car_mass == 1500.0
+    assert board.model.orientation == "front"
+    assert board.model.braking == 7.85
+    assert board.speed_unit == "km/h"
+    board.model.bonnet_angle = 12.5
+    assert "bonnet_angle=12.5" in location.search
+    board.model.pedestrian_mass = 70.0
+    board.model.pedestrian_mass = None  # back to "follows height"
+    restored = Dashboard()
+    restored.sync_url(Location(search=location.search))
+    assert restored.model.inputs() == board.model.inputs()
+
+
+def test_csv_download_has_units_inputs_and_the_curves(board):
+    board.controls.sliders["bonnet_angle"].value = 12.0
+    text = board.csv()
+    lines = text.splitlines()
+    assert "bonnet_angle=12 deg" in lines[1]
+    rows = list(csv.DictReader(io.StringIO("\n".join(x for x in lines if not x.startswith("#")))))
+    expected = ImpactModel(bonnet_angle=12.0).curves()
+    assert [float(r["C_h [m]"]) for r in rows] == pytest.approx(expected.C_h, rel=1e-9)
+    assert "t_hc [s]" in rows[0]
+
+
+def test_presets_and_reset(board):
+    board.controls.preset.value = "SUV (high front)"
+    assert board.model.car_mass == 2100 and board.model.bonnet_height == 0.90
+    assert "SUV" in board.controls.preset_note.object
+    board.controls.sliders["braking"].value = 5.0
+    board.speed_unit = "mph"
+    board.reset()
+    assert board.model.inputs() == ImpactModel().inputs()
+    assert board.speed_unit == "m/s"
+    assert curve(board, "C_h") == pytest.approx(ImpactModel().curves().C_h)
+
+
+def test_body_sizes_follow_height_until_unticked(board):
+    sizes = board.controls.body
+    board.controls.sliders["pedestrian_height"].value = 1.80
+    assert sizes.sliders["head_radius"].value == pytest.approx(0.10 * 1.80 / 1.67)
+    assert board.model.head_radius is None
+    sizes.follow.value = False
+    sizes.sliders["half_width"].value = 0.2
+    assert board.model.half_width == 0.2
+    assert board.model.collision().half_width == 0.2
+    sizes.follow.value = True
+    assert board.model.half_width is None
+
+
+def test_wrap_mode_switches_between_distance_and_ratio(board):
+    board.wrap_mode = "ratio"
+    assert curve(board, "wrap") == pytest.approx(ImpactModel().curves().wrap_ratio)
+    assert board.plots.figures["wrap"].yaxis[0].axis_label == "WAD / height"
