@@ -38,6 +38,7 @@ const state = frames.__pedimpact || (frames.__pedimpact = {playing: false, index
 const targets = {body, head, cg, trace, clock}
 const n = frames.data['clock.text'].length
 function show(i) {
+  i = Math.max(0, Math.min(n - 1, Math.round(i)))
   for (const [key, values] of Object.entries(frames.data)) {
     const [name, field] = key.split('.')
     targets[name].data[field] = values[i]
@@ -62,7 +63,8 @@ const start = performance.now() - first / (n - 1) * duration_ms
 function tick(now) {
   if (!state.playing) return
   state.painted += 1
-  const i = Math.min(n - 1, Math.floor((now - start) / duration_ms * (n - 1)))
+  // rAF time stamps can precede performance.now() at the start: clamp to frame 0
+  const i = Math.max(0, Math.min(n - 1, Math.floor((now - start) / duration_ms * (n - 1))))
   if (i !== state.index) show(i)
   if (i >= n - 1) {
     state.playing = false
@@ -140,17 +142,17 @@ class SideView:
     """The animated side view with Play, Pause and a scrub slider (all browser-side)."""
 
     def __init__(self):
-        self.frames = ColumnDataSource(data={})
-        self.body = ColumnDataSource(data={"xs": [], "ys": []})
-        self.head = ColumnDataSource(data={"x": [], "y": [], "radius": []})
-        self.cg = ColumnDataSource(data={"x": [], "y": []})
-        self.trace = ColumnDataSource(data={"x": [], "y": []})
-        self.clock = ColumnDataSource(data={"text": []})
-        self.car = ColumnDataSource(data={"x": [], "y": []})
-        self.wheels = ColumnDataSource(data={"x": [], "y": []})
-        self.secant = ColumnDataSource(data={"x": [], "y": []})
-        self.wrap = ColumnDataSource(data={"x": [], "y": []})
-        self.contact = ColumnDataSource(data={"x": [], "y": [], "text": []})
+        self.frames = ColumnDataSource(data={}, name="frames")
+        self.body = ColumnDataSource(data={"xs": [], "ys": []}, name="body")
+        self.head = ColumnDataSource(data={"x": [], "y": [], "radius": []}, name="head")
+        self.cg = ColumnDataSource(data={"x": [], "y": []}, name="cg")
+        self.trace = ColumnDataSource(data={"x": [], "y": []}, name="trace")
+        self.clock = ColumnDataSource(data={"text": []}, name="clock")
+        self.car = ColumnDataSource(data={"x": [], "y": []}, name="car")
+        self.wheels = ColumnDataSource(data={"x": [], "y": []}, name="wheels")
+        self.secant = ColumnDataSource(data={"x": [], "y": []}, name="secant")
+        self.wrap = ColumnDataSource(data={"x": [], "y": []}, name="wrap")
+        self.contact = ColumnDataSource(data={"x": [], "y": [], "text": []}, name="contact")
         self.figure = self._figure()
         self.slider = Slider(
             start=0,

@@ -69,11 +69,11 @@ class CurvePlots:
 
     def __init__(self, height: int = 160):
         empty = {name: [] for name in ("speed", *KEYS)}
-        self.curve = ColumnDataSource(data=dict(empty))
-        self.marker = ColumnDataSource(data=dict(empty))
-        self.bands = ColumnDataSource(data={"x0": [], "x1": []})
+        self.curve = ColumnDataSource(data=dict(empty), name="curve")
+        self.marker = ColumnDataSource(data=dict(empty), name="marker")
+        self.bands = ColumnDataSource(data={"x0": [], "x1": []}, name="bands")
         self.pins = ColumnDataSource(
-            data={"xs": [], "label": [], "colour": [], **{k: [] for k in KEYS}}
+            data={"xs": [], "label": [], "colour": [], **{k: [] for k in KEYS}}, name="pins"
         )
         self.min_height = height
         self.x_range = Range1d(2.0, 25.0)

@@ -1,0 +1,196 @@
+"""Browser fixtures: `panel serve` on 127.0.0.1 and a free port, headless Chromium."""
+
+from __future__ import annotations
+
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+from .chromium import LAUNCH_ARGS, find_chromium
+
+ROOT = Path(__file__).resolve().parents[2]
+VIEWPORT = {"width": 1366, "height": 768}
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        if "tests/browser" in str(item.fspath):
+            item.add_marker(pytest.mark.slow)
+
+
+def free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+@pytest.fixture(scope="session")
+def server():
+    """The dashboard served as a user serves it; stopped after the tests."""
+    port = free_port()
+    command = [
+        sys.executable, "-m", "panel", "serve", "dashboard/app.py",
+        "--address", "127.0.0.1", "--port", str(port),
+        "--allow-websocket-origin", f"127.0.0.1:{port}",
+    ]  # fmt: skip
+    log = (ROOT / ".pytest_cache").resolve()
+    log.mkdir(exist_ok=True)
+    with open(log / "panel-serve.log", "w") as output:
+        process = subprocess.Popen(command, cwd=ROOT, stdout=output, stderr=subprocess.STDOUT)
+        url = f"http://127.0.0.1:{port}/app"
+        deadline = time.monotonic() + 60
+        while True:
+            try:
+                urllib.request.urlopen(url, timeout=2).read()
+                break
+            except OSError:
+                if process.poll() is not None or time.monotonic() > deadline:
+                    process.kill()
+                    pytest.fail(f"panel serve did not start; see {log / 'panel-serve.log'}")
+                time.sleep(0.3)
+        yield url
+        process.terminate()
+        try:
+            process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            process.kill()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    path = find_chromium()
+    if path is None:
+        pytest.fail(
+            "no Chromium for the browser tests: run `python -m tests.browser.chromium --ensure`"
+        )
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=path, headless=True, args=LAUNCH_ARGS)
+        yield browser
+        browser.close()
+
+
+class Page:
+    """A loaded dashboard page, with what the tests record and read from it."""
+
+    def __init__(self, page, base_url: str):
+        self.page = page
+        self.base_url = base_url
+        self.console_errors: list[str] = []
+        self.foreign_requests: list[str] = []
+        self.sent: list[float] = []
+        page.on("console", self._console)
+        page.on("pageerror", lambda error: self.console_errors.append(str(error)))
+        page.on("request", self._request)
+        page.on(
+            "websocket", lambda ws: ws.on("framesent", lambda _: self.sent.append(time.monotonic()))
+        )
+
+    def _console(self, message) -> None:
+        if message.type == "error":
+            self.console_errors.append(message.text)
+
+    def _request(self, request) -> None:
+        own = self.base_url.split("/app")[0]
+        ws_own = own.replace("http://", "ws://")
+        if not request.url.startswith((own, ws_own, "data:", "blob:")):
+            self.foreign_requests.append(request.url)
+
+    def open(self, query: str = "") -> Page:
+        self.page.goto(self.base_url + query)
+        self.page.wait_for_function("() => window.Bokeh && Bokeh.documents.length > 0")
+        self.wait_for_source("curve")
+        self.page.wait_for_timeout(300)
+        return self
+
+    def source(self, name: str) -> dict:
+        """A ColumnDataSource's data as the browser holds it (NaN as None)."""
+        return self.page.evaluate(JS_SOURCE, name)
+
+    def wait_for_source(self, name: str, timeout: float = 10_000) -> None:
+        self._install()
+        self.page.wait_for_function(
+            "(name) => { const d = window.__pedimpactSource(name); return d && d.length > 0 }",
+            arg=name,
+            timeout=timeout,
+        )
+
+    def _install(self) -> None:
+        self.page.evaluate(JS_INSTALL)
+
+    def wait_for_change(self, name: str, column: str, before, timeout: float = 10_000) -> None:
+        """Wait until `column` of source `name` differs from `before` in the browser."""
+        self._install()
+        self.page.wait_for_function(
+            "([name, column, before]) => JSON.stringify(window.__pedimpactColumn(name, column))"
+            " !== JSON.stringify(before)",
+            arg=[name, column, before],
+            timeout=timeout,
+        )
+
+    def slider_value(self, label: str) -> float:
+        """The value a slider shows in its title."""
+        group = self.page.locator(".bk-input-group", has_text=label).first
+        return float(group.locator(".bk-slider-value").first.inner_text().replace(",", ""))
+
+    def slider_handle(self, label: str):
+        group = self.page.locator(".bk-input-group", has_text=label).first
+        return group.locator(".noUi-handle").first
+
+    def press(self, label: str, key: str) -> None:
+        handle = self.slider_handle(label)
+        handle.focus()
+        handle.press(key)
+
+    def readout(self) -> str:
+        return self.page.locator(".readout").first.inner_text()
+
+
+JS_INSTALL = """
+() => {
+  if (window.__pedimpactSource) return
+  const find = (name) => {
+    for (const doc of Bokeh.documents)
+      for (const model of doc._all_models.values())
+        if (model.name === name) return model
+    return null
+  }
+  const plain = (v) => {
+    if (v == null) return v
+    if (ArrayBuffer.isView(v) || Array.isArray(v)) return Array.from(v, plain)
+    if (typeof v === 'number' && Number.isNaN(v)) return null
+    return v
+  }
+  window.__pedimpactModel = find
+  window.__pedimpactColumn = (name, column) => {
+    const m = find(name); if (!m) return null
+    return plain(m.data[column])
+  }
+  window.__pedimpactSource = (name) => {
+    const m = find(name); if (!m) return null
+    return Object.keys(m.data).length ? Object.keys(m.data) : null
+  }
+}
+"""
+JS_SOURCE = """
+(name) => {
+  const out = {}
+  const m = window.__pedimpactModel(name)
+  for (const key of Object.keys(m.data)) out[key] = window.__pedimpactColumn(name, key)
+  return out
+}
+"""
+
+
+@pytest.fixture
+def dashboard(browser, server):
+    context = browser.new_context(viewport=VIEWPORT, device_scale_factor=1, accept_downloads=True)
+    page = Page(context.new_page(), server)
+    yield page
+    context.close()

@@ -1,0 +1,159 @@
+"""End-to-end: the dashboard in headless Chromium, driven as a user drives it."""
+
+import csv
+import io
+import time
+
+import numpy as np
+import pytest
+
+from model import ImpactModel
+
+MAIN_SLIDERS = [
+    ("Impact speed (m/s)", "impact_speed"),
+    ("Car mass (kg)", "car_mass"),
+    ("Bonnet edge height (m)", "bonnet_height"),
+    ("Bonnet angle (deg)", "bonnet_angle"),
+    ("Pedestrian height (m)", "pedestrian_height"),
+    ("Braking (m/s²)", "braking"),
+]
+
+
+def as_float(values):
+    return np.array([np.nan if v is None else v for v in values], dtype=float)
+
+
+def test_page_loads_offline_without_console_errors(dashboard):
+    dashboard.open()
+    assert dashboard.console_errors == []
+    assert dashboard.foreign_requests == [], "the page must make no request outside its server"
+    for name in ("plot-C_h", "plot-t_hc", "plot-V_t_ratio", "plot-wrap", "animation"):
+        assert dashboard.page.evaluate("(n) => window.__pedimpactModel(n) !== null", name)
+    assert "At impact speed 10.0 m/s" in dashboard.readout()
+
+
+@pytest.mark.parametrize(("label", "name"), MAIN_SLIDERS)
+def test_keyboard_slider_move_updates_plots_readout_and_animation(dashboard, label, name):
+    page = dashboard.open()
+    marker_before = page.source("marker")["C_h"]
+    frames_before = page.source("head")["x"]
+    curve_before = page.source("curve")["C_h"]
+    value_before = page.slider_value(label)
+    page.press(label, "ArrowRight")
+    page.wait_for_change("marker", "C_h", marker_before)
+    page.page.wait_for_timeout(200)
+    value = page.slider_value(label)
+    assert value > value_before
+    model = ImpactModel(**{name: value})
+    result = model.solve()
+    marker = page.source("marker")
+    assert marker["C_h"][0] == pytest.approx(result.C_h, rel=1e-9)
+    assert marker["t_hc"][0] == pytest.approx(result.t_hc, rel=1e-9)
+    assert marker["V_t_ratio"][0] == pytest.approx(result.V_t_ratio, rel=1e-9)
+    assert marker["wrap"][0] == pytest.approx(result.wrap_distance, rel=1e-9)
+    curve = page.source("curve")
+    expected = model.curves()
+    for key, values in (
+        ("C_h", expected.C_h),
+        ("t_hc", expected.t_hc),
+        ("wrap", expected.wrap_distance),
+    ):
+        assert as_float(curve[key]) == pytest.approx(values, rel=1e-9, nan_ok=True)
+    if name != "impact_speed":
+        assert curve["C_h"] != curve_before
+    assert page.source("head")["x"] != frames_before
+    assert page.source("head")["x"][0] == pytest.approx(result.C_h, rel=1e-9)
+    assert f"{result.C_h:.3f}" in page.readout()
+    assert page.console_errors == []
+
+
+def test_animation_plays_in_the_browser_without_messages_to_the_server(dashboard):
+    page = dashboard.open()
+    page.page.wait_for_timeout(500)
+    page.page.get_by_role("button", name="▶ Play").click()
+    clicked = time.monotonic()
+    page.page.wait_for_timeout(600)
+    first = page.source("clock")["text"][0]
+    head_first = page.source("head")["x"][0]
+    page.page.wait_for_timeout(600)
+    second = page.source("clock")["text"][0]
+    assert first != second, "frames advance"
+    assert page.source("head")["x"][0] != head_first
+    page.page.wait_for_timeout(1200)  # playback (2 s) ends
+    painted = page.page.evaluate("() => window.__pedimpactModel('frames').__pedimpact.painted")
+    assert painted >= 60
+    during = [t for t in page.sent if clicked + 0.05 < t < clicked + 1.9]
+    assert during == [], "no message from the browser to the server during playback"
+    final = page.source("clock")["text"][0]
+    assert final.startswith("t = 199 ms of 199 ms")
+
+
+def test_two_browser_contexts_are_independent(browser, server):
+    from .conftest import VIEWPORT, Page
+
+    contexts = [browser.new_context(viewport=VIEWPORT) for _ in range(2)]
+    try:
+        one, two = (Page(c.new_page(), server).open() for c in contexts)
+        before = two.source("curve")["C_h"]
+        marker = one.source("marker")["C_h"]
+        one.press("Car mass (kg)", "End")
+        one.wait_for_change("marker", "C_h", marker)
+        two.page.wait_for_timeout(500)
+        assert one.source("curve")["C_h"] != before
+        assert two.source("curve")["C_h"] == before
+        assert (
+            "Car mass (kg): 1100"
+            in two.page.locator(".bk-input-group", has_text="Car mass").first.inner_text()
+        )
+    finally:
+        for context in contexts:
+            context.close()
+
+
+def test_outside_the_model_warns_plots_nothing_and_recovers(dashboard):
+    page = dashboard.open()
+    marker = page.source("marker")["C_h"]
+    page.press("Pedestrian height (m)", "Home")  # 0.9 m: bonnet edge above the c.g.
+    page.wait_for_change("marker", "C_h", marker)
+    page.page.wait_for_timeout(200)
+    warning = page.page.get_by_text("outside this model")
+    assert warning.is_visible()
+    assert all(v is None for v in page.source("curve")["C_h"]), "no wrong numbers plotted"
+    bands = page.source("bands")
+    assert bands["x0"][0] <= 2.0 and bands["x1"][0] >= 25.0
+    page.press("Pedestrian height (m)", "End")  # 2.2 m: back inside the model
+    page.wait_for_change("marker", "C_h", [None])
+    page.page.wait_for_timeout(300)
+    expected = ImpactModel(pedestrian_height=2.2)
+    curve = as_float(page.source("curve")["C_h"])
+    assert curve == pytest.approx(expected.curves().C_h, rel=1e-9, nan_ok=True)
+    assert np.isfinite(curve).sum() > 100
+    assert page.source("marker")["C_h"][0] == pytest.approx(expected.solve().C_h, rel=1e-9)
+    assert page.page.get_by_text("outside this model").count() == 0
+
+
+def test_url_query_restores_the_state(dashboard):
+    page = dashboard.open("?car_mass=1600.0&orientation=front&braking=7.85&unit=km%2Fh")
+    page.page.wait_for_timeout(800)
+    model = ImpactModel(car_mass=1600.0, orientation="front", braking=7.85)
+    curve = page.source("curve")
+    assert as_float(curve["C_h"]) == pytest.approx(model.curves().C_h, rel=1e-9, nan_ok=True)
+    assert curve["speed"][0] == pytest.approx(2.0 * 3.6)
+    assert "km/h" in page.readout()
+    assert "car_mass=1600" in page.page.url
+
+
+def test_csv_download_matches_the_model(dashboard):
+    page = dashboard.open()
+    marker = page.source("marker")["C_h"]
+    page.press("Bonnet angle (deg)", "ArrowRight")
+    page.wait_for_change("marker", "C_h", marker)
+    page.page.wait_for_timeout(300)
+    with page.page.expect_download() as download:
+        page.page.get_by_text("Curves as CSV").click()
+    text = open(download.value.path(), encoding="utf-8").read()
+    lines = text.splitlines()
+    assert "bonnet_angle=10.5 deg" in lines[1]
+    rows = list(csv.DictReader(io.StringIO("\n".join(x for x in lines if not x.startswith("#")))))
+    expected = ImpactModel(bonnet_angle=10.5).curves()
+    assert [float(r["C_h [m]"]) for r in rows] == pytest.approx(expected.C_h, rel=1e-9)
