@@ -3,6 +3,7 @@
 import csv
 import io
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -151,7 +152,7 @@ def test_csv_download_matches_the_model(dashboard):
     page.page.wait_for_timeout(300)
     with page.page.expect_download() as download:
         page.page.get_by_text("Curves as CSV").click()
-    text = open(download.value.path(), encoding="utf-8").read()
+    text = Path(download.value.path()).read_text(encoding="utf-8")
     lines = text.splitlines()
     assert "bonnet_angle=10.5 deg" in lines[1]
     rows = list(csv.DictReader(io.StringIO("\n".join(x for x in lines if not x.startswith("#")))))
