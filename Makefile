@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 PORT ?= 5006
 
-.PHONY: serve test bench clean
+.PHONY: serve test test-fast snapshots bench clean
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "pedimpact needs Python 3.11 or newer (found " + sys.version.split()[0] + ")")'
@@ -22,7 +22,17 @@ serve: $(STAMP)
 test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	@$(BIN)/python -m tests.browser.chromium --ensure >/dev/null
 	$(BIN)/python -m pytest
+
+# everything but the browser and snapshot tests (marked slow)
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -m "not slow"
+
+# rewrite the snapshot baselines in tests/snapshots after a deliberate visual change
+snapshots: $(STAMP)
+	@$(BIN)/python -m tests.browser.chromium --ensure >/dev/null
+	$(BIN)/python -m pytest tests/browser/test_snapshots.py --update-snapshots
 
 bench: $(STAMP)
 	$(BIN)/python -m benchmarks

@@ -117,6 +117,7 @@ class CurvePlots:
         fig.add_tools(hover)
         self.hovers[spec.key] = (hover, spec)
         fig.yaxis.axis_label = spec.y_label
+        fig.yaxis.ticker.desired_num_ticks = 4
         fig.xaxis.axis_label = "Impact speed (m/s)"
         style_figure(fig)
         legend = Legend(
