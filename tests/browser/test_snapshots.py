@@ -28,7 +28,7 @@ JS_PREPARE = """
 () => {
   for (const doc of Bokeh.documents)
     for (const model of doc._all_models.values())
-      if (model.constructor.name === 'Figure') model.toolbar_location = null
+      if (model.type === 'Figure') model.toolbar_location = null
 }
 """
 JS_RECT = """
