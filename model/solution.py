@@ -117,7 +117,8 @@ def evaluate(c: Collision, speeds: np.ndarray) -> tuple[dict, np.ndarray]:
     )
     status = np.where(np.isnan(theta), NO_CONTACT, CONTACT).astype("U16")
     if c.braking > 0:
-        stop_time = eq.car_speed_after_impact(speeds, V_ph, *c.masses) / c.braking
+        with np.errstate(over="ignore"):  # a vanishing deceleration never stops the car
+            stop_time = eq.car_speed_after_impact(speeds, V_ph, *c.masses) / c.braking
         # no contact within one revolution is only known if the car still brakes by then
         revolution_time = MAX_ANGLE / omega
         stopped = ((status == CONTACT) & (t_hc >= stop_time)) | (
