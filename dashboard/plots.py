@@ -32,6 +32,8 @@ PLOTS = (
     PlotSpec("wrap", "Wrap-around distance WAD, ground to head", "WAD (m)", "m", 3),
 )
 KEYS = tuple(spec.key for spec in PLOTS)
+LEGEND_PLOT = "V_t_ratio"
+"""The plot that carries the legend: its curves fall away from the top right corner."""
 
 
 def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
@@ -126,7 +128,7 @@ class CurvePlots:
                 LegendItem(label={"field": "label"}, renderers=[pinned]),
                 LegendItem(label="no head contact", renderers=[strips]),
             ],
-            location="bottom_right",
+            location="top_right",
             label_text_font_size="12px",
             background_fill_alpha=0.75,
             padding=4,
@@ -134,7 +136,7 @@ class CurvePlots:
             glyph_height=14,
         )
         fig.add_layout(legend)
-        legend.visible = spec.key == "C_h"
+        legend.visible = spec.key == LEGEND_PLOT
         return fig
 
     def show(self, curves: ImpactCurves, result: ImpactResult, unit: str, mode: str) -> None:
