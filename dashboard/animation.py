@@ -11,13 +11,13 @@ from __future__ import annotations
 import numpy as np
 from bokeh.core.properties import value
 from bokeh.layouts import column, row
-from bokeh.models import Button, ColumnDataSource, CustomJS, Legend, LegendItem, Range1d, Slider
+from bokeh.models import Button, ColumnDataSource, CustomJS, Range1d, Slider
 from bokeh.plotting import figure
 
 from model.collision import Collision, DiveCar
 from model.trajectory import Trajectory
 
-from .style import CAR_FILL, CURRENT, FONT, MARKER, OKABE_ITO, style_figure
+from .style import CAR_FILL, CURRENT, FONT, MARKER, OKABE_ITO, add_legend, style_figure
 
 FRAMES = 121
 """Frames per flight; played over PLAY_SECONDS whatever the flight time (slow motion)."""
@@ -253,20 +253,14 @@ class SideView:
             text_font=value(FONT),
             text_baseline="top",
         )
-        legend = Legend(
-            items=[
-                LegendItem(label="secant line (bonnet, straightened)", renderers=[secant]),
-                LegendItem(label="wrap-around distance", renderers=[wrap]),
-                LegendItem(label="head centre path", renderers=[trace]),
+        add_legend(
+            fig,
+            [
+                ("secant line (bonnet, straightened)", secant),
+                ("wrap-around distance", wrap),
+                ("head centre path", trace),
             ],
-            location="top_right",
-            label_text_font_size="12px",
-            background_fill_alpha=0.8,
-            padding=4,
-            spacing=0,
-            glyph_height=14,
         )
-        fig.add_layout(legend)
         return fig
 
     def show(self, path: Trajectory, collision: Collision, dive_car: DiveCar) -> None:

@@ -5,12 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from bokeh.models import ColumnDataSource, HoverTool, Legend, LegendItem, Range1d, Span
+from bokeh.models import ColumnDataSource, HoverTool, Range1d, Span
 from bokeh.plotting import figure
 
 from model import ImpactCurves, ImpactResult
 
-from .style import CURRENT, MARKER, SHADE, style_figure
+from .style import CURRENT, MARKER, SHADE, add_legend, style_figure
 from .units import speed_in
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
@@ -122,20 +122,9 @@ class CurvePlots:
         fig.yaxis.ticker.desired_num_ticks = 4
         fig.xaxis.axis_label = "Impact speed (m/s)"
         style_figure(fig)
-        legend = Legend(
-            items=[
-                LegendItem(label="current", renderers=[line]),
-                LegendItem(label={"field": "label"}, renderers=[pinned]),
-                LegendItem(label="no head contact", renderers=[strips]),
-            ],
-            location="top_right",
-            label_text_font_size="12px",
-            background_fill_alpha=0.75,
-            padding=4,
-            spacing=0,
-            glyph_height=14,
+        legend = add_legend(
+            fig, [("current", line), ({"field": "label"}, pinned), ("no head contact", strips)]
         )
-        fig.add_layout(legend)
         legend.visible = spec.key == LEGEND_PLOT
         return fig
 

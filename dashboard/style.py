@@ -1,6 +1,8 @@
 """Colours and text sizes shared by every figure: Okabe-Ito (colour-blind safe), large type
 for projection in a lecture hall."""
 
+from bokeh.models import Legend, LegendItem
+
 OKABE_ITO = {
     "black": "#000000",
     "orange": "#E69F00",
@@ -20,6 +22,21 @@ FONT = "'DejaVu Sans', 'Liberation Sans', Arial, sans-serif"
 LABEL_SIZE = "15px"
 TICK_SIZE = "13px"
 TITLE_SIZE = "16px"
+
+
+def add_legend(fig, items: list[tuple[str | dict, object]]):
+    """A compact, half-transparent legend in the top right corner of the frame."""
+    legend = Legend(
+        items=[LegendItem(label=label, renderers=[renderer]) for label, renderer in items],
+        location="top_right",
+        label_text_font_size="12px",
+        background_fill_alpha=0.8,
+        padding=4,
+        spacing=0,
+        glyph_height=14,
+    )
+    fig.add_layout(legend)
+    return legend
 
 
 def style_figure(fig) -> None:
