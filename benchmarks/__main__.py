@@ -6,13 +6,14 @@ import os
 import platform
 import statistics
 import time
-from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 
 from benchmarks.baseline import first_contact_loop
-from model import ImpactModel, solution
+from model import ImpactModel
+from model.batch import solve_batch
+from model.solution import solve_curves, solve_point
 
 RESULTS = Path(__file__).with_name("results.md")
 
@@ -49,43 +50,51 @@ def machine() -> str:
 
 
 def model_benchmarks() -> list[tuple[str, float, float, str]]:
-    """(what, ours [s], baseline [s], target) rows. The baseline runs the same public calls
-    with the per-speed root-finding loop in place of the θ sweep."""
+    """(what, ours [s], baseline [s], target) rows. The baselines do the same work with the
+    per-speed root-finding loop in place of the θ sweep."""
     model = ImpactModel()
     speeds = np.linspace(2.0, 25.0, 500)
-
-    def curves():
-        return model.curves(speeds)
-
-    def solve():
-        return model.solve(10.0)
-
-    ours = {
-        "curves": median_time(curves, repeats=300),
-        "solve": median_time(solve, repeats=1000),
-    }
-    sweep_result = curves().C_h
-    with plain_root_finding():
-        assert np.allclose(curves().C_h, sweep_result, rtol=1e-10, equal_nan=True)
-        base = {
-            "curves": median_time(curves, repeats=15, warmup=1),
-            "solve": median_time(solve, repeats=1000),
-        }
+    assert np.allclose(
+        model.curves(speeds).C_h,
+        solve_curves(model.collision(), speeds, first_contact_loop).C_h,
+        rtol=1e-10,
+        equal_nan=True,
+    ), "the baseline must compute the same thing"
+    curves = median_time(lambda: model.curves(speeds), repeats=300)
+    curves_loop = median_time(
+        lambda: solve_curves(model.collision(), speeds, first_contact_loop), repeats=15, warmup=1
+    )
+    solve = median_time(lambda: model.solve(10.0), repeats=1000)
+    solve_loop = median_time(
+        lambda: solve_point(model.collision(), 10.0, first_contact_loop), repeats=1000
+    )
+    batch, batch_loop = batch_benchmark()
     return [
-        ("`curves()` over 500 speeds", ours["curves"], base["curves"], "≤ 2 ms, ≥ 20× the loop"),
-        ("`solve()` at one speed", ours["solve"], base["solve"], "≤ 0.5 ms"),
+        ("`curves()` over 500 speeds", curves, curves_loop, "≤ 2 ms, ≥ 20× the loop"),
+        ("`solve()` at one speed", solve, solve_loop, "≤ 0.5 ms"),
+        (f"`solve_batch()`, {BATCH:,} parameter sets", batch, batch_loop, "≥ 1,000,000 sets/s"),
     ]
 
 
-@contextmanager
-def plain_root_finding():
-    """Swap the model's first-contact solver for the baseline loop."""
-    original = solution.first_contact_angle
-    solution.first_contact_angle = first_contact_loop
-    try:
-        yield
-    finally:
-        solution.first_contact_angle = original
+BATCH = 100_000
+
+
+def batch_benchmark() -> tuple[float, float]:
+    """(batch time, per-point loop time for the same number of sets) [s]."""
+    rng = np.random.default_rng(2026)
+    inputs = {
+        "pedestrian_height": rng.normal(1.70, 0.09, BATCH).clip(1.4, 2.1),
+        "car_mass": rng.uniform(800, 2000, BATCH),
+        "bonnet_height": rng.uniform(0.65, 0.85, BATCH),
+        "bonnet_angle": rng.uniform(6, 16, BATCH),
+        "braking": rng.uniform(0, 8, BATCH),
+        "impact_speed": rng.uniform(3, 25, BATCH),
+    }
+    batch = median_time(lambda: solve_batch(**inputs), repeats=9, warmup=1)
+    sample = 300
+    rows = [{k: float(v[i]) for k, v in inputs.items()} for i in range(sample)]
+    loop = median_time(lambda: [ImpactModel(**row).solve() for row in rows], repeats=3, warmup=1)
+    return batch, loop * BATCH / sample
 
 
 def main() -> None:
@@ -95,8 +104,10 @@ def main() -> None:
         "",
         f"Machine: {machine()}. Written by `make bench` on {time.strftime('%Y-%m-%d')}.",
         "",
-        "Baseline: a plain Python loop over speeds, each a θ scan plus one scipy `brentq`",
-        "(benchmarks/baseline.py), measured in the same run. Times are medians.",
+        "Baselines, measured in the same run: for curves and solve, the same calls with a plain",
+        "Python loop over speeds, each a θ scan plus one scipy `brentq` (benchmarks/baseline.py);",
+        "for the batch, a Python loop of `ImpactModel(**row).solve()` (timed on 300 rows and",
+        "scaled). Times are medians.",
         "",
         "| what | pedimpact | baseline loop | speed-up | target |",
         "|---|---|---|---|---|",

@@ -1,5 +1,7 @@
 """One collision set up for the equations: pedestrian, car, dive and impact assumption.
 
+Its numeric fields may also be equal-length arrays: a batch of collisions, one per row.
+
 `Collision` holds every quantity the equations use, in SI units, after the braking dive
 (MODEL.md: d_b → d_b + Δd_b, h → h − Δd_b, α → α + Δα) and after the impact assumption
 has chosen the radius of gyration and the lift arm b of eq 4.
@@ -7,7 +9,7 @@ has chosen the radius of gyration and the lift arm b of eq 4.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 from functools import cached_property
 
 import numpy as np
@@ -32,20 +34,12 @@ class DiveCar:
     cg_height: float = 0.52
     bounce_frequency: float = 1.35
 
-    def pitch(self, braking: float) -> tuple[float, float]:
-        """(Δα [rad], Δd_b [m]) at a steady deceleration `braking` [m/s²]."""
-        d_alpha = float(
-            dive_angle(
-                braking,
-                self.cg_height,
-                self.wheelbase,
-                self.front_axle_share,
-                self.bounce_frequency,
-            )
+    def pitch(self, braking):
+        """(Δα [rad], Δd_b [m]) at a steady deceleration `braking` [m/s²] (arrays broadcast)."""
+        d_alpha = dive_angle(
+            braking, self.cg_height, self.wheelbase, self.front_axle_share, self.bounce_frequency
         )
-        return d_alpha, float(
-            dive_drop(d_alpha, self.wheelbase, self.front_axle_share, self.overhang)
-        )
+        return d_alpha, dive_drop(d_alpha, self.wheelbase, self.front_axle_share, self.overhang)
 
 
 @dataclass(frozen=True)
@@ -69,11 +63,22 @@ class Collision:
     stature: float
     impact_assumption: str = "paper"
 
+    def take(self, rows) -> Collision:
+        """The collisions of the given rows, for a batch whose fields are arrays."""
+        return replace(
+            self,
+            **{
+                f.name: np.broadcast_to(getattr(self, f.name), np.shape(self.h))[rows]
+                for f in fields(self)
+                if f.name != "impact_assumption"
+            },
+        )
+
     @property
     def impact_gyration(self) -> float:
         """The k of eqs 1–3 and 6: k, or √(k² + b_w²) for the sticking assumption [m]."""
         if self.impact_assumption == "sticking":
-            return float(np.hypot(self.gyration, self.half_width))
+            return np.hypot(self.gyration, self.half_width)
         return self.gyration
 
     @property
@@ -83,17 +88,17 @@ class Collision:
 
     @cached_property
     def tan_alpha(self) -> float:
-        return float(np.tan(self.alpha))
+        return np.tan(self.alpha)
 
     @cached_property
     def line_gravity(self) -> float:
         """g' = g (1 − μ_c tanα) [m/s²], gravity less the braking pull along the line."""
-        return float(eq.effective_gravity(self.braking, self.tan_alpha))
+        return eq.effective_gravity(self.braking, self.tan_alpha)
 
     @cached_property
     def omega_per_speed(self) -> float:
         """ω / V_ci = M_c h / D (eq 3) [rad/m]."""
-        return float(eq.angular_velocity(1.0, self.impact_gyration, self.h, *self.masses))
+        return eq.angular_velocity(1.0, self.impact_gyration, self.h, *self.masses)
 
     @property
     def masses(self) -> tuple[float, float]:

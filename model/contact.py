@@ -80,26 +80,101 @@ def first_contact_angle(collision: Collision, speeds) -> np.ndarray:
     return theta
 
 
-def _refine(c: Collision, speeds, low, high):
-    """Bracketed Newton on F(θ; V) with F(low) > 0 ≥ F(high); bisects when a step leaves
-    the bracket. Vectorised over speeds."""
-    curvature = c.line_gravity / (2.0 * (c.omega_per_speed * speeds) ** 2)
-    theta = 0.5 * (low + high)
+def _coefficients(c: Collision, speeds) -> dict[str, np.ndarray]:
+    """The coefficients of F(θ; V) for each speed (or each row of a batch), full length."""
+    values = {
+        "h": c.h,
+        "lift_arm": c.lift_arm,
+        "half_width": c.half_width,
+        "head_arm": c.head_arm,
+        "tan_alpha": c.tan_alpha,
+        "curvature": c.line_gravity / (2.0 * (c.omega_per_speed * speeds) ** 2),
+    }
+    return {name: np.broadcast_to(value, speeds.shape) for name, value in values.items()}
+
+
+def _residual(r: dict, theta, sin_cos):
+    """F(θ) = N(θ) − g' θ² / (2ω²) for the gathered coefficients `r`."""
+    numerator = eq.contact_numerator(
+        theta, r["h"], r["lift_arm"], r["half_width"], r["head_arm"], r["tan_alpha"], sin_cos
+    )
+    return numerator - r["curvature"] * theta**2
+
+
+def _refine(c: Collision, speeds, low, high, start=None):
+    """Bracketed Newton on F(θ; V) with F(low) > 0 ≥ F(high), vectorised over speeds, from
+    `start` (default: mid-bracket); a step that leaves the bracket bisects instead;
+    converged rows drop out."""
+    coefficients = _coefficients(c, speeds)
+    theta = 0.5 * (low + high) if start is None else start.copy()
+    low, high = low.copy(), high.copy()
+    active = np.arange(speeds.size)
     for _ in range(_REFINE_STEPS):
-        sin_cos = (np.sin(theta), np.cos(theta))
-        residual = _numerator(c, theta, sin_cos) - curvature * theta**2
+        r = {name: value[active] for name, value in coefficients.items()}
+        t, lo, hi = theta[active], low[active], high[active]
+        sin_cos = (np.sin(t), np.cos(t))
+        residual = _residual(r, t, sin_cos)
         positive = residual > 0
-        low = np.where(positive, theta, low)
-        high = np.where(positive, high, theta)
+        lo, hi = np.where(positive, t, lo), np.where(positive, hi, t)
         slope = (
-            eq.contact_numerator_slope(theta, c.h, c.lift_arm, c.head_arm, c.tan_alpha, sin_cos)
-            - 2.0 * curvature * theta
+            eq.contact_numerator_slope(
+                t, r["h"], r["lift_arm"], r["head_arm"], r["tan_alpha"], sin_cos
+            )
+            - 2.0 * r["curvature"] * t
         )
         with np.errstate(divide="ignore", invalid="ignore"):
-            step = theta - residual / slope
-        inside = (step >= low) & (step <= high)
-        new_theta = np.where(inside, step, 0.5 * (low + high))
-        if np.all(np.abs(new_theta - theta) <= 1e-15 * np.abs(theta)):
-            return new_theta
-        theta = new_theta
+            step = t - residual / slope
+        new = np.where((step >= lo) & (step <= hi), step, 0.5 * (lo + hi))
+        theta[active], low[active], high[active] = new, lo, hi
+        tolerance = 2e-15 * np.abs(t)  # a few ulp: Newton is quadratic, so this is converged
+        active = active[(np.abs(new - t) > tolerance) & (hi - lo > tolerance)]
+        if active.size == 0:
+            break
+    return theta
+
+
+BATCH_STEP = 0.1
+"""θ grid spacing [rad] of the batch scan (`first_contact_scan`)."""
+_BATCH_BLOCK = 10
+
+
+def first_contact_scan(collision: Collision, speeds) -> np.ndarray:
+    """θ at first head contact for a batch: row i of every array field of `collision` at
+    speeds[i] [rad]; NaN where there is none within one revolution.
+
+    F(θ) is scanned on a grid of BATCH_STEP in blocks of columns, only for the rows still
+    without a sign change, then each first bracket is refined by the bracketed Newton step.
+    A contact that grazes the line within less than BATCH_STEP of rotation can be missed;
+    `first_contact_angle` (4096 points per revolution) is the reference.
+    """
+    c = collision
+    speeds = np.asarray(speeds, dtype=float)
+    size = speeds.size
+    grid = np.arange(0.0, MAX_ANGLE + BATCH_STEP, BATCH_STEP)
+    row = _coefficients(c, speeds)
+    active = np.arange(size)
+    low, high, guess = np.zeros(size), np.full(size, np.nan), np.zeros(size)
+    previous = np.array(_residual(row, 0.0, (0.0, 1.0)), dtype=float)  # F(0) > 0
+    for start in range(1, grid.size, _BATCH_BLOCK):
+        if active.size == 0:
+            break
+        block = grid[start : start + _BATCH_BLOCK]
+        sin_cos = (np.sin(block), np.cos(block))
+        r = {k: v[active, None] for k, v in row.items()}
+        residual = _residual(r, block, sin_cos)
+        crossed = residual <= 0
+        hit = crossed.any(axis=1)
+        first = crossed[hit].argmax(axis=1)
+        found = active[hit]
+        high[found] = block[first]
+        low[found] = block[first] - BATCH_STEP
+        f_high = residual[hit, first]
+        f_low = np.where(first > 0, residual[hit, first - 1], previous[found])
+        guess[found] = high[found] - BATCH_STEP * f_high / (f_high - f_low)  # secant
+        previous[active] = residual[:, -1]
+        active = active[~hit]
+    theta = np.full(size, np.nan)
+    done = np.nonzero(~np.isnan(high))[0]
+    if done.size:
+        theta[done] = _refine(c.take(done), speeds[done], low[done], high[done], guess[done])
     return theta

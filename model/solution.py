@@ -97,11 +97,18 @@ def check_speeds(speeds) -> np.ndarray:
     return speeds
 
 
-def evaluate(c: Collision, speeds: np.ndarray) -> tuple[dict, np.ndarray]:
-    """All per-speed outputs as arrays, and the status of each speed."""
-    nan = np.full(speeds.shape, np.nan)
-    if not c.in_domain:
-        return {name: nan for name in PER_SPEED}, np.full(speeds.shape, OUTSIDE_MODEL)
+def evaluate(c: Collision, speeds: np.ndarray, first_contact=first_contact_angle):
+    """All per-speed outputs as arrays, and the status of each speed.
+
+    Element-wise: `c` is one collision evaluated at many speeds (first_contact_angle), or a
+    batch of collisions, one per speed (first_contact_scan). Returns (outputs, status).
+    """
+    inside = np.broadcast_to(c.h > 0, speeds.shape)
+    if not inside.any():
+        nan = np.full(speeds.shape, np.nan)
+        return {name: nan for name in PER_SPEED}, np.full(speeds.shape, OUTSIDE_MODEL, "U16")
+    if not inside.all():
+        return _evaluate_inside(c, speeds, inside, first_contact)
     k, h, b_w, b, d_c = c.impact_gyration, c.h, c.half_width, c.lift_arm, c.head_arm
     V_ph = eq.pedestrian_horizontal_velocity(speeds, k, h, *c.masses)
     omega = eq.angular_velocity(speeds, k, h, *c.masses)
@@ -111,13 +118,13 @@ def evaluate(c: Collision, speeds: np.ndarray) -> tuple[dict, np.ndarray]:
         "omega": omega,
         "V_r": eq.closing_speed(speeds, k, h, *c.masses),
     }
-    theta = first_contact_angle(c, speeds)
+    theta = first_contact(c, speeds)
     t_hc = eq.head_contact_time(
         eq.contact_numerator(theta, h, b, b_w, d_c, c.tan_alpha), c.braking, c.tan_alpha
     )
     status = np.where(np.isnan(theta), NO_CONTACT, CONTACT).astype("U16")
-    if c.braking > 0:
-        with np.errstate(over="ignore"):  # a vanishing deceleration never stops the car
+    if np.any(c.braking > 0):
+        with np.errstate(over="ignore", divide="ignore"):  # no braking never stops the car
             stop_time = eq.car_speed_after_impact(speeds, V_ph, *c.masses) / c.braking
         # no contact within one revolution is only known if the car still brakes by then
         revolution_time = MAX_ANGLE / omega
@@ -145,6 +152,18 @@ def evaluate(c: Collision, speeds: np.ndarray) -> tuple[dict, np.ndarray]:
         "V_t_ratio": V_t / speeds,
     }
     return {name: out[name] for name in PER_SPEED}, status
+
+
+def _evaluate_inside(c: Collision, speeds, inside, first_contact):
+    """evaluate() for a batch in which some collisions are outside the model (h ≤ 0)."""
+    rows = np.nonzero(inside)[0]
+    part, part_status = evaluate(c.take(rows), speeds[rows], first_contact)
+    out = {name: np.full(speeds.shape, np.nan) for name in PER_SPEED}
+    for name, values in part.items():
+        out[name][rows] = values
+    status = np.full(speeds.shape, OUTSIDE_MODEL, "U16")
+    status[rows] = part_status
+    return out, status
 
 
 def _speed_span(speeds: np.ndarray, mask: np.ndarray) -> str:
@@ -248,10 +267,10 @@ class ImpactCurves:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
-def solve_curves(c: Collision, speeds) -> ImpactCurves:
+def solve_curves(c: Collision, speeds, first_contact=first_contact_angle) -> ImpactCurves:
     """Evaluate the collision over the given impact speeds [m/s]."""
     speeds = check_speeds(speeds)
-    out, status = evaluate(c, speeds)
+    out, status = evaluate(c, speeds, first_contact)
     return ImpactCurves(
         impact_speed=speeds,
         **out,
@@ -264,9 +283,9 @@ def solve_curves(c: Collision, speeds) -> ImpactCurves:
     )
 
 
-def solve_point(c: Collision, speed: float) -> ImpactResult:
+def solve_point(c: Collision, speed: float, first_contact=first_contact_angle) -> ImpactResult:
     """Evaluate the collision at one impact speed [m/s]."""
-    curves = solve_curves(c, [speed])
+    curves = solve_curves(c, [speed], first_contact)
     values = {name: float(getattr(curves, name)[0]) for name in ("impact_speed", *PER_SPEED)}
     return ImpactResult(
         **values,

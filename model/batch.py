@@ -1,0 +1,86 @@
+"""Many parameter sets at once: the basis of Monte Carlo bands and reconstruction.
+
+`solve_batch` takes any ImpactModel inputs as arrays (or scalars, broadcast) and returns
+every per-speed output for each row, vectorised with numpy; the text inputs
+(`orientation`, `impact_assumption`) and `dive` are one value for the whole batch.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .anthropometry import pedestrian_from_stature
+from .collision import Collision, DiveCar, build_collision
+from .contact import first_contact_scan
+from .impact import ImpactModel
+from .solution import PER_SPEED, evaluate
+
+SCALAR_INPUTS = ("orientation", "impact_assumption", "dive")
+
+
+def batch_collision(inputs: dict, size: int) -> Collision:
+    """A Collision whose fields are arrays of `size` rows, from ImpactModel inputs."""
+    values = {**ImpactModel().inputs(), **inputs}
+    for name in SCALAR_INPUTS:
+        if np.ndim(values[name]) != 0:
+            raise ValueError(f"{name} must be one value for the whole batch")
+
+    def column(name):
+        value = values[name]
+        return None if value is None else np.broadcast_to(np.asarray(value, float), (size,))
+
+    pedestrian = pedestrian_from_stature(
+        column("pedestrian_height"),
+        orientation=values["orientation"],
+        mass=column("pedestrian_mass"),
+        cg_ratio=column("cg_ratio"),
+        gyration_ratio=column("gyration_ratio"),
+        head_radius=column("head_radius"),
+        half_width=column("half_width"),
+        half_depth=column("half_depth"),
+    )
+    braking = column("braking")
+    dive = None
+    if values["dive"]:
+        dive = DiveCar(
+            wheelbase=column("wheelbase"),
+            front_axle_share=column("front_axle_share"),
+            overhang=column("overhang"),
+            cg_height=column("car_cg_height"),
+            bounce_frequency=column("bounce_frequency"),
+        )
+    return build_collision(
+        pedestrian,
+        car_mass=column("car_mass"),
+        bonnet_height=column("bonnet_height"),
+        bonnet_angle=np.radians(column("bonnet_angle")),
+        braking=braking,
+        dive_car=dive,
+        impact_assumption=values["impact_assumption"],
+    )
+
+
+def solve_batch(**inputs) -> dict[str, np.ndarray]:
+    """Outputs for each row of the given inputs (names as ImpactModel's; arrays broadcast
+    together; `impact_speed` is the speed of each row [m/s]). Returns the per-speed outputs
+    of ImpactResult as arrays plus `impact_speed`, `status` and `head_contact`."""
+    shapes = [np.shape(v) for k, v in inputs.items() if k not in SCALAR_INPUTS and v is not None]
+    shape = np.broadcast_shapes(*shapes) if shapes else ()
+    size = int(np.prod(shape)) if shape else 1
+    flat = {
+        k: (np.broadcast_to(v, shape).ravel() if k not in SCALAR_INPUTS and v is not None else v)
+        for k, v in inputs.items()
+    }
+    collision = batch_collision(flat, size)
+    speeds = np.broadcast_to(
+        np.asarray(flat.get("impact_speed", ImpactModel.param.impact_speed.default), float),
+        (size,),
+    ).copy()
+    if not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
+        raise ValueError("impact speeds must be finite and greater than 0 m/s")
+    out, status = evaluate(collision, speeds, first_contact_scan)
+    result = {name: out[name].reshape(shape) for name in PER_SPEED}
+    result["impact_speed"] = speeds.reshape(shape)
+    result["status"] = status.reshape(shape)
+    result["head_contact"] = (status == "contact").reshape(shape)
+    return result
