@@ -1,9 +1,9 @@
 """Side view in the car's frame and the stick-figure animation, played in the browser.
 
-The server computes every frame (body segments, head, c.g., head path, clock) when an input
-changes and stores them in one ColumnDataSource, `frames`, whose columns are named
-"<target>.<column>". The browser copies frame i into the target sources in place and emits
-their change signal: nothing is sent back to the server while the animation plays.
+The server computes every frame (body segments, head, c.g., clock) when an input changes
+and sends them as compact binary arrays (`frames`, `poses`). The browser copies frame i into
+the display sources in place and emits their change signal: nothing is sent back to the
+server while the animation plays.
 """
 
 from __future__ import annotations
@@ -33,17 +33,31 @@ _HIP, _SHOULDER, _HAND, _NECK = 0.53, 0.81, 0.46, 0.86
 _LIMB_SPREAD = 0.045
 WHEEL_RADIUS = 0.30
 
+SEGMENT_POINTS = 10
+"""Body segment end points per pose: legs, torso and arms, 5 segments of 2 points."""
+
 PLAY_JS = """
 const state = frames.__pedimpact || (frames.__pedimpact = {playing: false, index: null, painted: 0})
-const targets = {body, head, cg, trace, clock}
-const n = frames.data['clock.text'].length
+const n = frames.data.time_text.length
+const k = poses.data.x.length / n
+function segments(values, i) {
+  const out = []
+  for (let s = i * k; s < (i + 1) * k; s += 2) out.push([values[s], values[s + 1]])
+  return out
+}
 function show(i) {
   i = Math.max(0, Math.min(n - 1, Math.round(i)))
-  for (const [key, values] of Object.entries(frames.data)) {
-    const [name, field] = key.split('.')
-    targets[name].data[field] = values[i]
-  }
-  for (const source of Object.values(targets)) source.change.emit()
+  const d = frames.data
+  body.data.xs = segments(poses.data.x, i)
+  body.data.ys = segments(poses.data.y, i)
+  head.data.x = [d.head_x[i]]
+  head.data.y = [d.head_y[i]]
+  cg.data.x = [d.cg_x[i]]
+  cg.data.y = [d.cg_y[i]]
+  trace.data.x = Array.from(d.head_x.slice(0, i + 1))
+  trace.data.y = Array.from(d.head_y.slice(0, i + 1))
+  clock.data.text = [d.time_text[i]]
+  for (const source of [body, head, cg, trace, clock]) source.change.emit()
   state.index = i
 }
 state.show = show
@@ -53,7 +67,7 @@ if (mode === 'pause') {
   return
 }
 if (mode === 'scrub') {
-  if (!state.playing) show(Math.min(slider.value, n - 1))
+  if (!state.playing) show(slider.value)
   return
 }
 if (state.playing) return
@@ -78,9 +92,11 @@ requestAnimationFrame(tick)
 """
 
 
-def body_points(path: Trajectory, bonnet_height: float) -> dict:
-    """Frame columns for every pose of the trajectory, in display coordinates (x rearward
-    from the bonnet edge, y above the ground) [m]."""
+def body_points(path: Trajectory, bonnet_height: float) -> tuple[dict, dict]:
+    """Every pose of the trajectory in display coordinates (x rearward from the bonnet edge,
+    y above the ground) [m], as compact columns: (frames, poses). `frames` has one row per
+    frame (head, c.g., clock text); `poses` the SEGMENT_POINTS body points of each frame in
+    turn, flattened, so that both travel as binary arrays."""
     ped = path.pedestrian
     stature, cg = ped.stature, ped.cg_height
     axis = np.stack([np.sin(path.theta), np.cos(path.theta)], axis=-1)[:, None, :]
@@ -90,29 +106,41 @@ def body_points(path: Trajectory, bonnet_height: float) -> dict:
     # (distance along the body from the c.g., offset across it) for each segment's two ends
     hip, shoulder = _HIP * stature - cg, _SHOULDER * stature - cg
     neck, feet, hand = _NECK * stature - cg, -cg, _HAND * stature - cg
-    segments = [
-        ((hip, 0.0), (feet, spread)),
-        ((hip, 0.0), (feet, -spread)),
-        ((hip, 0.0), (neck, 0.0)),
-        ((shoulder, 0.0), (hand, spread)),
-        ((shoulder, 0.0), (hand, -spread)),
-    ]
-    along = np.array([[a for a, _ in ends] for ends in segments])[None, :, :, None]
-    across = np.array([[b for _, b in ends] for ends in segments])[None, :, :, None]
-    points = origin[:, :, None, :] + along * axis[:, :, None, :] + across * normal[:, :, None, :]
-    head_x, head_y = path.head_x, path.head_y + bonnet_height
+    ends = [
+        (hip, 0.0), (feet, spread),
+        (hip, 0.0), (feet, -spread),
+        (hip, 0.0), (neck, 0.0),
+        (shoulder, 0.0), (hand, spread),
+        (shoulder, 0.0), (hand, -spread),
+    ]  # fmt: skip
+    along = np.array([a for a, _ in ends])[None, :, None]
+    across = np.array([b for _, b in ends])[None, :, None]
+    points = origin + along * axis + across * normal  # (frames, SEGMENT_POINTS, 2)
     total = path.time[-1]
+    frames = {
+        "time_text": [clock_text(t, total, path) for t in path.time],
+        "head_x": path.head_x,
+        "head_y": path.head_y + bonnet_height,
+        "cg_x": path.cg_x,
+        "cg_y": path.cg_y + bonnet_height,
+    }
+    poses = {"x": points[..., 0].ravel(), "y": points[..., 1].ravel()}
+    return frames, poses
+
+
+def frame_data(frames: dict, poses: dict, i: int) -> dict[str, dict]:
+    """What frame i shows, per display source: the Python twin of PLAY_JS's show(i)."""
+    k = SEGMENT_POINTS
+
+    def segments(values):
+        return values[i * k : (i + 1) * k].reshape(-1, 2).tolist()
+
     return {
-        "body.xs": points[..., 0].tolist(),
-        "body.ys": points[..., 1].tolist(),
-        "head.x": head_x[:, None].tolist(),
-        "head.y": head_y[:, None].tolist(),
-        "head.radius": np.full((path.time.size, 1), ped.head_radius).tolist(),
-        "cg.x": path.cg_x[:, None].tolist(),
-        "cg.y": (path.cg_y + bonnet_height)[:, None].tolist(),
-        "trace.x": [head_x[: i + 1].tolist() for i in range(path.time.size)],
-        "trace.y": [head_y[: i + 1].tolist() for i in range(path.time.size)],
-        "clock.text": [[clock_text(t, total, path)] for t in path.time],
+        "body": {"xs": segments(poses["x"]), "ys": segments(poses["y"])},
+        "head": {"x": [frames["head_x"][i]], "y": [frames["head_y"][i]]},
+        "cg": {"x": [frames["cg_x"][i]], "y": [frames["cg_y"][i]]},
+        "trace": {"x": frames["head_x"][: i + 1], "y": frames["head_y"][: i + 1]},
+        "clock": {"text": [frames["time_text"][i]]},
     }
 
 
@@ -143,6 +171,7 @@ class SideView:
 
     def __init__(self):
         self.frames = ColumnDataSource(data={}, name="frames")
+        self.poses = ColumnDataSource(data={"x": [], "y": []}, name="poses")
         self.body = ColumnDataSource(data={"xs": [], "ys": []}, name="body")
         self.head = ColumnDataSource(data={"x": [], "y": [], "radius": []}, name="head")
         self.cg = ColumnDataSource(data={"x": [], "y": []}, name="cg")
@@ -173,6 +202,7 @@ class SideView:
     def _callback(self, mode: str) -> CustomJS:
         args = {
             "frames": self.frames,
+            "poses": self.poses,
             "body": self.body,
             "head": self.head,
             "cg": self.cg,
@@ -266,16 +296,13 @@ class SideView:
     def show(self, path: Trajectory, collision: Collision, dive_car: DiveCar) -> None:
         """New frames and scene for a new setting; shows the last frame (head contact)."""
         d_b, tan_a = collision.bonnet_height, collision.tan_alpha
-        frames = body_points(path, d_b)
+        frames, poses = body_points(path, d_b)
         self.frames.data = frames
+        self.poses.data = poses
         last = path.time.size - 1
-        for name in ("body", "head", "cg", "trace", "clock"):
-            source = getattr(self, name)
-            source.data = {
-                key.split(".")[1]: values[last]
-                for key, values in frames.items()
-                if key.startswith(name + ".")
-            }
+        for name, data in frame_data(frames, poses, last).items():
+            getattr(self, name).data = data
+        self.head.data = {**self.head.data, "radius": [path.pedestrian.head_radius]}
         outline = car_outline(collision, dive_car)
         self.car.data = outline["car"]
         self.wheels.data = outline["wheels"]

@@ -53,10 +53,19 @@ def auto_body_size(name: str, stature: float) -> float:
     return scaled_length(reference, stature)
 
 
+class LiveSlider(pn.widgets.FloatSlider):
+    """A FloatSlider whose moves reach the model at once. Panel normally holds the first
+    change of a widget for 50 ms (`_debounce`) before handling it; changes that arrive
+    while one is still pending are merged into it either way, so a fast drag never queues
+    stale values, and without the hold each step costs 50 ms less."""
+
+    _debounce = 0
+
+
 def slider(model: ImpactModel, name: str) -> pn.widgets.FloatSlider:
     """A slider bound to one model param, with the param's label, bounds and doc."""
     parameter = model.param[name]
-    return pn.widgets.FloatSlider.from_param(
+    return LiveSlider.from_param(
         parameter,
         step=STEPS[name],
         sizing_mode="stretch_width",
@@ -70,7 +79,7 @@ class SpeedSlider:
         self.model = model
         self.unit = unit
         low, high = model.param.impact_speed.softbounds
-        self.widget = pn.widgets.FloatSlider(
+        self.widget = LiveSlider(
             label=f"Impact speed ({unit})",
             start=low,
             end=high,

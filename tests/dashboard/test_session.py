@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from panel.io.location import Location
 
-from dashboard.animation import FRAMES
+from dashboard.animation import FRAMES, SEGMENT_POINTS
 from dashboard.session import Dashboard
 from model import ImpactModel
 
@@ -42,8 +42,10 @@ def test_slider_changes_every_plot_and_the_readout(board):
     assert curve(board, "V_t_ratio") == pytest.approx(curves.V_t_ratio, rel=1e-12)
     assert f"{result.C_h:.3f}" in board.readout.object
     frames = board.side_view.frames.data
-    assert len(frames["head.x"]) == FRAMES
-    assert frames["head.x"][-1][0] == pytest.approx(result.C_h, rel=1e-12)
+    assert len(frames["head_x"]) == FRAMES
+    assert frames["head_x"][-1] == pytest.approx(result.C_h, rel=1e-12)
+    assert board.side_view.head.data["x"] == pytest.approx([result.C_h], rel=1e-12)
+    assert len(board.side_view.poses.data["x"]) == FRAMES * SEGMENT_POINTS
 
 
 def test_speed_slider_moves_the_marker_without_recomputing_curves(board):
