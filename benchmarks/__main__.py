@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import platform
 import statistics
+import sys
 import time
 from pathlib import Path
 
@@ -97,26 +98,129 @@ def batch_benchmark() -> tuple[float, float]:
     return batch, loop * BATCH / sample
 
 
+def browser_benchmarks(steps: int) -> list[str]:
+    """Markdown lines: slider-to-redraw latency, drag rate, animation, cold start."""
+    from benchmarks import browser as b
+
+    floor_watch = [f"s{i}" for i in range(5)]
+    pages = {}
+    with b.chromium() as chrome:
+        for name, app, ready, label, watched in (
+            ("bare Bokeh floor (1 slider, 5 plots)", "benchmarks/pages/bokeh_floor.py", "s0",
+             "Impact speed (m/s)", floor_watch),
+            ("same page in Panel", "benchmarks/pages/panel_floor.py", "s0",
+             "Impact speed (m/s)", floor_watch),
+            ("baseline: re-creates its figures", "benchmarks/pages/recreate.py", "curve",
+             "Car mass (kg)", ["curve"]),
+        ):  # fmt: skip
+            with b.served(app) as (url, process, _):
+                b.wait_for_http(url, process)
+                page = b.open_page(chrome, url, ready)
+                pages[name] = b.summary(b.slider_latency(page, label, watched, steps))
+                page.context.close()
+        with b.served("dashboard/app.py") as (url, process, _):
+            b.wait_for_http(url, process)
+            ours = b.dashboard_latency(chrome, url, steps)
+            page = b.open_page(chrome, url, "curve")
+            drag = b.drag_rate(page, "Car mass (kg)", ["curve", "marker", "body"])
+            page.context.close()
+            animation = b.animation_rate(chrome, url)
+        cold = b.cold_start(chrome, "dashboard/app.py")
+    floor = pages["bare Bokeh floor (1 slider, 5 plots)"]["median"]
+    lines = [
+        "## Slider to redraw, in the browser",
+        "",
+        f"Headless Chromium, {steps} keyboard steps per slider; from the keydown to the first",
+        "animation frame at which every plot's and the animation's sources hold the new data.",
+        "",
+        "| page and slider | median | p95 | median / bare-Bokeh floor |",
+        "|---|---|---|---|",
+    ]
+    for name, stats in {**{f"pedimpact: {k}": v for k, v in ours.items()}, **pages}.items():
+        lines.append(
+            f"| {name} | {stats['median']:.0f} ms | {stats['p95']:.0f} ms | "
+            f"{stats['median'] / floor:.2f}× |"
+        )
+    lines += [
+        "",
+        "Targets: median ≤ 80 ms, p95 ≤ 120 ms on each pedimpact slider.",
+        "",
+        f"- Mouse drag on the car-mass slider: {drag:.1f} redraws/s (target ≥ 10).",
+        f"- Animation: {animation['fps']:.0f} frames painted/s during playback (target ≥ 50), "
+        f"{animation['messages']} messages from the browser to the server meanwhile (target 0).",
+        f"- Cold start, `panel serve` launched to first rendered plot: {cold:.1f} s (target ≤ 3 s).",
+        "",
+    ]
+    return lines
+
+
+def load_benchmarks(sessions: int, changes: int) -> list[str]:
+    from benchmarks.browser import summary
+    from benchmarks.load import load_test
+
+    result = load_test(sessions=sessions, changes=changes, rounds=3)
+    stats = summary(result["latencies"]) if result["latencies"] else None
+    per_session = (result["open_mb"] - result["idle_mb"]) / sessions
+    first, last = result["round_mb"][0], result["round_mb"][-1]
+    lines = [
+        "## Load: one `panel serve` process",
+        "",
+        f"{sessions} concurrent sessions (Playwright contexts in one headless Chromium on the",
+        f"same 2 cores as the server), {changes} car-mass changes each, latency timed in the page.",
+        "",
+        f"- Errors: {len(result['errors'])}"
+        + (f" (first: {result['errors'][0][:120]})" if result["errors"] else ""),
+        (
+            f"- Update latency under load: median {stats['median']:.0f} ms, "
+            f"p95 {stats['p95']:.0f} ms over {stats['n']} updates"
+            if stats
+            else "- no updates measured"
+        ),
+        f"- Server memory: {result['idle_mb']:.0f} MB idle, {result['open_mb']:.0f} MB with "
+        f"{sessions} sessions open: {per_session:.2f} MB per session; peak {result['peak_mb']:.0f} MB",
+        f"- Leak test, 3 rounds of {sessions} sessions opened and closed "
+        "(`--check-unused-sessions 500 --unused-session-lifetime 1000`): live sessions after: "
+        f"{result['live_after']}; memory after each round "
+        + ", ".join(f"{mb:.0f} MB" for mb in result["round_mb"])
+        + f" (round 3 is {100 * (last - first) / first:+.1f} % of round 1; target within 10 %)",
+        "",
+    ]
+    return lines
+
+
 def main() -> None:
-    rows = model_benchmarks()
+    what = sys.argv[1] if len(sys.argv) > 1 else "all"
     lines = [
         "# Benchmark results",
         "",
         f"Machine: {machine()}. Written by `make bench` on {time.strftime('%Y-%m-%d')}.",
         "",
-        "Baselines, measured in the same run: for curves and solve, the same calls with a plain",
-        "Python loop over speeds, each a θ scan plus one scipy `brentq` (benchmarks/baseline.py);",
-        "for the batch, a Python loop of `ImpactModel(**row).solve()` (timed on 300 rows and",
-        "scaled). Times are medians.",
-        "",
-        "| what | pedimpact | baseline loop | speed-up | target |",
-        "|---|---|---|---|---|",
     ]
-    for what, ours, base, target in rows:
-        ratio = base / ours
-        lines.append(f"| {what} | {ms(ours)} | {ms(base)} | {ratio:.1f}× | {target} |")
+    if what in ("all", "model"):
+        rows = model_benchmarks()
+        lines += [
+            "## Model",
+            "",
+            "Baselines, measured in the same run: for curves and solve, the same calls with a",
+            "plain Python loop over speeds, each a θ scan plus one scipy `brentq`",
+            "(benchmarks/baseline.py); for the batch, a Python loop of `ImpactModel(**row).solve()`",
+            "(timed on 300 rows and scaled). Times are medians.",
+            "",
+            "| what | pedimpact | baseline loop | speed-up | target |",
+            "|---|---|---|---|---|",
+        ]
+        for name, ours, base, target in rows:
+            lines.append(f"| {name} | {ms(ours)} | {ms(base)} | {base / ours:.1f}× | {target} |")
+        lines.append("")
+        print("\n".join(lines), flush=True)
+    if what in ("all", "browser"):
+        lines += browser_benchmarks(steps=50)
+        print("\n".join(lines[-14:]), flush=True)
+    if what in ("all", "load"):
+        lines += load_benchmarks(sessions=50, changes=20)
     text = "\n".join(lines) + "\n"
-    RESULTS.write_text(text)
+    if what == "all":
+        RESULTS.write_text(text)
     print(text)
 
 

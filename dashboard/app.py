@@ -5,15 +5,9 @@ Each browser session runs this file and so gets its own Dashboard and ImpactMode
 
 import panel as pn
 
-from dashboard.session import Dashboard
+from dashboard.session import session_page
 
 pn.extension(design="bootstrap", notifications=False)
 
-
-def create_app():
-    """A fresh page with its own model, for one session."""
-    return Dashboard().page()
-
-
 if pn.state.served:
-    create_app().servable()
+    session_page().servable()

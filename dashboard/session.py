@@ -9,6 +9,7 @@ place inside one `pn.io.hold()`, so the browser receives one batched message.
 from __future__ import annotations
 
 import io
+import logging
 from pathlib import Path
 
 import panel as pn
@@ -74,8 +75,10 @@ class Dashboard(param.Parameterized):
         self.result = None
         self._curve_inputs = None
         self._pending = False
-        self.model.param.watch(self._input_changed, INPUT_NAMES)
-        self.param.watch(self._display_changed, ["speed_unit", "wrap_mode"])
+        self._watchers = [
+            self.model.param.watch(self._input_changed, INPUT_NAMES),
+            self.param.watch(self._display_changed, ["speed_unit", "wrap_mode"]),
+        ]
         self.refresh()
 
     # --- updating -------------------------------------------------------------------------
@@ -135,6 +138,13 @@ class Dashboard(param.Parameterized):
         with pn.io.hold():
             self.controls.reset()
             self.param.update(speed_unit="m/s", wrap_mode="distance")
+
+    def release(self, *_context) -> None:
+        """Drop what the session holds once its browser is gone (on_session_destroyed)."""
+        self.model.param.unwatch(self._watchers[0])
+        self.param.unwatch(self._watchers[1])
+        self.pins.clear()
+        self.curves = self.result = self.template = None
 
     def csv(self) -> str:
         """The current curves as CSV, with units and inputs in the header."""
@@ -216,3 +226,33 @@ class Dashboard(param.Parameterized):
         )
         self.sync_url()
         return self.template
+
+
+log = logging.getLogger("pedimpact")
+"""Server-side events worth an operator's eye (sessions closing), on stderr."""
+if not log.handlers:
+    _handler = logging.StreamHandler()
+    _handler.setFormatter(logging.Formatter("%(asctime)s %(message)s"))
+    log.addHandler(_handler)
+    log.setLevel(logging.INFO)
+
+
+LIVE_SESSIONS: set[str] = set()
+"""Ids of the sessions of this server process whose page is still held."""
+
+
+def session_page() -> pn.template.BootstrapTemplate:
+    """The page of a new session, with its own model; released when the session ends."""
+    dashboard = Dashboard()
+    context = pn.state.curdoc.session_context if pn.state.curdoc is not None else None
+    if context is not None:
+        LIVE_SESSIONS.add(context.id)
+
+    def destroyed(context) -> None:
+        if context.id in LIVE_SESSIONS:
+            LIVE_SESSIONS.discard(context.id)
+            dashboard.release()
+            log.info("pedimpact: session closed, %d live sessions", len(LIVE_SESSIONS))
+
+    pn.state.on_session_destroyed(destroyed)
+    return dashboard.page()

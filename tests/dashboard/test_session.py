@@ -178,3 +178,12 @@ def test_wrap_mode_switches_between_distance_and_ratio(board):
     board.wrap_mode = "ratio"
     assert curve(board, "wrap") == pytest.approx(ImpactModel().curves().wrap_ratio)
     assert board.plots.figures["wrap"].yaxis[0].axis_label == "WAD / height"
+
+
+def test_release_stops_updates_and_drops_state(board):
+    board.pin()
+    board.release()
+    assert board.pins == [] and board.curves is None
+    before = board.plots.curve.data
+    board.model.car_mass = 1500.0  # no longer watched
+    assert board.plots.curve.data is before
