@@ -148,7 +148,8 @@ def browser_benchmarks(steps: int) -> list[str]:
         f"- Mouse drag on the car-mass slider: {drag:.1f} redraws/s (target ≥ 10).",
         f"- Animation: {animation['fps']:.0f} frames painted/s during playback (target ≥ 50), "
         f"{animation['messages']} messages from the browser to the server meanwhile (target 0).",
-        f"- Cold start, `panel serve` launched to first rendered plot: {cold:.1f} s (target ≤ 3 s).",
+        f"- Cold start, `panel serve` launched to first rendered plot: {cold:.1f} s "
+        "(target ≤ 3 s).",
         "",
     ]
     return lines
@@ -177,7 +178,8 @@ def load_benchmarks(sessions: int, changes: int) -> list[str]:
             else "- no updates measured"
         ),
         f"- Server memory: {result['idle_mb']:.0f} MB idle, {result['open_mb']:.0f} MB with "
-        f"{sessions} sessions open: {per_session:.2f} MB per session; peak {result['peak_mb']:.0f} MB",
+        f"{sessions} sessions open: {per_session:.2f} MB per session; "
+        f"peak {result['peak_mb']:.0f} MB",
         f"- Leak test, 3 rounds of {sessions} sessions opened and closed "
         "(`--check-unused-sessions 500 --unused-session-lifetime 1000`): live sessions after: "
         f"{result['live_after']}; memory after each round "
@@ -203,8 +205,8 @@ def main() -> None:
             "",
             "Baselines, measured in the same run: for curves and solve, the same calls with a",
             "plain Python loop over speeds, each a θ scan plus one scipy `brentq`",
-            "(benchmarks/baseline.py); for the batch, a Python loop of `ImpactModel(**row).solve()`",
-            "(timed on 300 rows and scaled). Times are medians.",
+            "(benchmarks/baseline.py); for the batch, a Python loop of",
+            "`ImpactModel(**row).solve()` (timed on 300 rows and scaled). Times are medians.",
             "",
             "| what | pedimpact | baseline loop | speed-up | target |",
             "|---|---|---|---|---|",
