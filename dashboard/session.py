@@ -235,6 +235,7 @@ if not log.handlers:
     _handler.setFormatter(logging.Formatter("%(asctime)s %(message)s"))
     log.addHandler(_handler)
     log.setLevel(logging.INFO)
+    log.propagate = False  # the server's own handlers would print it twice
 
 
 LIVE_SESSIONS: set[str] = set()
