@@ -84,7 +84,6 @@ CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL = (
     "car_stopped",
     "outside_model",
 )
-STATUSES = (CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL)
 
 
 def check_speeds(speeds) -> np.ndarray:
