@@ -293,8 +293,9 @@ class SideView:
         )
         return fig
 
-    def show(self, path: Trajectory, collision: Collision, dive_car: DiveCar) -> None:
+    def show(self, path: Trajectory, dive_car: DiveCar) -> None:
         """New frames and scene for a new setting; shows the last frame (head contact)."""
+        collision = path.collision
         d_b, tan_a = collision.bonnet_height, collision.tan_alpha
         frames, poses = body_points(path, d_b)
         self.frames.data = frames

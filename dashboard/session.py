@@ -115,7 +115,7 @@ class Dashboard(param.Parameterized):
                 self._curve_inputs = curve_inputs
             else:
                 self.plots.show_marker(self.result, unit, mode)
-            self.side_view.show(path, model.collision(), model.car())
+            self.side_view.show(path, model.car())
             self.readout.object = readout_html(self.result, unit)
             self.alert.object = warnings_html(self.result)
             self.alert.visible = bool(self.result.warnings)

@@ -18,7 +18,8 @@ NO_CONTACT_DURATION = 0.4
 @dataclass(frozen=True)
 class Trajectory:
     """Pose of the body at each time, car frame (origin at the bonnet edge P0, X rearward,
-    Y up) [m, rad, s]; `result` is the model's result at this speed."""
+    Y up) [m, rad, s]; `result` is the model's result at this speed, `collision` the set-up
+    it was computed for."""
 
     time: np.ndarray
     cg_x: np.ndarray
@@ -28,6 +29,7 @@ class Trajectory:
     head_y: np.ndarray
     result: ImpactResult
     pedestrian: Pedestrian
+    collision: Collision
 
 
 def flight_trajectory(
@@ -45,4 +47,4 @@ def flight_trajectory(
     cg_x, cg_y = eq.flight_cg(time, closing, rise, c.h, c.half_width, c.braking)
     theta = omega * time
     head_x, head_y = eq.head_centre(cg_x, cg_y, theta, c.head_arm)
-    return Trajectory(time, cg_x, cg_y, theta, head_x, head_y, result, pedestrian)
+    return Trajectory(time, cg_x, cg_y, theta, head_x, head_y, result, pedestrian, c)
