@@ -2,7 +2,8 @@
 
 `solve_batch` takes any ImpactModel inputs as arrays (or scalars, broadcast) and returns
 every per-speed output for each row, vectorised with numpy; the text inputs
-(`orientation`, `impact_assumption`) and `dive` are one value for the whole batch.
+(`orientation`, `impact_assumption`, `contact`), `dive` and the car `profile` are one value
+for the whole batch.
 """
 
 from __future__ import annotations
@@ -13,9 +14,10 @@ from .anthropometry import pedestrian_from_stature
 from .collision import Collision, DiveCar, build_collision
 from .contact import first_contact_scan
 from .impact import ImpactModel
+from .profile_contact import ProfileSurface
 from .solution import PER_SPEED, evaluate
 
-SCALAR_INPUTS = ("orientation", "impact_assumption", "dive")
+SCALAR_INPUTS = ("orientation", "impact_assumption", "dive", "profile", "contact")
 
 
 def batch_collision(inputs: dict, size: int) -> Collision:
@@ -39,6 +41,12 @@ def batch_collision(inputs: dict, size: int) -> Collision:
         half_width=column("half_width"),
         half_depth=column("half_depth"),
     )
+    profile = values["profile"]
+    if profile is not None:  # the profile sets the bonnet edge and angle
+        values["bonnet_height"], values["bonnet_angle"] = (
+            profile.bonnet_height,
+            profile.nominal_angle,
+        )
     braking = column("braking")
     dive = None
     if values["dive"]:
@@ -63,7 +71,7 @@ def batch_collision(inputs: dict, size: int) -> Collision:
 def solve_batch(**inputs) -> dict[str, np.ndarray]:
     """Outputs for each row of the given inputs (names as ImpactModel's; arrays broadcast
     together; `impact_speed` is the speed of each row [m/s]). Returns the per-speed outputs
-    of ImpactResult as arrays plus `impact_speed`, `status` and `head_contact`."""
+    of ImpactResult as arrays plus `impact_speed`, `status`, `region` and `head_contact`."""
     shapes = [np.shape(v) for k, v in inputs.items() if k not in SCALAR_INPUTS and v is not None]
     shape = np.broadcast_shapes(*shapes) if shapes else ()
     size = int(np.prod(shape)) if shape else 1
@@ -78,9 +86,12 @@ def solve_batch(**inputs) -> dict[str, np.ndarray]:
     ).copy()
     if not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
         raise ValueError("impact speeds must be finite and greater than 0 m/s")
-    out, status = evaluate(collision, speeds, first_contact_scan)
+    profile = flat.get("profile")
+    surface = None if profile is None else ProfileSurface(profile, flat.get("contact", "centre"))
+    out, status = evaluate(collision, speeds, first_contact_scan, surface)
     result = {name: out[name].reshape(shape) for name in PER_SPEED}
     result["impact_speed"] = speeds.reshape(shape)
     result["status"] = status.reshape(shape)
+    result["region"] = out["region"].reshape(shape)
     result["head_contact"] = (status == "contact").reshape(shape)
     return result

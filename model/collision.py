@@ -48,7 +48,8 @@ class Collision:
 
     h: c.g. height above P0; half_width b_w; head_arm d_c; gyration k of the body about
     its c.g.; alpha: secant angle [rad]; bonnet_height d_b; braking μ_c g [m/s²]; stature P_h;
-    impact_assumption, one of IMPACT_ASSUMPTIONS.
+    impact_assumption, one of IMPACT_ASSUMPTIONS; head_radius h_w (used by a car profile's
+    surface contact).
     """
 
     pedestrian_mass: float
@@ -62,6 +63,7 @@ class Collision:
     braking: float
     stature: float
     impact_assumption: str = "paper"
+    head_radius: float = 0.0
 
     def take(self, rows) -> Collision:
         """The collisions of the given rows, for a batch whose fields are arrays."""
@@ -147,4 +149,5 @@ def build_collision(
         braking=braking,
         stature=pedestrian.stature,
         impact_assumption=impact_assumption,
+        head_radius=pedestrian.head_radius,
     )

@@ -10,9 +10,10 @@ from importlib.metadata import PackageNotFoundError, version
 import numpy as np
 
 from .impact import INPUT_UNITS
+from .profile import CarProfile
 from .solution import OUTPUT_UNITS, PER_SPEED, ImpactCurves
 
-CURVE_COLUMNS = ("impact_speed", *PER_SPEED, "status")
+CURVE_COLUMNS = ("impact_speed", *PER_SPEED, "status", "region")
 
 
 def package_version() -> str:
@@ -26,6 +27,8 @@ def describe_inputs(inputs: dict) -> str:
     """'name=value unit' for every input, None shown as 'auto' (scaled with height)."""
     parts = []
     for name, value in inputs.items():
+        if isinstance(value, CarProfile):
+            value = value.name
         shown = "auto" if value is None else f"{value:g}" if isinstance(value, float) else value
         unit = INPUT_UNITS.get(name, "")
         parts.append(f"{name}={shown}" + (f" {unit}" if unit and value is not None else ""))
@@ -67,6 +70,8 @@ def to_json_value(value):
     """A JSON-safe version of an output: NaN → None, numpy → Python."""
     if isinstance(value, np.ndarray):
         return [to_json_value(v) for v in value.tolist()]
+    if isinstance(value, CarProfile):
+        return value.to_dict()
     if isinstance(value, list | tuple):
         return [to_json_value(v) for v in value]
     if isinstance(value, dict):

@@ -23,6 +23,8 @@ from .anthropometry import (
     pedestrian_from_stature,
 )
 from .collision import IMPACT_ASSUMPTIONS, Collision, DiveCar, build_collision
+from .profile import CarProfile
+from .profile_contact import CONTACT_MODES, ProfileSurface
 from .solution import ImpactCurves, ImpactResult, solve_curves, solve_point
 from .trajectory import Trajectory, flight_trajectory
 
@@ -111,6 +113,19 @@ class ImpactModel(param.Parameterized):
         "Impact speed",
         "Car speed V_ci at primary impact",
         softbounds=(1.0, 30.0),
+    )
+    profile = param.ClassSelector(
+        default=None,
+        class_=CarProfile,
+        allow_None=True,
+        doc="The car's side profile (model.profile.CarProfile); None = the paper's secant "
+        "line from bonnet_height at bonnet_angle. A profile sets d_b and α itself.",
+    )
+    contact = param.Selector(
+        default="centre",
+        objects=list(CONTACT_MODES),
+        doc="With a profile: the head 'centre' meets it (as eqs 5-11), or the head's "
+        "'surface' (radius head_radius)",
     )
     impact_assumption = param.Selector(
         default="paper",
@@ -207,13 +222,24 @@ class ImpactModel(param.Parameterized):
         """The car whose dive applies, or None when the dive is off or there is no braking."""
         return self.car() if self.dive and self.braking > 0 else None
 
+    def surface(self) -> ProfileSurface | None:
+        """The car profile as the head meets it, or None for the paper's secant line."""
+        return None if self.profile is None else ProfileSurface(self.profile, self.contact)
+
+    def car_front(self) -> tuple[float, float]:
+        """(d_b [m], α [deg]) before the dive: the inputs, or those of the profile."""
+        if self.profile is None:
+            return self.bonnet_height, self.bonnet_angle
+        return self.profile.bonnet_height, self.profile.nominal_angle
+
     def collision(self) -> Collision:
         """The collision set up for the equations (after the dive)."""
+        bonnet_height, bonnet_angle = self.car_front()
         return build_collision(
             self.pedestrian(),
             car_mass=self.car_mass,
-            bonnet_height=self.bonnet_height,
-            bonnet_angle=math.radians(self.bonnet_angle),
+            bonnet_height=bonnet_height,
+            bonnet_angle=math.radians(bonnet_angle),
             braking=self.braking,
             dive_car=self.dive_car(),
             impact_assumption=self.impact_assumption,
@@ -221,16 +247,19 @@ class ImpactModel(param.Parameterized):
 
     def solve(self, speed: float | None = None) -> ImpactResult:
         """Outputs at one impact speed [m/s] (default: the `impact_speed` input)."""
-        return solve_point(self.collision(), self.impact_speed if speed is None else speed)
+        speed = self.impact_speed if speed is None else speed
+        return solve_point(self.collision(), speed, surface=self.surface())
 
     def curves(self, speeds=None) -> ImpactCurves:
         """Outputs over many impact speeds [m/s] (default: 2–25 m/s)."""
-        return solve_curves(self.collision(), DEFAULT_SPEEDS if speeds is None else speeds)
+        speeds = DEFAULT_SPEEDS if speeds is None else speeds
+        return solve_curves(self.collision(), speeds, surface=self.surface())
 
     def trajectory(self, speed: float | None = None, frames: int = 90) -> Trajectory:
         """The flight sampled at `frames` times from impact to head contact [m, s, rad]."""
         collision = self.collision()
-        result = solve_point(collision, self.impact_speed if speed is None else speed)
+        speed = self.impact_speed if speed is None else speed
+        result = solve_point(collision, speed, surface=self.surface())
         return flight_trajectory(collision, self.pedestrian(), result, frames)
 
 

@@ -3,12 +3,16 @@
 `primary_impulse` solves the impact as a linear system (momentum, angular momentum about
 the c.g., the contact constraints of each impact assumption) instead of using eqs 1–4.
 `simulate_flight` integrates the free flight numerically (scipy `solve_ivp`) in the car
-frame, with a terminal event when the head centre meets the secant line, instead of using
-eqs 5–11. Unlike the closed form it also follows the flight after a braked car stops.
+frame, with a terminal event when the head centre meets the secant line (or, given a car
+profile, when the head comes within its contact radius of the profile, by brute-force
+distances in `profile_gap`), instead of using eqs 5–11 and the profile envelope. Unlike the
+closed form it also follows the flight after a braked car stops.
 """
 
 from __future__ import annotations
 
+import itertools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,6 +20,7 @@ from scipy.integrate import solve_ivp
 
 from .collision import Collision
 from .equations import G
+from .profile_contact import ProfileSurface
 
 
 @dataclass(frozen=True)
@@ -80,9 +85,29 @@ class Flight:
     car_stopped: bool
 
 
-def simulate_flight(c: Collision, impact_speed: float, max_angle: float = 2 * np.pi) -> Flight:
+def profile_gap(points, x: float, y: float, radius: float) -> float:
+    """Signed distance of (x, y) from the solid below the polyline `points` (m), less
+    `radius` [m]: the nearest point of every segment, and below the surface when a ray
+    straight up crosses the polyline an odd number of times."""
+    nearest, crossings = math.inf, 0
+    for (ax, ay), (bx, by) in itertools.pairwise(points):
+        dx, dy = bx - ax, by - ay
+        u = min(1.0, max(0.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
+        nearest = min(nearest, math.hypot(x - ax - u * dx, y - ay - u * dy))
+        if min(ax, bx) <= x < max(ax, bx) and ay + (x - ax) * dy / dx > y:
+            crossings += 1
+    return (-nearest if crossings % 2 else nearest) - radius
+
+
+def simulate_flight(
+    c: Collision,
+    impact_speed: float,
+    max_angle: float = 2 * np.pi,
+    surface: ProfileSurface | None = None,
+) -> Flight:
     """Integrate the flight from the primary impact until the head centre meets the secant
-    line Y = X tanα, within `max_angle` of body rotation. Car frame: X rearward, Y up."""
+    line Y = X tanα (or the head meets the car profile of `surface`, pitched by the dive),
+    within `max_angle` of body rotation. Car frame: origin P0, X rearward, Y up."""
     impulse = primary_impulse(c, impact_speed)
     omega, d_c, tan_a = impulse.omega, c.head_arm, c.tan_alpha
     stop_time = impulse.car_speed / c.braking if c.braking > 0 else np.inf
@@ -98,6 +123,14 @@ def simulate_flight(c: Collision, impact_speed: float, max_angle: float = 2 * np
     def above_line(t, y):
         x, y_head = head(t, y)
         return y_head - x * tan_a
+
+    if surface is not None:
+        pitch = c.alpha - math.radians(surface.profile.nominal_angle)
+        points = surface.profile.placed(pitch).tolist()
+        radius = surface.radius(c)
+
+        def above_line(t, y):
+            return profile_gap(points, *head(t, y), radius)
 
     above_line.terminal, above_line.direction = True, -1
     end = max_angle / omega

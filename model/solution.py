@@ -16,6 +16,7 @@ import numpy as np
 from . import equations as eq
 from .collision import Collision
 from .contact import MAX_ANGLE, first_contact_angle
+from .profile_contact import ProfileSurface
 
 OUTPUT_UNITS = {
     "impact_speed": "m/s",
@@ -25,6 +26,7 @@ OUTPUT_UNITS = {
     "C_h": "m",
     "wrap_distance": "m",
     "wrap_ratio": "1",
+    "secant_wrap_distance": "m",
     "V_ph": "m/s",
     "V_pv": "m/s",
     "omega": "rad/s",
@@ -45,8 +47,11 @@ OUTPUT_DESCRIPTIONS = {
     "theta_deg": "body rotation from vertical at head contact θ",
     "t_hc": "time from primary impact to head contact (eq 5)",
     "C_h": "horizontal distance from bonnet edge to head centre at contact (eq 7)",
-    "wrap_distance": "wrap-around distance, ground to head contact (eq 8)",
+    "wrap_distance": "wrap-around distance, ground to head contact (eq 8; along the "
+    "surface for a car profile)",
     "wrap_ratio": "wrap-around distance / pedestrian height (eq 8)",
+    "secant_wrap_distance": "wrap-around distance over the straight secant line to the "
+    "contact point (eq 8)",
     "V_ph": "pedestrian c.g. horizontal speed after impact (eq 1)",
     "V_pv": "pedestrian c.g. upward speed after impact (eq 4)",
     "omega": "body angular velocity after impact (eq 3)",
@@ -67,6 +72,7 @@ PER_SPEED = (
     "C_h",
     "wrap_distance",
     "wrap_ratio",
+    "secant_wrap_distance",
     "V_ph",
     "V_pv",
     "omega",
@@ -76,7 +82,10 @@ PER_SPEED = (
     "V_t",
     "V_t_ratio",
 )
-"""Outputs that vary with impact speed, in the order they are reported."""
+"""Numeric outputs that vary with impact speed, in the order they are reported."""
+
+SECANT_REGION, NO_REGION = "secant", "none"
+"""`region` of a contact on the paper's secant line, and where there is no contact."""
 
 CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL = (
     "contact",
@@ -96,18 +105,26 @@ def check_speeds(speeds) -> np.ndarray:
     return speeds
 
 
-def evaluate(c: Collision, speeds: np.ndarray, first_contact=first_contact_angle):
-    """All per-speed outputs as arrays, and the status of each speed.
+def evaluate(
+    c: Collision,
+    speeds: np.ndarray,
+    first_contact=first_contact_angle,
+    surface: ProfileSurface | None = None,
+):
+    """All per-speed outputs as arrays (numeric ones, and `region`), and each speed's status.
 
     Element-wise: `c` is one collision evaluated at many speeds (first_contact_angle), or a
-    batch of collisions, one per speed (first_contact_scan). Returns (outputs, status).
+    batch of collisions, one per speed (first_contact_scan). With a `surface` (a car
+    profile) the first contact is found numerically on it instead of on the secant line.
+    Returns (outputs, status).
     """
     inside = np.broadcast_to(c.h > 0, speeds.shape)
     if not inside.any():
         nan = np.full(speeds.shape, np.nan)
-        return {name: nan for name in PER_SPEED}, np.full(speeds.shape, OUTSIDE_MODEL, "U16")
+        out = {name: nan for name in PER_SPEED} | {"region": np.full(speeds.shape, NO_REGION)}
+        return out, np.full(speeds.shape, OUTSIDE_MODEL, "U16")
     if not inside.all():
-        return _evaluate_inside(c, speeds, inside, first_contact)
+        return _evaluate_inside(c, speeds, inside, first_contact, surface)
     k, h, b_w, b, d_c = c.impact_gyration, c.h, c.half_width, c.lift_arm, c.head_arm
     V_ph = eq.pedestrian_horizontal_velocity(speeds, k, h, *c.masses)
     omega = eq.angular_velocity(speeds, k, h, *c.masses)
@@ -117,10 +134,15 @@ def evaluate(c: Collision, speeds: np.ndarray, first_contact=first_contact_angle
         "omega": omega,
         "V_r": eq.closing_speed(speeds, k, h, *c.masses),
     }
-    theta = first_contact(c, speeds)
-    t_hc = eq.head_contact_time(
-        eq.contact_numerator(theta, h, b, b_w, d_c, c.tan_alpha), c.braking, c.tan_alpha
-    )
+    if surface is None:
+        theta = first_contact(c, speeds)
+        t_hc = eq.head_contact_time(
+            eq.contact_numerator(theta, h, b, b_w, d_c, c.tan_alpha), c.braking, c.tan_alpha
+        )
+        starts_inside = np.zeros(speeds.shape, bool)
+    else:
+        theta, starts_inside = surface.first_contact(c, speeds)
+        t_hc = theta / omega  # θ = ωt; on the secant line this is eq 5
     status = np.where(np.isnan(theta), NO_CONTACT, CONTACT).astype("U16")
     if np.any(c.braking > 0):
         with np.errstate(over="ignore", divide="ignore"):  # no braking never stops the car
@@ -131,33 +153,42 @@ def evaluate(c: Collision, speeds: np.ndarray, first_contact=first_contact_angle
             (status == NO_CONTACT) & (revolution_time >= stop_time)
         )
         status[stopped] = CAR_STOPPED
-        theta = np.where(stopped, np.nan, theta)
-        t_hc = np.where(stopped, np.nan, t_hc)
+    status[starts_inside] = OUTSIDE_MODEL
+    lost = status != CONTACT
+    theta, t_hc = np.where(lost, np.nan, theta), np.where(lost, np.nan, t_hc)
     C_h = eq.head_contact_distance(theta, t_hc, h, b_w, d_c, c.braking)
     V_rh = eq.head_velocity_rearward(omega, theta, t_hc, h, d_c, c.braking)
     V_rv = eq.head_velocity_downward(omega, theta, t_hc, b, d_c)
     V_t = eq.head_impact_speed(V_rh, V_rv)
-    wrap = eq.wrap_around_distance(C_h, c.bonnet_height, c.alpha)
-    out |= {
+    if surface is None:
+        wrap = eq.wrap_around_distance(C_h, c.bonnet_height, c.alpha)
+        where = {
+            "region": np.where(lost, NO_REGION, SECANT_REGION),
+            "wrap_distance": wrap,
+            "secant_wrap_distance": wrap,
+        }
+    else:
+        where = surface.locate(c, theta, speeds)
+    out |= where | {
         "theta": theta,
         "theta_deg": np.degrees(theta),
         "t_hc": t_hc,
         "C_h": C_h,
-        "wrap_distance": wrap,
-        "wrap_ratio": wrap / c.stature,
+        "wrap_ratio": where["wrap_distance"] / c.stature,
         "V_rh": V_rh,
         "V_rv": V_rv,
         "V_t": V_t,
         "V_t_ratio": V_t / speeds,
     }
-    return {name: out[name] for name in PER_SPEED}, status
+    return {name: out[name] for name in (*PER_SPEED, "region")}, status
 
 
-def _evaluate_inside(c: Collision, speeds, inside, first_contact):
+def _evaluate_inside(c: Collision, speeds, inside, first_contact, surface):
     """evaluate() for a batch in which some collisions are outside the model (h ≤ 0)."""
     rows = np.nonzero(inside)[0]
-    part, part_status = evaluate(c.take(rows), speeds[rows], first_contact)
+    part, part_status = evaluate(c.take(rows), speeds[rows], first_contact, surface)
     out = {name: np.full(speeds.shape, np.nan) for name in PER_SPEED}
+    out["region"] = np.full(speeds.shape, NO_REGION, dtype=part["region"].dtype)
     for name, values in part.items():
         out[name][rows] = values
     status = np.full(speeds.shape, OUTSIDE_MODEL, "U16")
@@ -171,7 +202,9 @@ def _speed_span(speeds: np.ndarray, mask: np.ndarray) -> str:
     return f"at {low:.3g} m/s" if low == high else f"from {low:.3g} to {high:.3g} m/s"
 
 
-def explain(c: Collision, speeds: np.ndarray, status: np.ndarray) -> list[str]:
+def explain(
+    c: Collision, speeds: np.ndarray, status: np.ndarray, surface: ProfileSurface | None = None
+) -> list[str]:
     """Plain-language sentences for every status other than contact."""
     if not c.in_domain:
         return [
@@ -182,7 +215,12 @@ def explain(c: Collision, speeds: np.ndarray, status: np.ndarray) -> list[str]:
     no_contact = status == NO_CONTACT
     if no_contact.any():
         span = _speed_span(speeds, no_contact)
-        if not c.line_reachable:
+        if surface is not None:
+            sentences.append(
+                f"No head contact {span}: the head passes over or in front of the car's "
+                f"profile ({surface.profile.name}) without touching it within one revolution."
+            )
+        elif not c.line_reachable:
             sentences.append(
                 f"No head contact {span}: braking at {c.braking:.3g} m/s² pulls the pedestrian "
                 "forwards faster than gravity brings the head down onto a bonnet line at "
@@ -199,13 +237,20 @@ def explain(c: Collision, speeds: np.ndarray, status: np.ndarray) -> list[str]:
             f"The car stops before the head reaches it {_speed_span(speeds, stopped)}: outside "
             "this model, which assumes the car is still braking at head contact."
         )
+    if np.any(status == OUTSIDE_MODEL):
+        sentences.append(
+            "The pedestrian's head starts inside the car's profile: outside this model, which "
+            "needs the head above the car at the primary impact."
+        )
     return sentences
 
 
 @dataclass(frozen=True)
 class ImpactResult:
     """The model's outputs at one impact speed (SI units; angles in rad, `theta_deg` and
-    `bonnet_angle` in degrees). See OUTPUT_UNITS and OUTPUT_DESCRIPTIONS."""
+    `bonnet_angle` in degrees). See OUTPUT_UNITS and OUTPUT_DESCRIPTIONS. `region` is where
+    the head strikes: a profile's segment name (bonnet, windscreen, roof, bumper), 'secant'
+    on the paper's straight line, 'none' without contact."""
 
     impact_speed: float
     theta: float
@@ -214,6 +259,7 @@ class ImpactResult:
     C_h: float
     wrap_distance: float
     wrap_ratio: float
+    secant_wrap_distance: float
     V_ph: float
     V_pv: float
     omega: float
@@ -224,6 +270,7 @@ class ImpactResult:
     V_t_ratio: float
     head_contact: bool
     status: str
+    region: str
     bonnet_height: float
     bonnet_angle: float
     h: float
@@ -246,6 +293,7 @@ class ImpactCurves:
     C_h: np.ndarray
     wrap_distance: np.ndarray
     wrap_ratio: np.ndarray
+    secant_wrap_distance: np.ndarray
     V_ph: np.ndarray
     V_pv: np.ndarray
     omega: np.ndarray
@@ -256,6 +304,7 @@ class ImpactCurves:
     V_t_ratio: np.ndarray
     head_contact: np.ndarray
     status: np.ndarray
+    region: np.ndarray
     bonnet_height: float
     bonnet_angle: float
     h: float
@@ -266,10 +315,16 @@ class ImpactCurves:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
-def solve_curves(c: Collision, speeds, first_contact=first_contact_angle) -> ImpactCurves:
-    """Evaluate the collision over the given impact speeds [m/s]."""
+def solve_curves(
+    c: Collision,
+    speeds,
+    first_contact=first_contact_angle,
+    surface: ProfileSurface | None = None,
+) -> ImpactCurves:
+    """Evaluate the collision over the given impact speeds [m/s] (on a car profile's
+    `surface` when given, else on the secant line)."""
     speeds = check_speeds(speeds)
-    out, status = evaluate(c, speeds, first_contact)
+    out, status = evaluate(c, speeds, first_contact, surface)
     return ImpactCurves(
         impact_speed=speeds,
         **out,
@@ -278,18 +333,24 @@ def solve_curves(c: Collision, speeds, first_contact=first_contact_angle) -> Imp
         bonnet_height=c.bonnet_height,
         bonnet_angle=math.degrees(c.alpha),
         h=c.h,
-        warnings=explain(c, speeds, status),
+        warnings=explain(c, speeds, status, surface),
     )
 
 
-def solve_point(c: Collision, speed: float, first_contact=first_contact_angle) -> ImpactResult:
+def solve_point(
+    c: Collision,
+    speed: float,
+    first_contact=first_contact_angle,
+    surface: ProfileSurface | None = None,
+) -> ImpactResult:
     """Evaluate the collision at one impact speed [m/s]."""
-    curves = solve_curves(c, [speed], first_contact)
+    curves = solve_curves(c, [speed], first_contact, surface)
     values = {name: float(getattr(curves, name)[0]) for name in ("impact_speed", *PER_SPEED)}
     return ImpactResult(
         **values,
         head_contact=bool(curves.head_contact[0]),
         status=str(curves.status[0]),
+        region=str(curves.region[0]),
         bonnet_height=curves.bonnet_height,
         bonnet_angle=curves.bonnet_angle,
         h=curves.h,

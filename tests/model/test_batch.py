@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from model import ImpactModel
-from model.batch import solve_batch
+from model.batch import SCALAR_INPUTS, solve_batch
 from model.solution import PER_SPEED
 
 from .test_properties import INPUTS
@@ -16,7 +16,7 @@ from .test_properties import INPUTS
 NUMERIC = [
     name
     for name in ImpactModel.param
-    if name not in ("name", "orientation", "impact_assumption", "dive")
+    if name not in ("name", "orientation", "impact_assumption", "dive", "profile", "contact")
 ]
 
 
@@ -36,7 +36,7 @@ def assert_rows_match(batch, models):
 def test_batch_rows_equal_single_solves(rows):
     """Random rows over the full input bounds (one orientation, assumption and dive per
     batch, as the batch API requires)."""
-    shared = {name: rows[0][name] for name in ("orientation", "impact_assumption", "dive")}
+    shared = {name: rows[0][name] for name in SCALAR_INPUTS}
     rows = [{**row, **shared} for row in rows]
     columns = {}
     for name in NUMERIC:

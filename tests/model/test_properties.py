@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 from model import ImpactModel
 from model.impact import Quantity
+from model.profile_io import shipped_profiles
 from model.simulate import simulate_flight
 from model.solution import PER_SPEED
 
@@ -25,6 +26,8 @@ def _strategy(parameter):
         return st.none() | value if parameter.allow_None else value
     if isinstance(parameter, param.Selector):
         return st.sampled_from(parameter.objects)
+    if isinstance(parameter, param.ClassSelector):  # the car profile
+        return st.sampled_from([None, *shipped_profiles().values()])
     return st.booleans()
 
 
@@ -78,13 +81,13 @@ def test_curves_agree_with_solve(inputs, speeds):
 @settings(max_examples=200)
 @given(INPUTS)
 def test_first_contact_matches_the_integrated_flight(inputs):
-    """Over the whole input space, the closed-form first root is where the integrated flight
-    first meets the line."""
+    """Over the whole input space, the closed-form first root (or the profile contact) is
+    where the integrated flight first meets the line (or the profile)."""
     model = ImpactModel(**inputs)
     result = model.solve()
     if result.status == "outside_model":
         return
-    flight = simulate_flight(model.collision(), model.impact_speed)
+    flight = simulate_flight(model.collision(), model.impact_speed, surface=model.surface())
     if result.head_contact:
         assert flight.contact and not flight.car_stopped
         assert np.isclose(result.theta, flight.theta, rtol=1e-7)
