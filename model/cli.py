@@ -1,4 +1,4 @@
-"""Command line: ``python -m model solve|curves [--input-name VALUE ...]``.
+"""Command line: ``python -m model solve|curves|reconstruct [--input-name VALUE ...]``.
 
 Flags are the ImpactModel input names with dashes; ``--help`` lists each with its unit and
 default. A bad value exits with status 2 and one line on stderr.
@@ -16,6 +16,9 @@ import param
 
 from .export import curves_to_csv, to_json_value
 from .impact import ImpactModel, Quantity
+from .profile import ProfileError
+from .profile_io import load_profile, shipped_profiles
+from .reconstruct import add_reconstruct_command, run_reconstruct
 from .solution import OUTPUT_DESCRIPTIONS, OUTPUT_UNITS, PER_SPEED
 
 MAX_SPEEDS = 100_000
@@ -60,8 +63,23 @@ def parse_speeds(text: str) -> np.ndarray:
     return speeds
 
 
+def _profile(text: str):
+    try:
+        return load_profile(text)
+    except ProfileError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
 def _add_input_flags(parser: argparse.ArgumentParser) -> None:
     group = parser.add_argument_group("model inputs (SI units, angles in degrees)")
+    group.add_argument(
+        "--profile",
+        type=_profile,
+        metavar="NAME|FILE",
+        help="a car side profile instead of the secant line: a shipped one "
+        f"({', '.join(shipped_profiles())}) or a .csv/.json file; it sets the bonnet height "
+        "and angle",
+    )
     for name, parameter in ImpactModel.param.objects().items():
         if name == "name":
             continue
@@ -116,6 +134,7 @@ def build_parser() -> argparse.ArgumentParser:
     style.add_argument("--csv", action="store_true", help="print CSV (the default)")
     style.add_argument("--json", action="store_true", help="print one JSON object")
     _add_input_flags(curves)
+    add_reconstruct_command(commands)
     return parser
 
 
@@ -139,6 +158,7 @@ def _format_table(result) -> str:
         shown = "—" if math.isnan(value) else f"{value:.4g}"
         lines.append(f"{name:>14} = {shown:>8} {OUTPUT_UNITS[name]:<6} {OUTPUT_DESCRIPTIONS[name]}")
     lines.append(f"{'head_contact':>14} = {result.head_contact}")
+    lines.append(f"{'region':>14} = {result.region}")
     lines.extend(f"warning: {sentence}" for sentence in result.warnings)
     return "\n".join(lines)
 
@@ -146,6 +166,8 @@ def _format_table(result) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command == "reconstruct":
+        return run_reconstruct(args)
     inputs = {
         name: value
         for name, value in vars(args).items()
