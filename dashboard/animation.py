@@ -15,9 +15,19 @@ from bokeh.models import Button, ColumnDataSource, CustomJS, Range1d, Slider
 from bokeh.plotting import figure
 
 from model.collision import Collision, DiveCar
+from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
-from .style import CAR_FILL, CURRENT, FONT, MARKER, OKABE_ITO, add_legend, style_figure
+from .style import (
+    CAR_FILL,
+    CURRENT,
+    FONT,
+    MARKER,
+    OKABE_ITO,
+    REGION_COLOURS,
+    add_legend,
+    style_figure,
+)
 
 FRAMES = 121
 """Frames per flight; played over PLAY_SECONDS whatever the flight time (slow motion)."""
@@ -152,9 +162,18 @@ def clock_text(time: float, total: float, path: Trajectory) -> str:
     return f"t = {time * 1e3:.0f} ms of {total * 1e3:.0f} ms, shown {slow:.0f}× slower{suffix}"
 
 
-def car_outline(c: Collision, dive_car: DiveCar) -> dict:
-    """A schematic car whose bonnet top is the secant line, in display coordinates [m]."""
+def car_outline(c: Collision, dive_car: DiveCar, surface: ProfileSurface | None) -> dict:
+    """The car in display coordinates [m]: a schematic car whose bonnet top is the secant
+    line, or the dived profile closed down to sill height."""
     d_b, tan_a = c.bonnet_height, c.tan_alpha
+    wheels = {"x": [dive_car.overhang, dive_car.overhang + dive_car.wheelbase]}
+    wheels["y"] = [WHEEL_RADIUS] * 2
+    if surface is not None:
+        points = profile_points(c, surface)
+        x, y = points[:, 0].tolist(), points[:, 1].tolist()
+        x += [x[-1], x[0]]
+        y += [0.30, min(y[0], 0.22)]
+        return {"car": {"x": x, "y": y}, "wheels": wheels}
     bonnet_end = 1.3
     screen_y = d_b + bonnet_end * tan_a
     roof_y = max(1.42, screen_y + 0.25)
@@ -162,8 +181,38 @@ def car_outline(c: Collision, dive_car: DiveCar) -> dict:
     y = [0.22, 0.42, d_b, screen_y, roof_y, roof_y, 0.95]
     x += [bonnet_end + 2.7, 0.06]
     y += [0.22, 0.22]
-    wheels = [dive_car.overhang, dive_car.overhang + dive_car.wheelbase]
-    return {"car": {"x": x, "y": y}, "wheels": {"x": wheels, "y": [WHEEL_RADIUS] * 2}}
+    return {"car": {"x": x, "y": y}, "wheels": wheels}
+
+
+def profile_points(c: Collision, surface: ProfileSurface) -> np.ndarray:
+    """The profile after the dive in display coordinates (x from P0, y above ground) [m]."""
+    pitch = c.alpha - np.radians(surface.profile.nominal_angle)
+    return surface.profile.placed(pitch) + np.array([0.0, c.bonnet_height])
+
+
+def region_lines(points: np.ndarray, segments, struck: str) -> dict:
+    """One line per run of segments of the same region, the struck one thick, with a label
+    above its middle: columns of the `regions` and `region_labels` sources."""
+    runs, start = [], 0
+    for k in range(1, len(segments) + 1):
+        if k == len(segments) or segments[k] != segments[start]:
+            runs.append((segments[start], start, k))
+            start = k
+    lines = {"xs": [], "ys": [], "colour": [], "width": []}
+    labels = {"x": [], "y": [], "text": [], "colour": []}
+    for name, first, stop in runs:
+        part = points[first : stop + 1]
+        lines["xs"].append(part[:, 0].tolist())
+        lines["ys"].append(part[:, 1].tolist())
+        lines["colour"].append(REGION_COLOURS[name])
+        lines["width"].append(9 if name == struck else 4)
+        if name != "bumper":
+            middle = part.mean(axis=0)
+            labels["x"].append(float(middle[0]))
+            labels["y"].append(float(middle[1]))
+            labels["text"].append(name)
+            labels["colour"].append("#000000" if name == struck else "#4D4D4D")
+    return {"regions": lines, "region_labels": labels}
 
 
 class SideView:
@@ -182,6 +231,12 @@ class SideView:
         self.secant = ColumnDataSource(data={"x": [], "y": []}, name="secant")
         self.wrap = ColumnDataSource(data={"x": [], "y": []}, name="wrap")
         self.contact = ColumnDataSource(data={"x": [], "y": [], "text": []}, name="contact")
+        self.regions = ColumnDataSource(
+            data={"xs": [], "ys": [], "colour": [], "width": []}, name="regions"
+        )
+        self.region_labels = ColumnDataSource(
+            data={"x": [], "y": [], "text": [], "colour": []}, name="region-labels"
+        )
         self.figure = self._figure()
         self.slider = Slider(
             start=0,
@@ -236,6 +291,18 @@ class SideView:
         )
         fig.circle(
             "x", "y", radius=WHEEL_RADIUS, source=self.wheels, fill_color="#4D4D4D", line_alpha=0
+        )
+        fig.multi_line("xs", "ys", source=self.regions, line_color="colour", line_width="width")
+        fig.text(
+            "x",
+            "y",
+            text="text",
+            source=self.region_labels,
+            text_color="colour",
+            text_font_size="13px",
+            text_font=value(FONT),
+            text_align="center",
+            y_offset=-10,
         )
         secant = fig.line(
             "x",
@@ -293,8 +360,11 @@ class SideView:
         )
         return fig
 
-    def show(self, path: Trajectory, dive_car: DiveCar) -> None:
-        """New frames and scene for a new setting; shows the last frame (head contact)."""
+    def show(
+        self, path: Trajectory, dive_car: DiveCar, surface: ProfileSurface | None = None
+    ) -> None:
+        """New frames and scene for a new setting (on the car profile of `surface`, if
+        any); shows the last frame (head contact)."""
         collision = path.collision
         d_b, tan_a = collision.bonnet_height, collision.tan_alpha
         frames, poses = body_points(path, d_b)
@@ -304,18 +374,56 @@ class SideView:
         for name, data in frame_data(frames, poses, last).items():
             getattr(self, name).data = data
         self.head.data = {**self.head.data, "radius": [path.pedestrian.head_radius]}
-        outline = car_outline(collision, dive_car)
+        outline = car_outline(collision, dive_car, surface)
         self.car.data = outline["car"]
         self.wheels.data = outline["wheels"]
         result = path.result
-        reach = max(1.3, result.C_h + 0.3) if result.head_contact else 1.3
-        self.secant.data = {"x": [0.0, reach], "y": [d_b, d_b + reach * tan_a]}
-        if result.head_contact:
-            contact_y = d_b + result.C_h * tan_a
-            self.wrap.data = {"x": [0.0, 0.0, result.C_h], "y": [0.0, d_b, contact_y]}
-            label = f"head contact: C_h {result.C_h:.2f} m, WAD {result.wrap_distance:.2f} m"
-            self.contact.data = {"x": [result.C_h], "y": [contact_y], "text": [label]}
-        else:
-            self.wrap.data = {"x": [], "y": []}
-            self.contact.data = {"x": [], "y": [], "text": []}
+        scene = (
+            secant_scene(result, d_b, tan_a)
+            if surface is None
+            else profile_scene(result, collision, surface)
+        )
+        for name, data in scene.items():
+            getattr(self, name).data = data
         self.slider.update(end=last if last > 0 else 1, value=last)
+
+
+NO_CONTACT_SCENE = {"wrap": {"x": [], "y": []}, "contact": {"x": [], "y": [], "text": []}}
+
+
+def secant_scene(result, d_b: float, tan_a: float) -> dict[str, dict]:
+    """Secant line, wrap-around path and contact label on the paper's straight bonnet."""
+    reach = max(1.3, result.C_h + 0.3) if result.head_contact else 1.3
+    scene = {
+        "secant": {"x": [0.0, reach], "y": [d_b, d_b + reach * tan_a]},
+        "regions": {"xs": [], "ys": [], "colour": [], "width": []},
+        "region_labels": {"x": [], "y": [], "text": [], "colour": []},
+    }
+    if not result.head_contact:
+        return scene | NO_CONTACT_SCENE
+    contact_y = d_b + result.C_h * tan_a
+    label = f"head contact: C_h {result.C_h:.2f} m, WAD {result.wrap_distance:.2f} m"
+    return scene | {
+        "wrap": {"x": [0.0, 0.0, result.C_h], "y": [0.0, d_b, contact_y]},
+        "contact": {"x": [result.C_h], "y": [contact_y], "text": [label]},
+    }
+
+
+def profile_scene(result, c: Collision, surface: ProfileSurface) -> dict[str, dict]:
+    """Coloured regions, wrap-around path along the surface, the secant to the contact
+    point and the contact label on a car profile."""
+    points = profile_points(c, surface)
+    scene = region_lines(points, surface.profile.segments, result.region)
+    if not result.head_contact:
+        end = points[surface.profile.p0_index + 1]
+        secant = {"x": [0.0, float(end[0])], "y": [c.bonnet_height, float(end[1])]}
+        return scene | NO_CONTACT_SCENE | {"secant": secant}
+    segment, point = surface.contact_point(c, result.theta, result.impact_speed)
+    x, y = float(point[0]), float(point[1] + c.bonnet_height)
+    path = np.vstack([[points[0, 0], 0.0], points[: segment + 1], [x, y]])
+    label = f"{result.region}: C_h {result.C_h:.2f} m, WAD {result.wrap_distance:.2f} m"
+    return scene | {
+        "secant": {"x": [0.0, x], "y": [c.bonnet_height, y]},
+        "wrap": {"x": path[:, 0].tolist(), "y": path[:, 1].tolist()},
+        "contact": {"x": [x], "y": [y], "text": [label]},
+    }

@@ -13,8 +13,10 @@ from model.anthropometry import (
     REFERENCE_HEAD_RADIUS,
     scaled_length,
 )
-from model.presets import car_presets, preset_inputs
+from model.presets import car_presets, preset_inputs, preset_profile
+from model.profile_io import shipped_profiles
 
+from .car_shape import CarShape
 from .units import speed_from, speed_in
 
 DEFAULT_PRESET = "1980s saloon (paper)"
@@ -212,9 +214,21 @@ class Controls:
             car_presets()[DEFAULT_PRESET]["note"], css_classes=["note"], margin=(0, 10)
         )
         self.preset.param.watch(self._preset_changed, "value")
+        self.car_shape = CarShape(model)
+        self.car_shape.bind_bonnet_sliders(
+            [self.sliders["bonnet_height"], self.sliders["bonnet_angle"]]
+        )
+        self.car_shape.param.watch(self._shape_changed, "shape")
+
+    def _shape_changed(self, event) -> None:
+        """A shipped profile brings its class's preset (mass, dive car), and so its wheels."""
+        for name in car_presets():
+            if shipped_profiles()[preset_profile(name)].name == event.new:
+                self.preset.value = name
 
     def _preset_changed(self, event) -> None:
         self.model.param.update(preset_inputs(event.new))
+        self.car_shape.choose(shipped_profiles()[preset_profile(event.new)].name)
         self.preset_note.object = car_presets()[event.new]["note"]
 
     def reset(self) -> None:
@@ -226,6 +240,7 @@ class Controls:
         }
         self.model.param.update(defaults)
         self.body.reset()
+        self.car_shape.reset()
         self.preset.value = DEFAULT_PRESET
 
     def panel(self, unit_switch, wrap_switch, buttons) -> pn.Column:
@@ -247,9 +262,17 @@ class Controls:
             collapsed=True,
             sizing_mode="stretch_width",
         )
+        profile = pn.Card(
+            self.car_shape.panel(),
+            title="Car profile: head contact, your own car",
+            collapsed=True,
+            sizing_mode="stretch_width",
+        )
         return pn.Column(
             self.preset,
             self.preset_note,
+            self.car_shape.select,
+            profile,
             self.speed.widget,
             s["car_mass"],
             s["bonnet_height"],

@@ -5,15 +5,19 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from bokeh.core.properties import value
 from bokeh.models import ColumnDataSource, HoverTool, Range1d, Span
 from bokeh.plotting import figure
 
 from model import ImpactCurves, ImpactResult
 
-from .style import CURRENT, MARKER, SHADE, add_legend, style_figure
+from .style import CURRENT, FONT, MARKER, REGION_COLOURS, SHADE, add_legend, style_figure
 from .units import speed_in
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
+HEAD_TEST_ZONES = (1.0, 1.5, 1.7, 2.1)
+"""Wrap-around distances [m] bounding the child and adult head-test zones of
+pedestrian-protection test protocols (WAD 1000, 1500, 1700 and 2100 mm)."""
 
 
 @dataclass(frozen=True)
@@ -64,6 +68,36 @@ def no_contact_bands(curves: ImpactCurves, unit: str) -> dict:
     return {"x0": speed[starts] - step, "x1": speed[stops] + step}
 
 
+def region_bands(curves: ImpactCurves, unit: str) -> dict:
+    """Speed intervals by struck region of a car profile (none on the secant line), as
+    vstrip edges in the display unit with each region's colour and name."""
+    speed = speed_in(curves.impact_speed, unit)
+    region = np.where(np.isin(curves.region, list(REGION_COLOURS)), curves.region, "")
+    change = np.nonzero(region[1:] != region[:-1])[0] + 1
+    starts, stops = np.concatenate([[0], change]), np.concatenate([change, [region.size]]) - 1
+    keep = region[starts] != ""
+    starts, stops = starts[keep], stops[keep]
+    step = np.median(np.diff(speed)) / 2 if speed.size > 1 else 0.5
+    names = region[starts].tolist()
+    return {
+        "x0": speed[starts] - step,
+        "x1": speed[stops] + step,
+        "colour": [REGION_COLOURS[name] for name in names],
+        "label": [f"head strikes {name}" for name in names],
+    }
+
+
+def zone_lines(mode: str, stature: float, left: float) -> dict:
+    """The head-test zone boundaries on the wrap-around plot, in its mode, labelled at the
+    `left` end of the speed axis."""
+    scale = 1.0 if mode == "distance" else 1.0 / stature
+    return {
+        "x": [left] * len(HEAD_TEST_ZONES),
+        "y": [wad * scale for wad in HEAD_TEST_ZONES],
+        "text": [f"WAD {wad * 1000:.0f}" for wad in HEAD_TEST_ZONES],
+    }
+
+
 class CurvePlots:
     """Four figures sharing one speed axis: the current curve (solid), pinned curves
     (dashed), the current speed (marker and vertical line), and grey bands where there is no
@@ -74,6 +108,10 @@ class CurvePlots:
         self.curve = ColumnDataSource(data=dict(empty), name="curve")
         self.marker = ColumnDataSource(data=dict(empty), name="marker")
         self.bands = ColumnDataSource(data={"x0": [], "x1": []}, name="bands")
+        self.regions = ColumnDataSource(
+            data={"x0": [], "x1": [], "colour": [], "label": []}, name="regions"
+        )
+        self.zones = ColumnDataSource(data={"x": [], "y": [], "text": []}, name="zones")
         self.pins = ColumnDataSource(
             data={"xs": [], "label": [], "colour": [], **{k: [] for k in KEYS}}, name="pins"
         )
@@ -97,9 +135,27 @@ class CurvePlots:
             output_backend="canvas",
             name=f"plot-{spec.key}",
         )
+        regions = fig.vstrip(
+            x0="x0", x1="x1", source=self.regions, fill_color="colour", fill_alpha=0.3,
+            line_alpha=0,
+        )  # fmt: skip
         strips = fig.vstrip(
             x0="x0", x1="x1", source=self.bands, fill_color=SHADE, fill_alpha=0.3, line_alpha=0
         )
+        if spec.key == "wrap":
+            fig.y_range.range_padding = 0.25  # room for the zone labels
+            fig.hspan(y="y", source=self.zones, line_color="#4D4D4D", line_dash="dotdash")
+            fig.text(
+                x="x",
+                y="y",
+                text="text",
+                source=self.zones,
+                text_font_size="11px",
+                text_font=value(FONT),
+                text_color="#4D4D4D",
+                x_offset=4,
+                text_baseline="bottom",
+            )
         pinned = fig.multi_line(
             xs="xs",
             ys=spec.key,
@@ -123,17 +179,28 @@ class CurvePlots:
         fig.xaxis.axis_label = "Impact speed (m/s)"
         style_figure(fig)
         legend = add_legend(
-            fig, [("current", line), ({"field": "label"}, pinned), ("no head contact", strips)]
+            fig,
+            [
+                ("current", line),
+                ({"field": "label"}, pinned),
+                ("no head contact", strips),
+                ({"field": "label"}, regions),
+            ],
         )
         legend.visible = spec.key == LEGEND_PLOT
         return fig
 
-    def show(self, curves: ImpactCurves, result: ImpactResult, unit: str, mode: str) -> None:
-        """Put a new curve, bands and marker on every plot (call inside pn.io.hold)."""
+    def show(
+        self, curves: ImpactCurves, result: ImpactResult, unit: str, mode: str, stature: float
+    ) -> None:
+        """Put a new curve, bands and marker on every plot (call inside pn.io.hold);
+        `stature` [m] places the head-test zones in ratio mode."""
         self.curve.data = curve_columns(curves, unit, mode)
         self.bands.data = no_contact_bands(curves, unit)
+        self.regions.data = region_bands(curves, unit)
         self.show_marker(result, unit, mode)
         low, high = speed_in(curves.impact_speed[[0, -1]], unit)
+        self.zones.data = zone_lines(mode, stature, float(low))
         self.x_range.update(start=float(low), end=float(high))
         self._label(unit, mode)
 

@@ -48,11 +48,17 @@ def readout_html(result: ImpactResult, unit: str) -> str:
         f"bonnet edge {result.bonnet_height:.3f} m, angle {result.bonnet_angle:.1f}°, "
         f"c.g. {result.h:.3f} m above it"
     )
+    if result.region not in ("secant", "none"):
+        struck = f"strikes the <b>{html.escape(result.region)}</b>"
+        secant = f"secant WAD {result.secant_wrap_distance:.2f} m"
+        after_dive = f"{struck}; {html.escape(secant)}<br>{html.escape(after_dive)}"
+    else:
+        after_dive = html.escape(after_dive)
     return (
         f'<div class="readout"><div class="readout-title">At impact speed {speed} '
         f"{html.escape(unit)}</div>"
         f"<table>{''.join(rows)}</table>"
-        f'<div class="readout-note">{html.escape(after_dive)}</div></div>'
+        f'<div class="readout-note">{after_dive}</div></div>'
     )
 
 

@@ -18,6 +18,7 @@ import param
 from model import ImpactModel
 from model.export import curves_to_csv
 from model.impact import INPUT_UNITS
+from model.profile import CarProfile
 
 from .animation import FRAMES, SideView
 from .controls import Controls
@@ -42,7 +43,9 @@ def difference_label(model: ImpactModel) -> str:
         value = getattr(model, name)
         if name == "impact_speed" or value == parameter.default:
             continue
-        if isinstance(value, bool):
+        if isinstance(value, CarProfile):
+            parts.append(value.name)
+        elif isinstance(value, bool):
             parts.append(("" if value else "no ") + name.replace("_", " "))
         elif isinstance(value, str):
             parts.append(value)
@@ -110,12 +113,12 @@ class Dashboard(param.Parameterized):
         self.result = path.result
         with pn.io.hold():
             if new_curves:
-                self.plots.show(self.curves, self.result, unit, mode)
+                self.plots.show(self.curves, self.result, unit, mode, model.pedestrian_height)
                 self.plots.show_pins(self.pins, unit, mode)
                 self._curve_inputs = curve_inputs
             else:
                 self.plots.show_marker(self.result, unit, mode)
-            self.side_view.show(path, model.car())
+            self.side_view.show(path, model.car(), model.surface())
             self.readout.object = readout_html(self.result, unit)
             self.alert.object = warnings_html(self.result)
             self.alert.visible = bool(self.result.warnings)
@@ -152,12 +155,14 @@ class Dashboard(param.Parameterized):
 
     # --- page -----------------------------------------------------------------------------
     def sync_url(self, location=None) -> None:
-        """Mirror every input, the unit and the wrap mode in the page URL's query string
-        (of this session's page, or of the given panel Location)."""
+        """Mirror every input, the car shape, the unit and the wrap mode in the page URL's
+        query string (of this session's page, or of the given panel Location); an uploaded
+        profile is named there but cannot be restored from it."""
         location = location or pn.state.location
         if location is None:
             return
-        location.sync(self.model, {name: name for name in INPUT_NAMES})
+        location.sync(self.model, {name: name for name in INPUT_NAMES if name != "profile"})
+        location.sync(self.controls.car_shape, {"shape": "car"})
         location.sync(self, {"speed_unit": "unit", "wrap_mode": "wrap"})
 
     def sidebar(self) -> pn.Column:

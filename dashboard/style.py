@@ -17,6 +17,13 @@ CURRENT = OKABE_ITO["blue"]
 MARKER = OKABE_ITO["vermillion"]
 PIN_COLOURS = [OKABE_ITO[name] for name in ("orange", "green", "purple", "sky", "black")]
 SHADE = "#999999"
+REGION_COLOURS = {
+    "bumper": "#999999",
+    "bonnet": OKABE_ITO["green"],
+    "windscreen": OKABE_ITO["sky"],
+    "roof": OKABE_ITO["yellow"],
+}
+"""Colour of each struck region of a car profile, in the side view and the plots' bands."""
 CAR_FILL = "#D9E6F2"
 FONT = "'DejaVu Sans', 'Liberation Sans', Arial, sans-serif"
 LABEL_SIZE = "15px"

@@ -25,10 +25,15 @@ def car_presets() -> dict[str, dict]:
     """Preset name → {'note': str, and a value for each of CAR_INPUTS}."""
     presets = json.loads(PRESETS_FILE.read_text(encoding="utf-8"))["presets"]
     for name, preset in presets.items():
-        missing = set(CAR_INPUTS) - set(preset)
+        missing = {*CAR_INPUTS, "profile"} - set(preset)
         if missing:
             raise ValueError(f"car preset {name!r} lacks {', '.join(sorted(missing))}")
     return presets
+
+
+def preset_profile(name: str) -> str:
+    """The stem of the preset's side profile in assets/profiles."""
+    return car_presets()[name]["profile"]
 
 
 def preset_inputs(name: str) -> dict[str, float]:

@@ -190,8 +190,7 @@ class ProfileSurface:
         if not found.any():
             return {"region": region, "wrap_distance": wrap, "secant_wrap_distance": secant}
         rows = {name: value[found] for name, value in self._rows(c, speeds).items()}
-        head = self.head_in_profile_frame(rows, theta[found])
-        segment, fraction, point = self._nearest(head)
+        segment, fraction, point = self._nearest(self.head_in_profile_frame(rows, theta[found]))
         first = rotate(self._vertices[0], rows["pitch"])  # first point after the dive
         bonnet_height = np.broadcast_to(c.bonnet_height, theta.shape)[found]
         along = self.profile.surface_distance(segment, fraction) - self.profile.points[0, 1]
@@ -199,6 +198,13 @@ class ProfileSurface:
         wrap[found] = bonnet_height + first[..., 1] + along
         secant[found] = bonnet_height + np.hypot(point[:, 0], point[:, 1])
         return {"region": region, "wrap_distance": wrap, "secant_wrap_distance": secant}
+
+    def contact_point(self, c: Collision, theta: float, speed: float) -> tuple[int, np.ndarray]:
+        """(segment index, point (x, y) relative to P0 after the dive [m]) where the head
+        touches the profile at θ [rad] and impact speed [m/s] (a single collision)."""
+        rows = {name: value[0] for name, value in self._rows(c, np.array([speed])).items()}
+        segment, _, point = self._nearest(self.head_in_profile_frame(rows, np.array([theta])))
+        return int(segment[0]), rotate(point[0], rows["pitch"])
 
     def _nearest(self, points):
         """Nearest point of the profile to each point (m, 2): (segment, fraction, point)."""
