@@ -20,7 +20,11 @@ from PIL import Image
 SNAPSHOTS = Path(__file__).resolve().parents[1] / "snapshots"
 THRESHOLD = 48
 MAX_SHARE = 0.005
-STATES = {"default": "", "braked-front": "?orientation=front&braking=7.85"}
+STATES = {
+    "default": "",
+    "braked-front": "?orientation=front&braking=7.85",
+    "hatchback-profile": "?car=Small+hatchback&impact_speed=12",
+}
 PLOTS = ("plot-C_h", "plot-t_hc", "plot-V_t_ratio", "plot-wrap")
 ANIMATION_FRAMES = (0, 60, 120)
 
