@@ -1,4 +1,5 @@
-"""Run the benchmarks and write benchmarks/results.md: ``python -m benchmarks``."""
+"""Run the benchmarks and write benchmarks/results.md: ``python -m benchmarks`` (all), or
+``python -m benchmarks model|browser|load``; a `model` run rewrites only the model section."""
 
 from __future__ import annotations
 
@@ -11,10 +12,13 @@ from pathlib import Path
 
 import numpy as np
 
-from benchmarks.baseline import first_contact_loop
+from benchmarks.baseline import FlightLoopSurface, first_contact_loop, sample_rows
 from model import ImpactModel
 from model.batch import solve_batch
+from model.profile_io import load_profile
+from model.reconstruct import reconstruct, speed_grid
 from model.solution import solve_curves, solve_point
+from model.uncertainty import BAND_SPEEDS, bands, sample_inputs, sample_outputs
 
 RESULTS = Path(__file__).with_name("results.md")
 
@@ -74,6 +78,97 @@ def model_benchmarks() -> list[tuple[str, float, float, str]]:
         ("`curves()` over 500 speeds", curves, curves_loop, "≤ 2 ms, ≥ 20× the loop"),
         ("`solve()` at one speed", solve, solve_loop, "≤ 0.5 ms"),
         (f"`solve_batch()`, {BATCH:,} parameter sets", batch, batch_loop, "≥ 1,000,000 sets/s"),
+        *profile_benchmarks(),
+        *monte_carlo_benchmarks(),
+    ]
+
+
+PROFILE = "saloon_1980s"
+LOOP_SPEEDS = 20
+"""Speeds of the integrated-flight baseline (every 25th of the 500), scaled to 500."""
+
+
+def profile_benchmarks() -> list[tuple[str, float, float, str]]:
+    """`curves()` on a shipped car profile, centre and surface contact, against a Python loop
+    of integrated flights (solve_ivp with the brute-force event of model.simulate), timed on
+    LOOP_SPEEDS speeds and scaled to 500."""
+    speeds = np.linspace(2.0, 25.0, 500)
+    few = speeds[:: speeds.size // LOOP_SPEEDS]
+    rows = []
+    for contact in ("centre", "surface"):
+        model = ImpactModel(profile=load_profile(PROFILE), contact=contact)
+        loop_surface = FlightLoopSurface(model.profile, contact)
+        ours, theirs = model.curves(few), solve_curves(model.collision(), few, surface=loop_surface)
+        assert np.array_equal(ours.status, theirs.status), "the baseline must agree"
+        assert np.allclose(ours.theta, theirs.theta, rtol=1e-8, equal_nan=True), "… and here"
+        curves = median_time(lambda model=model: model.curves(speeds), repeats=50)
+        loop = median_time(
+            lambda model=model, surface=loop_surface: solve_curves(
+                model.collision(), few, surface=surface
+            ),
+            repeats=3,
+            warmup=0,
+        )
+        rows.append(
+            (
+                f"`curves()` over 500 speeds, `{PROFILE}` profile, contact `{contact}`",
+                curves,
+                loop * speeds.size / few.size,
+                "< 50 ms",
+            )
+        )
+    return rows
+
+
+MC_SAMPLES, LOOP_SAMPLES = 100_000, 300
+BAND_SAMPLES, CURVE_LOOP_SAMPLES = 2_000, 200
+
+
+def monte_carlo_benchmarks() -> list[tuple[str, float, float, str]]:
+    """model.uncertainty and model.reconstruct at their sizes, against a Python loop over
+    the same sampled input sets (`ImpactModel(**row).solve()` or `.curves(speeds)`), timed
+    on a few hundred sets and scaled."""
+    many = sample_inputs(n=MC_SAMPLES)
+    rows = sample_rows(many, LOOP_SAMPLES)
+    at_10 = sample_outputs(speeds=[10.0], n=MC_SAMPLES)
+    looped = np.array([ImpactModel(**row).solve(10.0).C_h for row in rows])
+    assert np.allclose(looped, at_10["C_h"][:LOOP_SAMPLES, 0], rtol=1e-10, equal_nan=True)
+    one_speed = median_time(
+        lambda: sample_outputs(speeds=[10.0], n=MC_SAMPLES), repeats=7, warmup=1
+    )
+    one_speed_loop = median_time(
+        lambda: [ImpactModel(**row).solve(10.0) for row in rows], repeats=3, warmup=1
+    )
+    rows = sample_rows(sample_inputs(n=BAND_SAMPLES), CURVE_LOOP_SAMPLES)
+    band = median_time(lambda: bands(n=BAND_SAMPLES), repeats=7, warmup=1)
+    band_loop = median_time(
+        lambda: [ImpactModel(**row).curves(BAND_SPEEDS) for row in rows], repeats=3, warmup=1
+    )
+    grid = speed_grid()
+    rebuild = median_time(lambda: reconstruct(wrap_distance=1.5), repeats=5, warmup=1)
+    rebuild_loop = median_time(
+        lambda: [ImpactModel(**row).curves(grid) for row in rows], repeats=3, warmup=1
+    )
+    scale = BAND_SAMPLES / CURVE_LOOP_SAMPLES
+    return [
+        (
+            f"`sample_outputs()`, {MC_SAMPLES:,} samples at one speed",
+            one_speed,
+            one_speed_loop * MC_SAMPLES / LOOP_SAMPLES,
+            "—",
+        ),
+        (
+            f"`bands()`, {BAND_SPEEDS.size} speeds × {BAND_SAMPLES:,} samples",
+            band,
+            band_loop * scale,
+            "—",
+        ),
+        (
+            f"`reconstruct(wrap_distance=1.5)`, {BAND_SAMPLES:,} samples × {grid.size} speeds",
+            rebuild,
+            rebuild_loop * scale,
+            "—",
+        ),
     ]
 
 
@@ -203,10 +298,17 @@ def main() -> None:
         lines += [
             "## Model",
             "",
-            "Baselines, measured in the same run: for curves and solve, the same calls with a",
-            "plain Python loop over speeds, each a θ scan plus one scipy `brentq`",
-            "(benchmarks/baseline.py); for the batch, a Python loop of",
-            "`ImpactModel(**row).solve()` (timed on 300 rows and scaled). Times are medians.",
+            "Baselines, measured in the same run (benchmarks/baseline.py): for curves and",
+            "solve, the same calls with a plain Python loop over speeds, each a θ scan plus one",
+            "scipy `brentq`; for the batch, a Python loop of `ImpactModel(**row).solve()`",
+            "(timed on 300 rows and scaled). With a car profile: the same `solve_curves` with",
+            "the first contact found per speed in a Python loop by `solve_ivp` and the",
+            "brute-force distance event of `model.simulate.simulate_flight` (timed on",
+            f"{LOOP_SPEEDS} of the 500 speeds and scaled). Monte Carlo: a Python loop over the",
+            "same sampled input sets, `ImpactModel(**row).solve(10)` for one speed (timed on",
+            f"{LOOP_SAMPLES} sets) and `ImpactModel(**row).curves(speeds)` for bands and",
+            f"reconstruction (timed on {CURVE_LOOP_SAMPLES} sets; quantiles not included), scaled.",
+            "Times are medians.",
             "",
             "| what | pedimpact | baseline loop | speed-up | target |",
             "|---|---|---|---|---|",
@@ -223,7 +325,28 @@ def main() -> None:
     text = "\n".join(lines) + "\n"
     if what == "all":
         RESULTS.write_text(text)
+    elif what == "model":  # only the model section: keep the browser and load figures
+        section = lines[4:]  # from "## Model"
+        section[2:2] = [
+            f"Measured by `python -m benchmarks model` on {time.strftime('%Y-%m-%d')}.",
+            "",
+        ]
+        old = RESULTS.read_text() if RESULTS.exists() else "\n".join(lines[:4]) + "\n"
+        RESULTS.write_text(replace_section(old, section))
     print(text)
+
+
+def replace_section(text: str, section: list[str]) -> str:
+    """Markdown `text` with its "## " section headed `section[0]` replaced by the lines of
+    `section` (appended if it has none); everything else kept byte for byte."""
+    old = text.split("\n")
+    if section[-1] != "":
+        section = [*section, ""]  # a blank line before the next heading
+    if section[0] not in old:
+        return text.rstrip("\n") + "\n\n" + "\n".join(section)
+    start = old.index(section[0])
+    stop = next((i for i in range(start + 1, len(old)) if old[i].startswith("## ")), len(old))
+    return "\n".join([*old[:start], *section, *old[stop:]])
 
 
 if __name__ == "__main__":

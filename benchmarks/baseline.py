@@ -1,6 +1,7 @@
 """The plain way to solve the model: one bracketed root find per speed, in a Python loop.
 
-It is what the benchmarks compare the library's vectorised θ sweep against.
+It is what the benchmarks compare the library's vectorised θ sweep against; for a car
+profile, one integrated flight per speed against the vectorised envelope scan.
 """
 
 from __future__ import annotations
@@ -11,6 +12,8 @@ from scipy.optimize import brentq
 from model import equations as eq
 from model.collision import Collision
 from model.contact import MAX_ANGLE, SCAN_POINTS
+from model.profile_contact import ProfileSurface
+from model.simulate import profile_gap, simulate_flight
 
 
 def first_contact_loop(c: Collision, speeds) -> np.ndarray:
@@ -35,3 +38,31 @@ def first_contact_loop(c: Collision, speeds) -> np.ndarray:
 
         out.append(brentq(f, grid[j - 1], grid[j], xtol=1e-15, rtol=1e-15))
     return np.array(out)
+
+
+class FlightLoopSurface(ProfileSurface):
+    """A car profile whose first head contact is found the plain way: for each speed in a
+    Python loop, integrate the flight with scipy `solve_ivp` and the brute-force distance
+    event of model.simulate (`simulate_flight(..., surface=...)`). Every other output is
+    computed as the library does, so `solve_curves` gives the same curves."""
+
+    def first_contact(self, c: Collision, speeds) -> tuple[np.ndarray, np.ndarray]:
+        speeds = np.asarray(speeds, float)
+        theta = np.full(speeds.shape, np.nan)
+        pitch = c.alpha - np.radians(self.profile.nominal_angle)
+        points = self.profile.placed(pitch).tolist()
+        start = (-c.half_width, c.h + c.head_arm)  # head centre at θ = 0
+        inside = profile_gap(points, *start, self.radius(c)) <= 0
+        for i, speed in enumerate(speeds):
+            if not inside:
+                flight = simulate_flight(c, float(speed), surface=self)
+                theta[i] = flight.theta if flight.contact else np.nan
+        return theta, np.full(speeds.shape, inside)
+
+
+def sample_rows(samples: dict, count: int) -> list[dict]:
+    """The first `count` input sets of `model.uncertainty.sample_inputs` as ImpactModel
+    keyword arguments, one dict per set."""
+    return [
+        {k: (float(v[i]) if np.ndim(v) else v) for k, v in samples.items()} for i in range(count)
+    ]

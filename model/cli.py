@@ -156,9 +156,9 @@ def _format_table(result) -> str:
     for name in ("impact_speed", *PER_SPEED, "bonnet_height", "bonnet_angle", "h"):
         value = getattr(result, name)
         shown = "—" if math.isnan(value) else f"{value:.4g}"
-        lines.append(f"{name:>14} = {shown:>8} {OUTPUT_UNITS[name]:<6} {OUTPUT_DESCRIPTIONS[name]}")
-    lines.append(f"{'head_contact':>14} = {result.head_contact}")
-    lines.append(f"{'region':>14} = {result.region}")
+        lines.append(f"{name:>20} = {shown:>8} {OUTPUT_UNITS[name]:<6} {OUTPUT_DESCRIPTIONS[name]}")
+    lines.append(f"{'head_contact':>20} = {result.head_contact}")
+    lines.append(f"{'region':>20} = {result.region}")
     lines.extend(f"warning: {sentence}" for sentence in result.warnings)
     return "\n".join(lines)
 
@@ -174,6 +174,10 @@ def main(argv: list[str] | None = None) -> int:
         if name in ImpactModel.param and name != "name" and value is not None
     }
     _check_bounds(parser, inputs)
+    if "profile" in inputs and {"bonnet_height", "bonnet_angle"} & set(inputs):
+        parser.error(
+            "--bonnet-height and --bonnet-angle do not combine with --profile, which sets them"
+        )
     model = ImpactModel(**inputs)
     if args.command == "solve":
         result = model.solve()

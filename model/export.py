@@ -26,9 +26,12 @@ def package_version() -> str:
 def describe_inputs(inputs: dict) -> str:
     """'name=value unit' for every input, None shown as 'auto' (scaled with height)."""
     parts = []
+    profile = inputs.get("profile")
     for name, value in inputs.items():
-        if isinstance(value, CarProfile):
-            value = value.name
+        if profile is not None and name in ("bonnet_height", "bonnet_angle"):
+            continue  # the profile sets them
+        if name == "profile":
+            value = "secant line" if profile is None else profile.name
         shown = "auto" if value is None else f"{value:g}" if isinstance(value, float) else value
         unit = INPUT_UNITS.get(name, "")
         parts.append(f"{name}={shown}" + (f" {unit}" if unit and value is not None else ""))
