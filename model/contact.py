@@ -149,32 +149,48 @@ def first_contact_scan(collision: Collision, speeds) -> np.ndarray:
     """
     c = collision
     speeds = np.asarray(speeds, dtype=float)
-    size = speeds.size
-    grid = np.arange(0.0, MAX_ANGLE + BATCH_STEP, BATCH_STEP)
+    grid = np.arange(0.0, MAX_ANGLE + BATCH_STEP, BATCH_STEP)[1:]
     row = _coefficients(c, speeds)
-    active = np.arange(size)
-    low, high, guess = np.zeros(size), np.full(size, np.nan), np.zeros(size)
     previous = np.array(_residual(row, 0.0, (0.0, 1.0)), dtype=float)  # F(0) > 0
-    for start in range(1, grid.size, _BATCH_BLOCK):
+    low, high, f_low, f_high = first_sign_change(
+        lambda r, block: _residual(r, block, (np.sin(block), np.cos(block))),
+        row,
+        grid,
+        previous,
+        np.arange(speeds.size),
+    )
+    theta = np.full(speeds.size, np.nan)
+    done = np.nonzero(~np.isnan(high))[0]
+    if done.size:
+        f_low, f_high = f_low[done], f_high[done]
+        guess = high[done] - BATCH_STEP * f_high / (f_high - f_low)  # secant
+        theta[done] = _refine(c.take(done), speeds[done], low[done], high[done], guess)
+    return theta
+
+
+def first_sign_change(gap, rows: dict, grid, previous, active):
+    """The first interval of the evenly spaced `grid` [rad] in which gap(rows, θ) falls to
+    ≤ 0, for each of the `active` rows: scanned in blocks of columns, only for the rows still
+    without one. gap(r, block) takes the rows' coefficients `r` gathered as columns;
+    previous: the gap at the point before grid[0], for every row. Returns (low, high,
+    gap_low, gap_high) per row, high NaN where there is no sign change."""
+    step = grid[1] - grid[0]
+    previous = previous.copy()
+    low, high = np.zeros(previous.size), np.full(previous.size, np.nan)
+    gap_low, gap_high = np.zeros(previous.size), np.zeros(previous.size)
+    for start in range(0, grid.size, _BATCH_BLOCK):
         if active.size == 0:
             break
         block = grid[start : start + _BATCH_BLOCK]
-        sin_cos = (np.sin(block), np.cos(block))
-        r = {k: v[active, None] for k, v in row.items()}
-        residual = _residual(r, block, sin_cos)
-        crossed = residual <= 0
+        values = gap({name: value[active, None] for name, value in rows.items()}, block)
+        crossed = values <= 0
         hit = crossed.any(axis=1)
         first = crossed[hit].argmax(axis=1)
         found = active[hit]
         high[found] = block[first]
-        low[found] = block[first] - BATCH_STEP
-        f_high = residual[hit, first]
-        f_low = np.where(first > 0, residual[hit, first - 1], previous[found])
-        guess[found] = high[found] - BATCH_STEP * f_high / (f_high - f_low)  # secant
-        previous[active] = residual[:, -1]
+        low[found] = block[first] - step
+        gap_high[found] = values[hit, first]
+        gap_low[found] = np.where(first > 0, values[hit, first - 1], previous[found])
+        previous[active] = values[:, -1]
         active = active[~hit]
-    theta = np.full(size, np.nan)
-    done = np.nonzero(~np.isnan(high))[0]
-    if done.size:
-        theta[done] = _refine(c.take(done), speeds[done], low[done], high[done], guess[done])
-    return theta
+    return low, high, gap_low, gap_high

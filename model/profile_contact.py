@@ -19,6 +19,7 @@ from functools import cached_property
 import numpy as np
 
 from .collision import Collision
+from .contact import first_sign_change
 from .equations import G
 from .profile import CarProfile, rotate
 
@@ -29,7 +30,6 @@ MAX_ANGLE = 2.0 * np.pi
 SCAN_STEP = 0.02
 """θ step of the scan [rad]: a contact that dips less than about 1 mm into the profile
 within one step can be missed."""
-_BLOCK = 16
 _REFINE_STEPS = 80
 _TOLERANCE = 1e-13
 
@@ -117,25 +117,9 @@ class ProfileSurface:
         previous = self._gap(rows, np.zeros(speeds.shape))
         starts_inside = previous <= 0
         grid = np.arange(SCAN_STEP, MAX_ANGLE + SCAN_STEP / 2, SCAN_STEP)
-        low, high = np.zeros(speeds.shape), np.full(speeds.shape, np.nan)
-        gap_low, gap_high = previous.copy(), np.zeros(speeds.shape)
-        active = np.nonzero(~starts_inside)[0]
-        for start in range(0, grid.size, _BLOCK):
-            if active.size == 0:
-                break
-            block = grid[start : start + _BLOCK]
-            r = {name: value[active, None] for name, value in rows.items()}
-            gap = self._gap(r, block)
-            crossed = gap <= 0
-            hit = crossed.any(axis=1)
-            first = crossed[hit].argmax(axis=1)
-            found = active[hit]
-            high[found] = block[first]
-            low[found] = block[first] - SCAN_STEP
-            gap_high[found] = gap[hit, first]
-            gap_low[found] = np.where(first > 0, gap[hit, first - 1], previous[found])
-            previous[active] = gap[:, -1]
-            active = active[~hit]
+        low, high, gap_low, gap_high = first_sign_change(
+            self._gap, rows, grid, previous, np.nonzero(~starts_inside)[0]
+        )
         theta = np.full(speeds.shape, np.nan)
         done = np.nonzero(~np.isnan(high))[0]
         if done.size:

@@ -334,24 +334,21 @@ def _positive_float(text: str) -> float:
     return value
 
 
-def _sample_count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if not 0 < value <= MAX_SAMPLES:
-        raise argparse.ArgumentTypeError(f"{text!r} must be from 1 to {MAX_SAMPLES}")
-    return value
+def _whole_number(low: int, high: int | None = None):
+    """An argparse type: a whole number from `low` (to `high`, if given)."""
 
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+        if high is not None and not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"{text!r} must be from {low} to {high}")
+        if value < low:
+            raise argparse.ArgumentTypeError(f"{text!r} must be {low} or more")
+        return value
 
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"{text!r} must be 0 or more")
-    return value
+    return parse
 
 
 def add_reconstruct_command(subparsers) -> argparse.ArgumentParser:
@@ -393,12 +390,12 @@ def add_reconstruct_command(subparsers) -> argparse.ArgumentParser:
     )
     parser.add_argument(
         "--samples",
-        type=_sample_count,
+        type=_whole_number(1, MAX_SAMPLES),
         default=DEFAULT_SAMPLES,
         metavar="N",
         help=f"sampled input sets, default {DEFAULT_SAMPLES}",
     )
-    parser.add_argument("--seed", type=_seed, default=0, metavar="N", help="default 0")
+    parser.add_argument("--seed", type=_whole_number(0), default=0, metavar="N", help="default 0")
     parser.add_argument(
         "--speed-range",
         type=_range,
