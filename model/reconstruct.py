@@ -282,6 +282,33 @@ def region_evidence(region: str, nominal_inputs: dict | None) -> Condition:
     return Condition(f"head struck the {region}", lambda outputs: outputs["region"] == region)
 
 
+def gather_evidence(
+    wrap_distance: float | None = None,
+    C_h: float | None = None,
+    wrap_tolerance: float = DEFAULT_TOLERANCE,
+    C_h_tolerance: float = DEFAULT_TOLERANCE,
+    region: str | None = None,
+    evidence: Sequence[Measured | Condition] = (),
+    nominal_inputs: dict | None = None,
+) -> list[Measured | Condition]:
+    """Every piece of evidence `reconstruct` takes, as one list; ValueError if there is none."""
+    items = [*measured_evidence(wrap_distance, C_h, wrap_tolerance, C_h_tolerance), *evidence]
+    if region is not None:
+        items.append(region_evidence(region, nominal_inputs))
+    _check_evidence(items)
+    return items
+
+
+def speed_density(outputs: dict[str, np.ndarray], speeds: np.ndarray, evidence) -> np.ndarray:
+    """The posterior density of the impact speed [1/(m/s)] in each cell of the grid `speeds`
+    (the pool `pooled_quantiles` takes quantiles of, binned by cell): integrates to 1, or all
+    zero when no input set fits."""
+    start, stop = consistent_intervals(outputs, speeds, evidence)
+    mass = (stop - start).sum(axis=0)
+    total = mass.sum()
+    return mass / total / np.diff(speeds) if total > 0 else np.zeros_like(mass)
+
+
 def reconstruct(
     wrap_distance: float | None = None,
     C_h: float | None = None,
@@ -302,10 +329,9 @@ def reconstruct(
     over n input sets drawn around `nominal_inputs` (ImpactModel names) from `distributions`
     (default: an unknown adult, InputDistributions) with `seed`, and a uniform prior over
     `speed_range` [m/s]. See the module docstring for the method."""
-    items = [*measured_evidence(wrap_distance, C_h, wrap_tolerance, C_h_tolerance), *evidence]
-    if region is not None:
-        items.append(region_evidence(region, nominal_inputs))
-    _check_evidence(items)
+    items = gather_evidence(
+        wrap_distance, C_h, wrap_tolerance, C_h_tolerance, region, evidence, nominal_inputs
+    )
     speeds = speed_grid(speed_range)
     outputs = sample_outputs(nominal_inputs, speeds, n, seed, distributions)
     return reconstruct_from(outputs, speeds, items)

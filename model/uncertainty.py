@@ -246,6 +246,46 @@ def sample_inputs(
     return values
 
 
+def sample_output_steps(
+    nominal_inputs: dict | None = None,
+    speeds=BAND_SPEEDS,
+    n: int = DEFAULT_SAMPLES,
+    seed: int = 0,
+    distributions: InputDistributions | None = None,
+    rows: int = CHUNK_ROWS,
+):
+    """`sample_outputs` one chunk of about `rows` rows (sample × speed) at a time: a generator
+    that yields the share of samples done (0–1] after each chunk and returns the outputs, so
+    a caller can show progress or stop early (the dashboard). Chunking does not change them."""
+    speeds = check_speeds(speeds)
+    samples = sample_inputs(nominal_inputs, distributions, n, seed)
+    step = max(1, rows // speeds.size)
+    parts = []
+    for start in range(0, n, step):
+        chunk_rows = slice(start, min(start + step, n))
+        chunk = {
+            name: value[chunk_rows, None] if np.ndim(value) else value
+            for name, value in samples.items()
+        }
+        parts.append(solve_batch(**{**chunk, "impact_speed": speeds[None, :]}))
+        yield chunk_rows.stop / n
+    return {
+        name: np.concatenate([part[name] for part in parts])
+        for name in parts[0]
+        if name != "impact_speed"
+    }
+
+
+def run_steps(steps):
+    """The return value of a step generator (`sample_output_steps`, `band_steps`), run to
+    its end."""
+    while True:
+        try:
+            next(steps)
+        except StopIteration as stop:
+            return stop.value
+
+
 def sample_outputs(
     nominal_inputs: dict | None = None,
     speeds=BAND_SPEEDS,
@@ -256,21 +296,7 @@ def sample_outputs(
     """Every output of `solve_batch` (PER_SPEED, `status`, `head_contact`, ...) for n sampled
     input sets at each speed [m/s]: arrays of shape (n, len(speeds)), NaN where there is no
     head contact. The same input sets are used at every speed: each row is one curve."""
-    speeds = check_speeds(speeds)
-    samples = sample_inputs(nominal_inputs, distributions, n, seed)
-    step = max(1, CHUNK_ROWS // speeds.size)
-    parts = []
-    for start in range(0, n, step):
-        rows = slice(start, min(start + step, n))
-        chunk = {
-            name: value[rows, None] if np.ndim(value) else value for name, value in samples.items()
-        }
-        parts.append(solve_batch(**{**chunk, "impact_speed": speeds[None, :]}))
-    return {
-        name: np.concatenate([part[name] for part in parts])
-        for name in parts[0]
-        if name != "impact_speed"
-    }
+    return run_steps(sample_output_steps(nominal_inputs, speeds, n, seed, distributions))
 
 
 def nan_quantiles(values: np.ndarray, levels=LEVELS) -> np.ndarray:
@@ -311,6 +337,32 @@ class Bands:
         return self.quantiles[output][self.levels.index(level)]
 
 
+def band_steps(
+    nominal_inputs: dict | None = None,
+    speeds=BAND_SPEEDS,
+    n: int = DEFAULT_SAMPLES,
+    seed: int = 0,
+    distributions: InputDistributions | None = None,
+    outputs=BAND_OUTPUTS,
+    levels=LEVELS,
+    rows: int = CHUNK_ROWS,
+):
+    """`bands` as a step generator (see `sample_output_steps`): yields the share done,
+    returns the Bands."""
+    speeds = check_speeds(speeds)
+    sampled = yield from sample_output_steps(nominal_inputs, speeds, n, seed, distributions, rows)
+    curves = ImpactModel(**nominal_inputs_of(nominal_inputs)).curves(speeds)
+    return Bands(
+        speeds=speeds,
+        levels=tuple(levels),
+        quantiles={name: nan_quantiles(sampled[name], levels) for name in outputs},
+        nominal={name: getattr(curves, name) for name in outputs},
+        contact_fraction=sampled["head_contact"].mean(axis=0),
+        samples=n,
+        seed=seed,
+    )
+
+
 def bands(
     nominal_inputs: dict | None = None,
     speeds=BAND_SPEEDS,
@@ -322,15 +374,4 @@ def bands(
 ) -> Bands:
     """The LEVELS quantiles of `outputs` at each speed [m/s] over n sampled input sets
     (see InputDistributions), with the nominal curve and the share with head contact."""
-    speeds = check_speeds(speeds)
-    sampled = sample_outputs(nominal_inputs, speeds, n, seed, distributions)
-    curves = ImpactModel(**nominal_inputs_of(nominal_inputs)).curves(speeds)
-    return Bands(
-        speeds=speeds,
-        levels=tuple(levels),
-        quantiles={name: nan_quantiles(sampled[name], levels) for name in outputs},
-        nominal={name: getattr(curves, name) for name in outputs},
-        contact_fraction=sampled["head_contact"].mean(axis=0),
-        samples=n,
-        seed=seed,
-    )
+    return run_steps(band_steps(nominal_inputs, speeds, n, seed, distributions, outputs, levels))

@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
 from model import ImpactModel
 from model.batch import solve_batch
@@ -20,6 +21,7 @@ from model.reconstruct import (
     reconstruct,
     reconstruct_from,
     run_reconstruct,
+    speed_density,
     speed_grid,
 )
 from model.uncertainty import InputDistributions, Uniform, sample_inputs, sample_outputs
@@ -260,3 +262,29 @@ def test_region_evidence_narrows_the_speeds_to_those_striking_that_region():
     assert bonnet.speed_median < windscreen.speed_median
     with pytest.raises(ValueError, match="needs a car profile"):
         reconstruct(region="bonnet", n=10)
+
+
+def test_speed_density_is_uniform_over_the_consistent_speeds_of_one_known_curve():
+    """One known pedestrian and car: the posterior is uniform over the speeds whose
+    wrap-around distance lies within the evidence, found here by brentq on solve()."""
+    speeds = speed_grid((1.0, 8.0), step=0.05)
+    outputs = sample_outputs({}, speeds, n=1, distributions=InputDistributions.fixed())
+    evidence = [Measured("wrap_distance", 1.35, 0.03)]
+    density = speed_density(outputs, speeds, evidence)
+    assert np.sum(density * np.diff(speeds)) == pytest.approx(1.0, abs=1e-12)
+
+    def wrap_minus(target):
+        return lambda v: ImpactModel(impact_speed=v).solve().wrap_distance - target
+
+    low, high = brentq(wrap_minus(1.32), 1.0, 8.0), brentq(wrap_minus(1.38), 1.0, 8.0)
+    cells = (speeds[:-1] > low) & (speeds[1:] < high)
+    assert np.allclose(density[cells], 1 / (high - low), rtol=0.01)
+    outside = (speeds[1:] < low) | (speeds[:-1] > high)
+    assert np.all(density[outside] == 0)
+
+
+def test_speed_density_is_zero_for_impossible_evidence():
+    speeds = speed_grid((1.0, 8.0))
+    outputs = sample_outputs({}, speeds, n=20, seed=1)
+    density = speed_density(outputs, speeds, [Measured("wrap_distance", 9.0)])
+    assert density.shape == (speeds.size - 1,) and np.all(density == 0)

@@ -182,11 +182,18 @@ def test_quantiles_are_over_the_samples_with_head_contact():
     assert result.quantile("C_h", 0.5)[1] == np.median(sampled["C_h"][contact, 1])
 
 
-def test_chunked_evaluation_equals_one_batch(monkeypatch):
+def test_chunked_evaluation_equals_one_batch():
     speeds = np.linspace(2.0, 25.0, 7)
     whole = sample_outputs(None, speeds, n=50, seed=9)
-    monkeypatch.setattr(mc, "CHUNK_ROWS", 20)  # 2 samples × 7 speeds per batch
-    chunked = sample_outputs(None, speeds, n=50, seed=9)
+    steps = mc.sample_output_steps(None, speeds, n=50, seed=9, rows=20)  # 2 samples a chunk
+    progress = []
+    while True:
+        try:
+            progress.append(next(steps))
+        except StopIteration as stop:
+            chunked = stop.value
+            break
+    assert progress == [k * 2 / 50 for k in range(1, 26)]
     assert whole.keys() == chunked.keys() and {"C_h", "status"} <= whole.keys()
     for name, values in whole.items():
         numeric = values.dtype.kind == "f"
