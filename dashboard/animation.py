@@ -34,8 +34,8 @@ FRAMES = 121
 PLAY_SECONDS = 2.0
 X_RANGE, Y_RANGE = (-1.3, 3.7), (-0.05, 2.45)
 """Metres, in the 2:1 aspect of the frame so that a circle stays round."""
-FRAME_SIZE = (560, 280)
-BORDERS = {"left": 70, "right": 10, "top": 8, "bottom": 55}
+FRAME_SIZE = (520, 260)
+BORDERS = {"left": 70, "right": 10, "top": 8, "bottom": 50}
 """Fixed borders around the frame (axes and labels), so the frame keeps FRAME_SIZE."""
 
 # Stick figure, fractions of stature measured from the ground when standing.
@@ -159,7 +159,7 @@ def clock_text(time: float, total: float, path: Trajectory) -> str:
         return "standing: outside the model"
     slow = PLAY_SECONDS / total
     suffix = "" if path.result.head_contact else "  (no head contact)"
-    return f"t = {time * 1e3:.0f} ms of {total * 1e3:.0f} ms, shown {slow:.0f}× slower{suffix}"
+    return f"t = {time * 1e3:.0f} of {total * 1e3:.0f} ms, {slow:.0f}× slower{suffix}"
 
 
 def car_outline(c: Collision, dive_car: DiveCar, surface: ProfileSurface | None) -> dict:

@@ -243,7 +243,7 @@ class Controls:
         self.car_shape.reset()
         self.preset.value = DEFAULT_PRESET
 
-    def panel(self, unit_switch, wrap_switch, buttons) -> pn.Column:
+    def panel(self, unit_switch, wrap_switch, bands, buttons) -> pn.Column:
         s = self.sliders
         advanced = pn.Card(
             pn.pane.HTML("<b>Pedestrian</b>", margin=(0, 10)),
@@ -284,6 +284,7 @@ class Controls:
             advanced,
             pn.Row(pn.pane.HTML("Speed unit", margin=(8, 10)), unit_switch),
             pn.Row(pn.pane.HTML("Wrap-around", margin=(8, 10)), wrap_switch),
+            bands,
             *buttons,
             sizing_mode="stretch_width",
         )

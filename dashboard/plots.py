@@ -10,6 +10,7 @@ from bokeh.models import ColumnDataSource, HoverTool, Range1d, Span
 from bokeh.plotting import figure
 
 from model import ImpactCurves, ImpactResult
+from model.uncertainty import Bands
 
 from .style import CURRENT, FONT, MARKER, REGION_COLOURS, SHADE, add_legend, style_figure
 from .units import speed_in
@@ -38,6 +39,8 @@ PLOTS = (
 KEYS = tuple(spec.key for spec in PLOTS)
 LEGEND_PLOT = "V_t_ratio"
 """The plot that carries the legend: its curves fall away from the top right corner."""
+SPREAD_LEGEND_PLOT = "t_hc"
+"""The plot that carries the legend of the Monte Carlo bands (the same free corner)."""
 
 
 def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
@@ -53,6 +56,33 @@ def curve_columns(curves: ImpactCurves, unit: str, mode: str) -> dict:
         "t_hc": curves.t_hc,
         "V_t_ratio": curves.V_t_ratio,
         "wrap": wrap_values(curves, mode),
+    }
+
+
+SPREADS = ((0.05, 0.95, 0.15, "5–95 % of sampled"), (0.25, 0.75, 0.3, "25–75 % of sampled"))
+"""The Monte Carlo bands drawn: (low level, high level, fill alpha, legend label)."""
+BAND_SOURCES = {"C_h": "C_h", "t_hc": "t_hc", "V_t_ratio": "V_t_ratio"}
+"""The output of model.uncertainty.bands behind each plot but the wrap plot (by mode)."""
+
+
+def spread_column(key: str, level: float) -> str:
+    return f"{key}_{round(level * 100):02d}"
+
+
+def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
+    """Columns of the Monte Carlo band source: speed in the display unit and, per plot, the
+    SPREADS quantile curves; all empty when there are no bands."""
+    levels = sorted({level for low, high, _, _ in SPREADS for level in (low, high)})
+    if bands is None:
+        return {"speed": [], **{spread_column(k, q): [] for k in KEYS for q in levels}}
+    outputs = {**BAND_SOURCES, "wrap": "wrap_distance" if mode == "distance" else "wrap_ratio"}
+    return {
+        "speed": speed_in(bands.speeds, unit),
+        **{
+            spread_column(key, level): bands.quantile(output, level)
+            for key, output in outputs.items()
+            for level in levels
+        },
     }
 
 
@@ -115,11 +145,13 @@ class CurvePlots:
         self.pins = ColumnDataSource(
             data={"xs": [], "label": [], "colour": [], **{k: [] for k in KEYS}}, name="pins"
         )
+        self.spread = ColumnDataSource(data=spread_columns(None, "m/s", "distance"), name="spread")
         self.min_height = height
         self.x_range = Range1d(2.0, 25.0)
         self.figures = {}
         self.hovers = {}
         self.spans = []
+        self._region_strips = {}
         for spec in PLOTS:
             self.figures[spec.key] = self._figure(spec, height)
 
@@ -135,7 +167,7 @@ class CurvePlots:
             output_backend="canvas",
             name=f"plot-{spec.key}",
         )
-        regions = fig.vstrip(
+        regions = self._region_strips[spec.key] = fig.vstrip(
             x0="x0", x1="x1", source=self.regions, fill_color="colour", fill_alpha=0.3,
             line_alpha=0,
         )  # fmt: skip
@@ -156,6 +188,18 @@ class CurvePlots:
                 x_offset=4,
                 text_baseline="bottom",
             )
+        spreads = [
+            fig.varea(
+                x="speed",
+                y1=spread_column(spec.key, low),
+                y2=spread_column(spec.key, high),
+                source=self.spread,
+                fill_color=CURRENT,
+                fill_alpha=alpha,
+            )
+            for low, high, alpha, _ in SPREADS
+        ]
+
         pinned = fig.multi_line(
             xs="xs",
             ys=spec.key,
@@ -188,6 +232,11 @@ class CurvePlots:
             ],
         )
         legend.visible = spec.key == LEGEND_PLOT
+        if spec.key == SPREAD_LEGEND_PLOT:
+            self.spread_legend = add_legend(
+                fig, [(label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)]
+            )
+            self.spread_legend.visible = False
         return fig
 
     def show(
@@ -215,6 +264,14 @@ class CurvePlots:
         }
         for span in self.spans:
             span.location = speed
+
+    def show_spread(self, bands: Bands | None, unit: str, mode: str) -> None:
+        """Draw the Monte Carlo bands (model.uncertainty.bands, with wrap_distance and
+        wrap_ratio), or none."""
+        self.spread.data = spread_columns(bands, unit, mode)
+        self.spread_legend.visible = bands is not None
+        for strips in self._region_strips.values():  # paler under the bands, to read them
+            strips.glyph.fill_alpha = 0.3 if bands is None else 0.15
 
     def show_pins(self, pins: list, unit: str, mode: str) -> None:
         """pins: (label, colour, ImpactCurves) triples, drawn dashed."""

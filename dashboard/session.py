@@ -24,13 +24,17 @@ from .animation import FRAMES, SideView
 from .controls import Controls
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
+from .reconstruction import ReconstructionTab
 from .style import PIN_COLOURS
 from .units import SPEED_UNITS
+from .variability import SETTLE_MS, Variability
 
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
 CSS = (ASSETS / "dashboard.css").read_text(encoding="utf-8")
 ABOUT_HTML = (ASSETS / "about.html").read_text(encoding="utf-8")
 """The About panel: the model in words and equations, plain HTML (rendered offline)."""
+TAB_CSS = ".bk-header .bk-tab { padding: 1px 10px; font-size: 14px; line-height: 1.3; }"
+"""Compact tab headers: they take height from the plots at 1366 × 768."""
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
 MAX_PINS = len(PIN_COLOURS)
 
@@ -68,6 +72,10 @@ class Dashboard(param.Parameterized):
         self.plots = CurvePlots()
         self.side_view = SideView()
         self.controls = Controls(self.model, self.speed_unit)
+        self.variability = Variability(
+            self.model, lambda bands: self.plots.show_spread(bands, self.speed_unit, self.wrap_mode)
+        )
+        self.reconstruction = ReconstructionTab(self.model)
         self.readout = pn.pane.HTML(sizing_mode="stretch_width", name="readout")
         self.alert = pn.pane.Alert(
             alert_type="warning", visible=False, sizing_mode="stretch_width", name="warnings"
@@ -115,6 +123,8 @@ class Dashboard(param.Parameterized):
             if new_curves:
                 self.plots.show(self.curves, self.result, unit, mode, model.pedestrian_height)
                 self.plots.show_pins(self.pins, unit, mode)
+                self.variability.update(delay_ms=SETTLE_MS)
+                self.reconstruction.show(unit)
                 self._curve_inputs = curve_inputs
             else:
                 self.plots.show_marker(self.result, unit, mode)
@@ -140,12 +150,15 @@ class Dashboard(param.Parameterized):
     def reset(self, *_events) -> None:
         with pn.io.hold():
             self.controls.reset()
+            self.variability.show = False
             self.param.update(speed_unit="m/s", wrap_mode="distance")
 
     def release(self, *_context) -> None:
         """Drop what the session holds once its browser is gone (on_session_destroyed)."""
         self.model.param.unwatch(self._watchers[0])
         self.param.unwatch(self._watchers[1])
+        self.variability.job.cancel()
+        self.reconstruction.job.cancel()
         self.pins.clear()
         self.curves = self.result = self.template = None
 
@@ -155,15 +168,16 @@ class Dashboard(param.Parameterized):
 
     # --- page -----------------------------------------------------------------------------
     def sync_url(self, location=None) -> None:
-        """Mirror every input, the car shape, the unit and the wrap mode in the page URL's
-        query string (of this session's page, or of the given panel Location); an uploaded
-        profile is named there but cannot be restored from it."""
+        """Mirror every input, the car shape, the unit, the wrap mode and whether the bands
+        are shown in the page URL's query string (of this session's page, or of the given
+        panel Location); an uploaded profile is named there but cannot be restored from it."""
         location = location or pn.state.location
         if location is None:
             return
         location.sync(self.model, {name: name for name in INPUT_NAMES if name != "profile"})
         location.sync(self.controls.car_shape, {"shape": "car"})
         location.sync(self, {"speed_unit": "unit", "wrap_mode": "wrap"})
+        location.sync(self.variability, {"show": "bands"})
 
     def sidebar(self) -> pn.Column:
         unit_switch = pn.widgets.RadioButtonGroup.from_param(
@@ -190,7 +204,7 @@ class Dashboard(param.Parameterized):
         about.on_click(self.open_about)
         buttons = [pn.Row(pin, clear, reset), download, about]
         self.buttons = {"pin": pin, "clear": clear, "reset": reset, "download": download}
-        return self.controls.panel(unit_switch, wrap_switch, buttons)
+        return self.controls.panel(unit_switch, wrap_switch, self.variability.panel(), buttons)
 
     def main(self) -> pn.Column:
         plots = pn.GridBox(
@@ -212,7 +226,16 @@ class Dashboard(param.Parameterized):
             ),
             sizing_mode="stretch_width",
         )
-        return pn.Column(top, plots, sizing_mode="stretch_both")
+        collision = pn.Column(top, plots, sizing_mode="stretch_both")
+        self.tabs = pn.Tabs(
+            ("Collision: speed → head strike", collision),
+            ("Reconstruct: head strike → speed", self.reconstruction.panel()),
+            sizing_mode="stretch_both",
+            dynamic=False,
+            margin=(0, 5),
+            stylesheets=[TAB_CSS],
+        )
+        return self.tabs
 
     def open_about(self, *_events) -> None:
         if self.template is not None:

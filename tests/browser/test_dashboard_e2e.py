@@ -86,7 +86,7 @@ def test_animation_plays_in_the_browser_without_messages_to_the_server(dashboard
     during = [t for t in page.sent if clicked + 0.05 < t < clicked + 1.9]
     assert during == [], "no message from the browser to the server during playback"
     final = page.source("clock")["text"][0]
-    assert final.startswith("t = 199 ms of 199 ms")
+    assert final.startswith("t = 199 of 199 ms")
 
 
 def test_two_browser_contexts_are_independent(browser, server):

@@ -1,0 +1,130 @@
+"""The Monte Carlo bands on the four plots: how far real pedestrians (and a car measured to a
+tolerance) spread around the curve of the chosen inputs (model/uncertainty.py)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import panel as pn
+import param
+
+from model import ImpactModel
+from model.uncertainty import BAND_OUTPUTS, BAND_SPEEDS, Bands, InputDistributions, band_steps
+
+from .jobs import Job
+
+OUTPUTS = (*BAND_OUTPUTS, "wrap_ratio")
+"""Outputs banded: the four plots' (the wrap plot in both of its modes)."""
+STEP_ROWS = 10_000
+"""Rows (sample × speed) per step: a step takes ~10 ms on the secant line, ~0.3 s on a profile."""
+SETTLE_MS = 250
+"""After an input change, wait this long for the next one before sampling (slider drags)."""
+WHO = {"Any adult": "any", "This height": "height"}
+
+
+def band_distributions(who: str, model: ImpactModel) -> InputDistributions:
+    """Default distributions (an unknown adult); 'height' keeps the side bar's stature (and
+    mass, if set) and draws the rest of the body around it."""
+    distributions = InputDistributions()
+    if who == "height":
+        known = ["pedestrian_height"] + (["pedestrian_mass"] if model.pedestrian_mass else [])
+        distributions = distributions.fixing(known)
+    return distributions
+
+
+def describe(bands: Bands, who: str, inputs: dict) -> str:
+    """One sentence saying what the shading shows."""
+    default = InputDistributions()
+    height, bmi = default.pedestrian_height, default.body_mass_index
+    body = f"BMI {bmi.mean:g} ± {bmi.sd:g} kg/m², body proportions varied"
+    if who == "any":
+        people = f"adults (height {height.mean:.2f} ± {height.sd:.2f} m, {body}"
+    else:
+        people = f"pedestrians {inputs['pedestrian_height']:.2f} m tall ({body}"
+    car = ""
+    if inputs.get("profile") is None:
+        car = (
+            f"; bonnet edge ± {default.bonnet_height.plus_minus:g} m, "
+            f"angle ± {default.bonnet_angle.plus_minus:g}°"
+        )
+    low, high = bands.contact_fraction.min(), bands.contact_fraction.max()
+    share = f"{low:.0%}" if f"{low:.0%}" == f"{high:.0%}" else f"{low:.0%} to {high:.0%}"
+    return (
+        f"Shading: 5–95 % and 25–75 % of {bands.samples:,} sampled {people}{car}; seed "
+        f"{bands.seed}). Head contact in {share} of them across the speeds; the bands "
+        "describe those."
+    )
+
+
+class Variability(param.Parameterized):
+    """Whether and how the bands are drawn; recomputes them when the inputs change."""
+
+    show = param.Boolean(default=False, doc="Show the spread of real pedestrians")
+    who = param.Selector(default="any", objects=list(WHO.values()), doc="Pedestrians sampled")
+    samples = param.Selector(default=2000, objects=[500, 2000, 10000], doc="Samples")
+    seed = param.Integer(default=0, bounds=(0, None), doc="Random seed")
+
+    def __init__(self, model: ImpactModel, draw: Callable[[Bands | None], None], **params):
+        super().__init__(**params)
+        self.model, self.draw = model, draw
+        self.job = Job("bands")
+        self.status = pn.pane.HTML("", css_classes=["note"], margin=(0, 10), name="bands-status")
+        self.bands: Bands | None = None
+        self._key = None  # what the bands shown were computed for
+        self.param.watch(lambda *_: self.update(), ["show", "who", "samples", "seed"])
+
+    def update(self, delay_ms: int = 0) -> None:
+        """Bands for the model's current inputs: kept if they are for these already, else
+        dropped at once (stale bands would mislead) and sampled anew after `delay_ms`."""
+        inputs = {k: v for k, v in self.model.inputs().items() if k != "impact_speed"}
+        key = (inputs, self.who, self.samples, self.seed)
+        if not self.show:
+            self.job.cancel()
+            self._set(None, None, "")
+            return
+        if key == self._key:
+            self.draw(self.bands)
+            return
+        self._set(None, None, f"Sampling {self.samples:,} pedestrians and cars…")
+        steps = band_steps(
+            inputs,
+            BAND_SPEEDS,
+            self.samples,
+            self.seed,
+            band_distributions(self.who, self.model),
+            OUTPUTS,
+            rows=STEP_ROWS,
+        )
+        self.job.start(
+            steps,
+            lambda bands: self._set(bands, key, describe(bands, self.who, inputs)),
+            lambda message: self._set(None, None, f"⚠ No bands: {message}"),
+            delay_ms,
+        )
+
+    def _set(self, bands: Bands | None, key, status: str) -> None:
+        self.bands, self._key = bands, key
+        self.status.object = status
+        self.draw(bands)
+
+    def panel(self) -> pn.Column:
+        """The switch, progress, what the shading shows, and the sampling options."""
+        switch = pn.widgets.Switch.from_param(self.param.show, label="", margin=(8, 10))
+        who = pn.widgets.RadioButtonGroup.from_param(
+            self.param.who, options=WHO, label="", color="primary", variant="outline"
+        )
+        options = pn.Card(
+            pn.Row(pn.pane.HTML("Sample", margin=(8, 10)), who),
+            pn.widgets.Select.from_param(self.param.samples, label="Samples"),
+            pn.widgets.IntInput.from_param(self.param.seed, label="Seed (same seed, same bands)"),
+            title="Band options",
+            collapsed=True,
+            sizing_mode="stretch_width",
+        )
+        return pn.Column(
+            pn.Row(switch, pn.pane.HTML("Bands: spread of real pedestrians", margin=(8, 4))),
+            self.job.progress,
+            self.status,
+            options,
+            sizing_mode="stretch_width",
+        )
