@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 
 from model import ImpactModel
+from model.reconstruct import reconstruct
+from model.uncertainty import bands
 
 MAIN_SLIDERS = [
     ("Impact speed (m/s)", "impact_speed"),
@@ -158,3 +160,41 @@ def test_csv_download_matches_the_model(dashboard):
     rows = list(csv.DictReader(io.StringIO("\n".join(x for x in lines if not x.startswith("#")))))
     expected = ImpactModel(bonnet_angle=10.5).curves()
     assert [float(r["C_h [m]"]) for r in rows] == pytest.approx(expected.C_h, rel=1e-9)
+
+
+def test_bands_switch_draws_the_sampled_bands_and_a_slider_move_redraws_them(dashboard):
+    page = dashboard.open()
+    row = page.page.locator(".bk-Row", has_text="Bands: spread of real pedestrians").first
+    row.locator(".bk-Switch .bk-bar").first.click()
+    page.wait_for_source("spread", timeout=30_000)
+    expected = bands(ImpactModel().inputs(), n=2000, seed=0, outputs=["C_h"])
+    spread = page.source("spread")
+    assert as_float(spread["C_h_95"]) == pytest.approx(
+        expected.quantile("C_h", 0.95), rel=1e-9, nan_ok=True
+    )
+    assert page.page.get_by_text("Shading: 5–95 % and 25–75 % of 2,000").count() == 1
+    page.press("Car mass (kg)", "ArrowRight")
+    page.wait_for_change("spread", "C_h_95", spread["C_h_95"], timeout=30_000)
+    page.page.wait_for_function(
+        "() => window.__pedimpactColumn('spread', 'speed').length > 0", timeout=30_000
+    )
+    moved = bands(ImpactModel(car_mass=1110.0).inputs(), n=2000, seed=0, outputs=["C_h"])
+    assert as_float(page.source("spread")["C_h_95"]) == pytest.approx(
+        moved.quantile("C_h", 0.95), rel=1e-9, nan_ok=True
+    )
+    assert not page.console_errors
+
+
+def test_reconstruction_tab_answers_from_a_typed_wrap_distance(dashboard):
+    page = dashboard.open()
+    page.page.get_by_text("Reconstruct: head strike → speed").click()
+    box = page.page.locator(".bk-input-group", has_text="Wrap-around distance (m)").locator("input")
+    box.fill("1.45")
+    box.press("Enter")
+    page.page.get_by_role("button", name="Reconstruct impact speed").click()
+    page.wait_for_source("density", timeout=30_000)
+    expected = reconstruct(1.45, nominal_inputs=ImpactModel().inputs(), n=2000, seed=0)
+    answer = page.page.get_by_text("Impact speed", exact=False).filter(has_text="median")
+    assert f"{expected.speed_median:.1f} m/s" in answer.first.inner_text()
+    assert page.page.get_by_text("upper end of the interval is set by that range").count() == 1
+    assert not page.console_errors

@@ -24,6 +24,7 @@ STATES = {
     "default": "",
     "braked-front": "?orientation=front&braking=7.85",
     "hatchback-profile": "?car=Small+hatchback&impact_speed=12",
+    "bands": "?bands=true",
 }
 PLOTS = ("plot-C_h", "plot-t_hc", "plot-V_t_ratio", "plot-wrap")
 ANIMATION_FRAMES = (0, 60, 120)
@@ -107,6 +108,8 @@ def as_numbers(values):
 def test_snapshots(dashboard, request, state):
     update = request.config.getoption("--update-snapshots")
     page = dashboard.open(STATES[state])
+    if "bands=true" in STATES[state]:
+        page.wait_for_source("spread", timeout=30_000)
     page.page.mouse.move(1, 1)
     page.page.evaluate(JS_PREPARE)
     page.page.wait_for_timeout(800)
@@ -115,6 +118,7 @@ def test_snapshots(dashboard, request, state):
     curve, marker = page.source("curve"), page.source("marker")
     data = {f"curve.{k}": as_numbers(v) for k, v in curve.items()}
     data |= {f"marker.{k}": as_numbers(v) for k, v in marker.items()}
+    data |= {f"spread.{k}": as_numbers(v) for k, v in page.source("spread").items()}
     for frame in ANIMATION_FRAMES:
         page.page.evaluate(JS_FRAME, frame)
         page.page.wait_for_timeout(300)
