@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import panel as pn
 import param
-from bokeh.models import ColumnDataSource, Span
+from bokeh.models import ColumnDataSource, Range1d, Span
 from bokeh.plotting import figure
 
 from model import ImpactModel
@@ -98,7 +98,7 @@ def result_html(outcome: Outcome, unit: str, stale: bool) -> str:
         answer = (
             f"<div style='{ANSWER_STYLE}'>Impact speed {speed_text(r.speed_median, unit)} "
             f"<span style='font-size: 17px; font-weight: normal'>(median); {r.level:.0%} interval "
-            f"{speed_text(r.speed_low, unit)} to {speed_text(r.speed_high, unit)}</span></div>"
+            f"{speed_in(r.speed_low, unit):.1f}–{speed_text(r.speed_high, unit)}</span></div>"
         )
     low, high = r.speed_range
     note = (
@@ -225,6 +225,8 @@ class ReconstructionTab(param.Parameterized):
             "width": np.diff(speeds),
             "density": outcome.density / speed_in(1.0, unit),
         }
+        top = float(np.max(self.density.data["density"], initial=0.0))
+        self.density_figure.y_range.end = 1.45 * top if top > 0 else 1.0  # room for the legend
         found = not math.isnan(r.speed_median)
         self.strips.data = (
             {"x0": [speed_in(r.speed_low, unit)], "x1": [speed_in(r.speed_high, unit)]}
@@ -238,7 +240,7 @@ class ReconstructionTab(param.Parameterized):
         for span in self.medians:
             span.update(location=speed_in(r.speed_median, unit) if found else None)
         label = AXIS_LABELS[outcome.output]
-        self.evidence_figure.title.text = f"Sampled {label} against impact speed"
+        self.evidence_figure.title.text = f"Sampled {label}"
         self.evidence_figure.yaxis.axis_label = f"{label} ({OUTPUT_UNITS[outcome.output]})"
         for fig in (self.evidence_figure, self.density_figure):
             fig.xaxis.axis_label = f"Impact speed ({unit})"
@@ -256,7 +258,7 @@ class ReconstructionTab(param.Parameterized):
 
     def _evidence_figure(self):
         fig = figure(
-            title="Sampled WAD against impact speed",
+            title="Sampled WAD",
             height=260, sizing_mode="stretch_both", tools="pan,wheel_zoom,box_zoom,reset,save",
             toolbar_location="right", name="reconstruct-evidence",
         )  # fmt: skip
@@ -288,7 +290,7 @@ class ReconstructionTab(param.Parameterized):
 
     def _density_figure(self):
         fig = figure(
-            title="Likely impact speeds, given the evidence",
+            title="Likely impact speeds", y_range=Range1d(0, 1),
             height=260, sizing_mode="stretch_both", tools="pan,wheel_zoom,box_zoom,reset,save",
             toolbar_location="right", name="reconstruct-density",
         )  # fmt: skip
@@ -297,7 +299,6 @@ class ReconstructionTab(param.Parameterized):
             x="speed", width="width", top="density", source=self.density, fill_color=CURRENT,
             line_color=CURRENT, fill_alpha=0.7,
         )  # fmt: skip
-        fig.y_range.start = 0
         style_figure(fig)
         fig.xaxis.axis_label = "Impact speed (m/s)"
         fig.yaxis.axis_label = "probability per m/s"
