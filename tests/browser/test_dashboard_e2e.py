@@ -198,3 +198,21 @@ def test_reconstruction_tab_answers_from_a_typed_wrap_distance(dashboard):
     assert f"{expected.speed_median:.1f} m/s" in answer.first.inner_text()
     assert page.page.get_by_text("upper end of the interval is set by that range").count() == 1
     assert not page.console_errors
+
+
+def test_slow_bands_show_progress_and_the_page_keeps_answering(dashboard):
+    """On a car profile 2,000 samples take seconds: a progress bar shows while a worker
+    thread samples, and a slider moved meanwhile still redraws at once."""
+    page = dashboard.open("?car=Small+hatchback&contact=surface")
+    row = page.page.locator(".bk-Row", has_text="Bands: spread of real pedestrians").first
+    row.locator(".bk-Switch .bk-bar").first.click()
+    progress = page.page.locator("progress.bands-progress")
+    progress.wait_for(state="visible", timeout=10_000)
+    marker = page.source("marker")["C_h"]
+    page.press("Impact speed (m/s)", "ArrowRight")
+    page.wait_for_change("marker", "C_h", marker, timeout=2_000)
+    assert progress.is_visible(), "the bands were still being sampled"
+    page.page.get_by_text("Shading: 5–95 %").wait_for(timeout=60_000)
+    assert not progress.is_visible()
+    assert len(page.source("spread")["speed"]) > 0
+    assert not page.console_errors
