@@ -333,7 +333,7 @@ def reconstruct(
         wrap_distance, C_h, wrap_tolerance, C_h_tolerance, region, evidence, nominal_inputs
     )
     speeds = speed_grid(speed_range)
-    outputs = sample_outputs(nominal_inputs, speeds, n, seed, distributions)
+    outputs = sample_outputs(nominal_inputs, speeds, n=n, seed=seed, distributions=distributions)
     return reconstruct_from(outputs, speeds, items)
 
 

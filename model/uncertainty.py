@@ -286,17 +286,12 @@ def run_steps(steps):
             return stop.value
 
 
-def sample_outputs(
-    nominal_inputs: dict | None = None,
-    speeds=BAND_SPEEDS,
-    n: int = DEFAULT_SAMPLES,
-    seed: int = 0,
-    distributions: InputDistributions | None = None,
-) -> dict[str, np.ndarray]:
+def sample_outputs(nominal_inputs: dict | None = None, speeds=BAND_SPEEDS, **options):
     """Every output of `solve_batch` (PER_SPEED, `status`, `head_contact`, ...) for n sampled
     input sets at each speed [m/s]: arrays of shape (n, len(speeds)), NaN where there is no
-    head contact. The same input sets are used at every speed: each row is one curve."""
-    return run_steps(sample_output_steps(nominal_inputs, speeds, n, seed, distributions))
+    head contact. The same input sets are used at every speed: each row is one curve.
+    `options` (n, seed, distributions) as `sample_output_steps`."""
+    return run_steps(sample_output_steps(nominal_inputs, speeds, **options))
 
 
 def nan_quantiles(values: np.ndarray, levels=LEVELS) -> np.ndarray:
@@ -363,15 +358,8 @@ def band_steps(
     )
 
 
-def bands(
-    nominal_inputs: dict | None = None,
-    speeds=BAND_SPEEDS,
-    n: int = DEFAULT_SAMPLES,
-    seed: int = 0,
-    distributions: InputDistributions | None = None,
-    outputs=BAND_OUTPUTS,
-    levels=LEVELS,
-) -> Bands:
+def bands(nominal_inputs: dict | None = None, speeds=BAND_SPEEDS, **options) -> Bands:
     """The LEVELS quantiles of `outputs` at each speed [m/s] over n sampled input sets
-    (see InputDistributions), with the nominal curve and the share with head contact."""
-    return run_steps(band_steps(nominal_inputs, speeds, n, seed, distributions, outputs, levels))
+    (see InputDistributions), with the nominal curve and the share with head contact.
+    `options` (n, seed, distributions, outputs, levels) as `band_steps`."""
+    return run_steps(band_steps(nominal_inputs, speeds, **options))
