@@ -1,5 +1,6 @@
 """Run the benchmarks and write benchmarks/results.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|browser|load``; a `model` run rewrites only the model section."""
+``python -m benchmarks model|browser|load``; a `model` or `load` run rewrites only its
+section."""
 
 from __future__ import annotations
 
@@ -251,32 +252,55 @@ def browser_benchmarks(steps: int) -> list[str]:
 
 
 def load_benchmarks(sessions: int, changes: int) -> list[str]:
+    """Markdown lines: latency, errors and server memory with `sessions` concurrent
+    sessions, and the leak test (benchmarks/load.py)."""
     from benchmarks.browser import summary
-    from benchmarks.load import load_test
+    from benchmarks.load import OPENING, PAUSE, load_test
 
     result = load_test(sessions=sessions, changes=changes, rounds=3)
-    stats = summary(result["latencies"]) if result["latencies"] else None
-    per_session = (result["open_mb"] - result["idle_mb"]) / sessions
+    probes = summary(result["latencies"]) if result["latencies"] else None
+    clients = summary(result["client_latencies"]) if result["client_latencies"] else None
+    opened = result["pages"] + result["clients"]
+    per_session = (result["open_mb"] - result["idle_mb"]) / max(opened, 1)
     first, last = result["round_mb"][0], result["round_mb"][-1]
     lines = [
         "## Load: one `panel serve` process",
         "",
-        f"{sessions} concurrent sessions (Playwright contexts in one headless Chromium on the",
-        f"same 2 cores as the server), {changes} car-mass changes each, latency timed in the page.",
+        f"{sessions} concurrent sessions on one server, on the same 2 cores as their clients:",
+        f"{result['pages']} real pages in one headless Chromium (the probes) and the others",
+        "Bokeh-protocol clients (benchmarks/protocol_client.py: they connect as the page's",
+        f"JavaScript does and receive every update, but draw nothing), opened {OPENING} at a time",
+        "and kept open. While every client steps the car-mass slider, each step waiting for its",
+        f"update and then {PAUSE:g} s, the probes make {changes} steps each, one page after the",
+        "other, timed in the page from the keydown to the first frame holding the new data.",
+        "Three rounds of this; latencies over all three, sessions and memory of the first.",
         "",
+        f"- Sessions open: {opened} of {sessions} ({result['pages']} pages, "
+        f"{result['clients']} clients; the server had {result['server_live']} live), "
+        f"opened in {result['open_s']:.0f} s",
         f"- Errors: {len(result['errors'])}"
         + (f" (first: {result['errors'][0][:120]})" if result["errors"] else ""),
         (
-            f"- Update latency under load: median {stats['median']:.0f} ms, "
-            f"p95 {stats['p95']:.0f} ms over {stats['n']} updates"
-            if stats
-            else "- no updates measured"
+            f"- Slider to redraw under load, in the probe pages: median {probes['median']:.0f} ms, "
+            f"p95 {probes['p95']:.0f} ms over {probes['n']} updates"
+            if probes
+            else "- Slider to redraw under load: no updates measured"
+        ),
+        (
+            f"- Change to update, in the protocol clients: median {clients['median']:.0f} ms, "
+            f"p95 {clients['p95']:.0f} ms over {clients['n']} updates; "
+            f"{result['rate']:.0f} updates/s in all over {result['drive_s']:.0f} s, "
+            f"server CPU {100 * result['server_cpu']:.0f} % of one core, whole machine "
+            f"{100 * result['machine_busy']:.0f} % busy (clients and any other work included)"
+            if clients
+            else "- Change to update, in the protocol clients: no updates measured"
         ),
         f"- Server memory: {result['idle_mb']:.0f} MB idle, {result['open_mb']:.0f} MB with "
-        f"{sessions} sessions open: {per_session:.2f} MB per session; "
+        f"{opened} sessions open: {per_session:.2f} MB per session; "
         f"peak {result['peak_mb']:.0f} MB",
-        f"- Leak test, 3 rounds of {sessions} sessions opened and closed "
-        "(`--check-unused-sessions 500 --unused-session-lifetime 1000`): live sessions after: "
+        f"- Leak test, 3 rounds of {sessions} sessions opened, used and closed "
+        "(`--check-unused-sessions 500 --unused-session-lifetime 1000`; sessions open per "
+        f"round: {', '.join(map(str, result['round_open']))}): live sessions after: "
         f"{result['live_after']}; memory after each round "
         + ", ".join(f"{mb:.0f} MB" for mb in result["round_mb"])
         + f" (round 3 is {100 * (last - first) / first:+.1f} % of round 1; target within 10 %)",
@@ -325,10 +349,10 @@ def main() -> None:
     text = "\n".join(lines) + "\n"
     if what == "all":
         RESULTS.write_text(text)
-    elif what == "model":  # only the model section: keep the browser and load figures
-        section = lines[4:]  # from "## Model"
+    elif what in ("model", "load"):  # only its section: keep the other figures
+        section = lines[4:]  # from its "## " heading
         section[2:2] = [
-            f"Measured by `python -m benchmarks model` on {time.strftime('%Y-%m-%d')}.",
+            f"Measured by `python -m benchmarks {what}` on {time.strftime('%Y-%m-%d')}.",
             "",
         ]
         old = RESULTS.read_text() if RESULTS.exists() else "\n".join(lines[:4]) + "\n"

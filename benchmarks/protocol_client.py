@@ -1,0 +1,128 @@
+"""A dashboard session driven over the Bokeh websocket protocol, standing in for a browser tab
+in the load test at a small fraction of a browser's CPU cost.
+
+It does what the page's JavaScript does to get server-side updates: loads the page over HTTP
+(so the server builds the session as for a browser), opens the websocket with the page's
+token, pulls the document and sends the `document_ready` event. Panel marks a session as
+connected only on that event and until then drops the events of `pn.io.hold()`, so without it
+no source update would ever be sent. A slider step sends `value` then `value_throttled`, as
+the browser does; it does not render, so it sends none of the browser's echoes (ranges, URL).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import re
+import time
+import uuid
+
+from bokeh.protocol import Protocol
+from bokeh.protocol.receiver import Receiver
+from tornado.httpclient import AsyncHTTPClient, HTTPRequest
+from tornado.websocket import websocket_connect
+
+DOCUMENT_READY = {
+    "kind": "MessageSent",
+    "msg_type": "bokeh_event",
+    "msg_data": {"type": "event", "name": "document_ready", "values": {"type": "map"}},
+}
+
+
+def find_models(doc: dict, names: list[str], title: str) -> tuple[dict[str, str], dict]:
+    """In a serialized document: the ids of the models named `names`, and the attributes
+    (with its id) of the widget titled `title`."""
+    ids, widget = {}, None
+    stack = [doc]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, list):
+            stack.extend(item)
+        elif isinstance(item, dict):
+            attributes = item.get("attributes", {})
+            if item.get("type") == "object" and "id" in item:
+                if attributes.get("name") in names:
+                    ids[attributes["name"]] = item["id"]
+                if attributes.get("title") == title:
+                    widget = {**attributes, "id": item["id"]}
+            stack.extend(item.values())
+    if widget is None or set(ids) != set(names):
+        raise LookupError(f"no widget {title!r} or no source among {names} in the document")
+    return ids, widget
+
+
+class ProtocolSession:
+    """One dashboard session over the Bokeh protocol; `open` it, then `step` its slider."""
+
+    def __init__(self, socket, watched: set[str], slider: dict):
+        self.socket = socket
+        self.watched = watched
+        self.slider = slider
+        self.touched: set[str] = set()
+        self.updated = asyncio.Event()
+        self.reader = asyncio.ensure_future(self._read())
+
+    @classmethod
+    async def open(cls, url: str, watched: list[str], slider: str) -> ProtocolSession:
+        """Load the page at `url` and connect as its JavaScript would; `watched` are the
+        sources a step waits for, `slider` the title of the slider it moves."""
+        page = await AsyncHTTPClient().fetch(url, request_timeout=60)
+        token = re.search(r'"token":"([^"]+)"', page.body.decode()).group(1)
+        origin = re.match(r"https?://[^/]+", url).group(0)
+        request = HTTPRequest(re.sub("^http", "ws", url) + "/ws", headers={"Origin": origin})
+        socket = await websocket_connect(request, subprotocols=["bokeh", token])
+        socket.protocol.set_nodelay(True)  # as browsers do: no Nagle delay on small frames
+        receiver = Receiver(Protocol())
+        await _receive(socket, receiver)  # ACK
+        await _send(socket, "PULL-DOC-REQ", {})
+        doc = (await _receive(socket, receiver)).content["doc"]
+        ids, widget = find_models(doc, watched, slider)
+        await _send(socket, "PATCH-DOC", {"events": [DOCUMENT_READY]})
+        return cls(socket, set(ids.values()), widget)
+
+    async def step(self, direction: int, timeout: float) -> float:
+        """Move the slider one step up (+1) or down (-1); ms until every watched source
+        was updated."""
+        self.slider["value"] += direction * self.slider["step"]
+        self.touched.clear()
+        self.updated.clear()
+        began = time.perf_counter()
+        for attribute in ("value", "value_throttled"):
+            change = {"kind": "ModelChanged", "model": {"id": self.slider["id"]}}
+            change.update(attr=attribute, new=self.slider["value"])
+            await _send(self.socket, "PATCH-DOC", {"events": [change]})
+        await asyncio.wait_for(self.updated.wait(), timeout)
+        return 1000 * (time.perf_counter() - began)
+
+    def close(self) -> None:
+        self.reader.cancel()
+        self.socket.close()
+
+    async def _read(self) -> None:
+        """Note which models each PATCH-DOC from the server changes."""
+        receiver = Receiver(Protocol())
+        while True:
+            message = await _receive(self.socket, receiver)
+            if message.msgtype == "PATCH-DOC":
+                events = message.content["events"]
+                self.touched.update(e["model"]["id"] for e in events if "model" in e)
+                if self.watched <= self.touched:
+                    self.updated.set()
+
+
+async def _send(socket, msgtype: str, content: dict) -> None:
+    """One protocol message: header, metadata and content frames."""
+    header = {"msgid": uuid.uuid4().hex, "msgtype": msgtype}
+    for part in (header, {}, content):
+        await socket.write_message(json.dumps(part))
+
+
+async def _receive(socket, receiver: Receiver):
+    """The next whole protocol message from the server."""
+    while True:
+        fragment = await socket.read_message()
+        if fragment is None:
+            raise ConnectionError("the server closed the websocket")
+        message = await receiver.consume(fragment)
+        if message is not None:
+            return message
