@@ -1,6 +1,5 @@
 """Run the benchmarks and write benchmarks/results.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|browser|load``; a `model` or `load` run rewrites only its
-section."""
+``python -m benchmarks model|browser|load``, which rewrites only its section."""
 
 from __future__ import annotations
 
@@ -349,7 +348,7 @@ def main() -> None:
     text = "\n".join(lines) + "\n"
     if what == "all":
         RESULTS.write_text(text)
-    elif what in ("model", "load"):  # only its section: keep the other figures
+    elif what in ("model", "browser", "load"):  # only its section: keep the other figures
         section = lines[4:]  # from its "## " heading
         section[2:2] = [
             f"Measured by `python -m benchmarks {what}` on {time.strftime('%Y-%m-%d')}.",

@@ -13,6 +13,7 @@ import statistics
 import subprocess
 import sys
 import time
+import urllib.parse
 import urllib.request
 from pathlib import Path
 
@@ -93,6 +94,22 @@ def wait_for_http(url: str, process, timeout: float = 60) -> None:
         except OSError:
             time.sleep(0.1)
     raise RuntimeError(f"{url} did not answer")
+
+
+def wait_for_port(url: str, process, timeout: float = 60) -> None:
+    """Until the server of `url` accepts connections, without requesting a page (a request
+    would build a session and so warm the server before the timed first visit)."""
+    parts = urllib.parse.urlsplit(url)
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if process.poll() is not None:
+            raise RuntimeError(f"server for {url} exited")
+        try:
+            socket.create_connection((parts.hostname, parts.port), timeout=1).close()
+            return
+        except OSError:
+            time.sleep(0.02)
+    raise RuntimeError(f"{url} did not listen")
 
 
 @contextlib.contextmanager
@@ -200,14 +217,8 @@ def cold_start(browser, app: str) -> float:
     """Seconds from launching `panel serve` to the first rendered plot in the browser."""
     with served(app) as (url, process, started):
         page = browser.new_context(viewport=VIEWPORT).new_page()
-        while True:
-            try:
-                page.goto(url, timeout=5_000)
-                break
-            except Exception:
-                if process.poll() is not None or time.monotonic() - started > 60:
-                    raise
-                time.sleep(0.05)
+        wait_for_port(url, process)  # as a user would: open the page once the server listens
+        page.goto(url, timeout=60_000)
         page.wait_for_function(
             "() => window.Bokeh && Bokeh.documents.some((d) => [...d._all_models.values()]"
             ".some((m) => m.name === 'curve' && m.data && Object.keys(m.data).length))"

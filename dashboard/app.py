@@ -5,9 +5,10 @@ Each browser session runs this file and so gets its own Dashboard and ImpactMode
 
 import panel as pn
 
+from dashboard.browser_fixes import js_files
 from dashboard.session import session_page
 
-pn.extension(design="bootstrap", notifications=False)
+pn.extension(design="bootstrap", notifications=False, js_files=js_files())
 
 if pn.state.served:
     session_page().servable()

@@ -110,7 +110,8 @@ def simulate_flight(
     within `max_angle` of body rotation. Car frame: origin P0, X rearward, Y up."""
     impulse = primary_impulse(c, impact_speed)
     omega, d_c, tan_a = impulse.omega, c.head_arm, c.tan_alpha
-    stop_time = impulse.car_speed / c.braking if c.braking > 0 else np.inf
+    with np.errstate(over="ignore"):  # a vanishing braking stops the car at t = inf
+        stop_time = np.float64(impulse.car_speed) / c.braking if c.braking > 0 else np.inf
 
     def rates(t, y):
         pull = c.braking if t < stop_time else 0.0

@@ -16,7 +16,6 @@ import math
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
-from scipy.special import ndtr, ndtri
 
 from .anthropometry import (
     BODY_MASS_INDEX,
@@ -52,6 +51,10 @@ def truncated_normal(rng, n: int, mean, sd: float, low, high) -> np.ndarray:
     bounds, not piled up at them); sd = 0 gives the mean (clipped). Arrays broadcast."""
     if sd == 0:
         return np.clip(np.broadcast_to(mean, (n,)), low, high).astype(float)
+    # imported here, not at the top: scipy.special takes ~0.15 s to import, and importing
+    # this module (the dashboard and the CLI do) should not cost that before any sampling
+    from scipy.special import ndtr, ndtri
+
     below, above = ndtr((low - mean) / sd), ndtr((high - mean) / sd)
     uniform = below + (above - below) * rng.random(n)
     return np.clip(mean + sd * ndtri(uniform), low, high)

@@ -121,6 +121,16 @@ class Page:
             timeout=timeout,
         )
 
+    def wait_for_rows(self, name: str, column: str, timeout: float = 30_000) -> None:
+        """Until `column` of source `name` holds rows (a source may have its columns, empty,
+        from the start)."""
+        self._install()
+        self.page.wait_for_function(
+            "([name, column]) => (window.__pedimpactColumn(name, column) || []).length > 0",
+            arg=[name, column],
+            timeout=timeout,
+        )
+
     def _install(self) -> None:
         self.page.evaluate(JS_INSTALL)
 

@@ -2,6 +2,7 @@
 
 import csv
 import io
+import re
 import time
 from pathlib import Path
 
@@ -166,7 +167,7 @@ def test_bands_switch_draws_the_sampled_bands_and_a_slider_move_redraws_them(das
     page = dashboard.open()
     row = page.page.locator(".bk-Row", has_text="Bands: spread of real pedestrians").first
     row.locator(".bk-Switch .bk-bar").first.click()
-    page.wait_for_source("spread", timeout=30_000)
+    page.wait_for_rows("spread", "speed")
     expected = bands(ImpactModel().inputs(), n=2000, seed=0, outputs=["C_h"])
     spread = page.source("spread")
     assert as_float(spread["C_h_95"]) == pytest.approx(
@@ -175,9 +176,7 @@ def test_bands_switch_draws_the_sampled_bands_and_a_slider_move_redraws_them(das
     assert page.page.get_by_text("Shading: 5–95 % and 25–75 % of 2,000").count() == 1
     page.press("Car mass (kg)", "ArrowRight")
     page.wait_for_change("spread", "C_h_95", spread["C_h_95"], timeout=30_000)
-    page.page.wait_for_function(
-        "() => window.__pedimpactColumn('spread', 'speed').length > 0", timeout=30_000
-    )
+    page.wait_for_rows("spread", "speed")
     moved = bands(ImpactModel(car_mass=1110.0).inputs(), n=2000, seed=0, outputs=["C_h"])
     assert as_float(page.source("spread")["C_h_95"]) == pytest.approx(
         moved.quantile("C_h", 0.95), rel=1e-9, nan_ok=True
@@ -192,10 +191,10 @@ def test_reconstruction_tab_answers_from_a_typed_wrap_distance(dashboard):
     box.fill("1.45")
     box.press("Enter")
     page.page.get_by_role("button", name="Reconstruct impact speed").click()
-    page.wait_for_source("density", timeout=30_000)
+    page.wait_for_rows("density", "speed")
     expected = reconstruct(1.45, nominal_inputs=ImpactModel().inputs(), n=2000, seed=0)
-    answer = page.page.get_by_text("Impact speed", exact=False).filter(has_text="median")
-    assert f"{expected.speed_median:.1f} m/s" in answer.first.inner_text()
+    answer = page.page.get_by_text(re.compile(r"^Impact speed \d+\.\d m/s"))
+    assert answer.inner_text().startswith(f"Impact speed {expected.speed_median:.1f} m/s")
     assert page.page.get_by_text("upper end of the interval is set by that range").count() == 1
     assert not page.console_errors
 

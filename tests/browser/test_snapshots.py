@@ -109,7 +109,7 @@ def test_snapshots(dashboard, request, state):
     update = request.config.getoption("--update-snapshots")
     page = dashboard.open(STATES[state])
     if "bands=true" in STATES[state]:
-        page.wait_for_source("spread", timeout=30_000)
+        page.wait_for_rows("spread", "speed")
     page.page.mouse.move(1, 1)
     page.page.evaluate(JS_PREPARE)
     page.page.wait_for_timeout(800)
