@@ -14,7 +14,7 @@ def page():
 
     def draw(*_events):
         plots = CurvePlots()
-        plots.show(model.curves(), model.solve(), "m/s", "distance")
+        plots.show(model.curves(), model.solve(), "m/s", "distance", model.pedestrian_height)
         with pn.io.hold():
             for pane, fig in zip(panes, plots.figures.values(), strict=True):
                 pane.object = fig
