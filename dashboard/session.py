@@ -231,7 +231,7 @@ class Dashboard(param.Parameterized):
             ("Collision: speed → head strike", collision),
             ("Reconstruct: head strike → speed", self.reconstruction.panel()),
             sizing_mode="stretch_both",
-            dynamic=False,
+            dynamic=False,  # True would fetch stylesheets from a CDN when a tab is first shown
             margin=(0, 5),
             stylesheets=[TAB_CSS],
         )
