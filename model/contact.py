@@ -138,6 +138,28 @@ BATCH_STEP = 0.1
 _BATCH_BLOCK = 10
 
 
+def _residual_weights(r: dict) -> np.ndarray:
+    """F(θ; V) = N(θ) − g' θ² / (2ω²) (eq 5: the head's height above the line less its fall)
+    as weights, one row per speed, of `_residual_basis`: F is linear in 1, θ, sin θ, cos θ
+    and θ², so a block of the scan is one matrix product."""
+    tan_a, d_c = r["tan_alpha"], r["head_arm"]
+    return np.stack(
+        [
+            r["h"] + r["half_width"] * tan_a,
+            r["lift_arm"] - r["h"] * tan_a,
+            -d_c * tan_a,
+            d_c,
+            -r["curvature"],
+        ],
+        axis=1,
+    )
+
+
+def _residual_basis(theta) -> np.ndarray:
+    """(5, len(theta)): 1, θ, sin θ, cos θ, θ² (see `_residual_weights`)."""
+    return np.stack([np.ones_like(theta), theta, np.sin(theta), np.cos(theta), theta**2])
+
+
 def first_contact_scan(collision: Collision, speeds) -> np.ndarray:
     """θ at first head contact for a batch: row i of every array field of `collision` at
     speeds[i] [rad]; NaN where there is none within one revolution.
@@ -150,11 +172,11 @@ def first_contact_scan(collision: Collision, speeds) -> np.ndarray:
     c = collision
     speeds = np.asarray(speeds, dtype=float)
     grid = np.arange(0.0, MAX_ANGLE + BATCH_STEP, BATCH_STEP)[1:]
-    row = _coefficients(c, speeds)
-    previous = np.array(_residual(row, 0.0, (0.0, 1.0)), dtype=float)  # F(0) > 0
+    weights = _residual_weights(_coefficients(c, speeds))
+    previous = weights[:, 0] + weights[:, 3]  # F(0) > 0
     low, high, f_low, f_high = first_sign_change(
-        lambda r, block: _residual(r, block, (np.sin(block), np.cos(block))),
-        row,
+        lambda r, block: r["weights"][:, 0] @ _residual_basis(block),
+        {"weights": weights},
         grid,
         previous,
         np.arange(speeds.size),
