@@ -22,8 +22,7 @@ from tests.browser.chromium import LAUNCH_ARGS, find_chromium
 ROOT = Path(__file__).resolve().parent.parent
 VIEWPORT = {"width": 1366, "height": 768}
 
-JS_WATCH = """
-(names) => {
+JS_SIGNATURE = """
   const serial = new WeakMap(); let next = 0
   const id = (o) => { if (!serial.has(o)) serial.set(o, next++); return serial.get(o) }
   const signature = (name) => {
@@ -33,7 +32,14 @@ JS_WATCH = """
         if (m.name === name && m.data) parts.push(m.id + ':' + id(m.data))
     return parts.join(',')
   }
-  const w = window.__bench = {results: [], pending: null, changes: 0, names}
+"""
+"""JavaScript: signature(name) changes whenever the data of the sources named `name` are
+replaced (a new object), the test of an update having arrived."""
+JS_WATCH = (
+    """
+(names) => {"""
+    + JS_SIGNATURE
+    + """  const w = window.__bench = {results: [], pending: null, changes: 0, names}
   w.snapshot = () => Object.fromEntries(names.map((n) => [n, signature(n)]))
   w.last = w.snapshot()
   document.addEventListener('keydown', () => {
@@ -51,6 +57,7 @@ JS_WATCH = """
   requestAnimationFrame(tick)
 }
 """
+)
 
 
 def free_port() -> int:

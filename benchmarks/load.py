@@ -27,7 +27,7 @@ import re
 import time
 from pathlib import Path
 
-from benchmarks.browser import served, wait_for_http
+from benchmarks.browser import JS_SIGNATURE, served, wait_for_http
 from benchmarks.protocol_client import ProtocolSession
 from tests.browser.chromium import LAUNCH_ARGS, find_chromium
 
@@ -49,18 +49,11 @@ READY = (
     "() => window.Bokeh && Bokeh.documents.some((d) => [...d._all_models.values()]"
     ".some((m) => m.name === 'curve' && m.data && Object.keys(m.data).length))"
 )
-JS_PROBE = """
-(names) => {
-  const serial = new WeakMap(); let next = 0
-  const id = (o) => { if (!serial.has(o)) serial.set(o, next++); return serial.get(o) }
-  const signature = (name) => {
-    const parts = []
-    for (const doc of Bokeh.documents)
-      for (const m of doc._all_models.values())
-        if (m.name === name && m.data) parts.push(m.id + ':' + id(m.data))
-    return parts.join(',')
-  }
-  const snapshot = () => names.map(signature)
+JS_PROBE = (
+    """
+(names) => {"""
+    + JS_SIGNATURE
+    + """  const snapshot = () => names.map(signature)
   const results = []
   window.__bench = {results}
   document.addEventListener('keydown', () => {
@@ -73,6 +66,7 @@ JS_PROBE = """
   }, true)
 }
 """
+)
 """In-page timer: from each keydown to the first animation frame at which every watched
 source (found by name) holds new data; unlike benchmarks.browser.JS_WATCH it polls only
 while a step is pending, so idle pages cost nothing."""
