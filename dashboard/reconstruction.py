@@ -148,6 +148,13 @@ class ReconstructionTab(param.Parameterized):
         self.medians: list[Span] = []
         self.evidence_figure = self._evidence_figure()
         self.density_figure = self._density_figure()
+        self.plots = pn.Row(
+            pn.pane.Bokeh(self.evidence_figure, sizing_mode="stretch_both"),
+            pn.pane.Bokeh(self.density_figure, sizing_mode="stretch_both"),
+            sizing_mode="stretch_both",
+            min_height=260,
+            visible=False,  # empty plots until there is an answer
+        )
 
     # --- running ---------------------------------------------------------------------------
     def distributions(self) -> InputDistributions:
@@ -190,7 +197,7 @@ class ReconstructionTab(param.Parameterized):
             self.show(self.unit)
         else:
             self.answer.object = ""
-        self.message.param.update(object=f"⚠ {message}", visible=True)
+        self.message.param.update(object=f"⚠ {message[:1].upper()}{message[1:]}", visible=True)
 
     def _finished(self, outcome: Outcome) -> None:
         self.outcome = outcome
@@ -209,6 +216,7 @@ class ReconstructionTab(param.Parameterized):
         if outcome is None:
             return
         r = outcome.result
+        self.plots.visible = True
         stale = outcome.inputs != self.nominal_inputs()
         self.answer.object = result_html(outcome, unit, stale)
         self.message.param.update(
@@ -345,12 +353,6 @@ class ReconstructionTab(param.Parameterized):
             self.job.progress,
             width=330,
         )  # fmt: skip
-        plots = pn.Row(
-            pn.pane.Bokeh(self.evidence_figure, sizing_mode="stretch_both"),
-            pn.pane.Bokeh(self.density_figure, sizing_mode="stretch_both"),
-            sizing_mode="stretch_both",
-            min_height=260,
-        )
         intro = pn.pane.HTML(
             "Works backwards: which impact speeds make this car, with pedestrians drawn "
             "from the stated spread, put the head where it was found? Uses the car of the "
@@ -358,5 +360,5 @@ class ReconstructionTab(param.Parameterized):
             css_classes=["note"],
             sizing_mode="stretch_width",
         )
-        right = pn.Column(intro, self.answer, self.message, plots, sizing_mode="stretch_both")
+        right = pn.Column(intro, self.answer, self.message, self.plots, sizing_mode="stretch_both")
         return pn.Row(form, right, sizing_mode="stretch_both")
