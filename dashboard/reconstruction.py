@@ -72,14 +72,19 @@ def reconstruction_steps(evidence, inputs, distributions, n, seed, speed_range):
     outputs = yield from sample_output_steps(inputs, speeds, n, seed, distributions, rows=STEP_ROWS)
     measured = [item for item in evidence if isinstance(item, Measured)]
     output = measured[0].output if measured else "wrap_distance"
-    band = (measured[0].value - measured[0].tolerance, measured[0].value + measured[0].tolerance)
+    band = None
+    if measured:
+        band = (
+            measured[0].value - measured[0].tolerance,
+            measured[0].value + measured[0].tolerance,
+        )
     return Outcome(
         result=reconstruct_from(outputs, speeds, evidence),
         speeds=speeds,
         density=speed_density(outputs, speeds, evidence),
         output=output,
         curves=nan_quantiles(outputs[output]),
-        evidence_band=band if measured else None,
+        evidence_band=band,
         inputs=inputs,
     )
 
@@ -166,12 +171,9 @@ class ReconstructionTab(param.Parameterized):
             distributions = replace(distributions, braking=Uniform(*UNKNOWN_BRAKING))
         return distributions
 
-    def nominal_inputs(self) -> dict:
-        return {k: v for k, v in self.model.inputs().items() if k != "impact_speed"}
-
     def run(self, *_events) -> None:
         """Reconstruct from the evidence given; a one-line message for bad or no evidence."""
-        inputs = self.nominal_inputs()
+        inputs = self.model.curve_inputs()
         try:
             evidence = gather_evidence(
                 self.wrap_distance,
@@ -204,9 +206,13 @@ class ReconstructionTab(param.Parameterized):
         self.show(self.unit)
 
     def inputs_changed(self) -> None:
-        """The side bar moved: mark a shown answer as out of date."""
+        """The side bar moved: mark a shown answer as out of date (its plots stay)."""
         if self.outcome is not None:
-            self.show(self.unit)
+            self.answer.object = self._answer()
+
+    def _answer(self) -> str:
+        stale = self.outcome.inputs != self.model.curve_inputs()
+        return result_html(self.outcome, self.unit, stale)
 
     # --- showing ---------------------------------------------------------------------------
     def show(self, unit: str) -> None:
@@ -217,8 +223,7 @@ class ReconstructionTab(param.Parameterized):
             return
         r = outcome.result
         self.plots.visible = True
-        stale = outcome.inputs != self.nominal_inputs()
-        self.answer.object = result_html(outcome, unit, stale)
+        self.answer.object = self._answer()
         self.message.param.update(
             object="<br>".join(html.escape(w) for w in r.warnings), visible=bool(r.warnings)
         )

@@ -105,6 +105,7 @@ class Dashboard(param.Parameterized):
     def _display_changed(self, event) -> None:
         if event.name == "speed_unit":
             self.controls.speed.set_unit(event.new)
+            self.reconstruction.show(event.new)
         self._curve_inputs = None  # redraw the curves in the new unit or mode
         self.refresh()
 
@@ -112,8 +113,7 @@ class Dashboard(param.Parameterized):
         """Recompute what the inputs changed and update every source in one batch."""
         self._pending = False
         model, unit, mode = self.model, self.speed_unit, self.wrap_mode
-        inputs = model.inputs()
-        curve_inputs = {k: v for k, v in inputs.items() if k != "impact_speed"}
+        curve_inputs = model.curve_inputs()
         new_curves = curve_inputs != self._curve_inputs
         if new_curves:
             self.curves = model.curves()
@@ -124,7 +124,7 @@ class Dashboard(param.Parameterized):
                 self.plots.show(self.curves, self.result, unit, mode, model.pedestrian_height)
                 self.plots.show_pins(self.pins, unit, mode)
                 self.variability.update(delay_ms=SETTLE_MS)
-                self.reconstruction.show(unit)
+                self.reconstruction.inputs_changed()
                 self._curve_inputs = curve_inputs
             else:
                 self.plots.show_marker(self.result, unit, mode)

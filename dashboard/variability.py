@@ -76,12 +76,13 @@ class Variability(param.Parameterized):
     def update(self, delay_ms: int = 0) -> None:
         """Bands for the model's current inputs: kept if they are for these already, else
         dropped at once (stale bands would mislead) and sampled anew after `delay_ms`."""
-        inputs = {k: v for k, v in self.model.inputs().items() if k != "impact_speed"}
-        key = (inputs, self.who, self.samples, self.seed)
         if not self.show:
             self.job.cancel()
-            self._set(None, None, "")
+            if self.bands is not None or self.status.object:  # else nothing shown to clear
+                self._set(None, None, "")
             return
+        inputs = self.model.curve_inputs()
+        key = (inputs, self.who, self.samples, self.seed)
         if key == self._key:
             self.draw(self.bands)
             return

@@ -195,6 +195,10 @@ class ImpactModel(param.Parameterized):
         """Every input by name, as set now."""
         return {name: getattr(self, name) for name in self.param if name != "name"}
 
+    def curve_inputs(self) -> dict:
+        """Every input but the impact speed: what the curves against speed depend on."""
+        return {name: value for name, value in self.inputs().items() if name != "impact_speed"}
+
     def pedestrian(self) -> Pedestrian:
         """The pedestrian's body quantities for the current inputs."""
         return pedestrian_from_stature(

@@ -142,3 +142,15 @@ def test_impossible_or_missing_evidence_is_said_plainly(board):
     tab.param.update(wrap_distance=None, region="windscreen")
     tab.run()  # the secant line has no regions: the last answer stays, the reason is shown
     assert "needs a car profile" in tab.message.object and tab.outcome is not None
+
+
+def test_region_alone_is_evidence_on_a_car_profile(board):
+    board.controls.car_shape.shape = "Small hatchback"
+    tab = board.reconstruction
+    tab.param.update(region="windscreen", samples=500)
+    tab.run()
+    expected = reconstruct(
+        region="windscreen", nominal_inputs=board.model.curve_inputs(), n=500, seed=0
+    )
+    assert tab.outcome.result.speed_median == pytest.approx(expected.speed_median, rel=1e-12)
+    assert tab.evidence_band.data == {"y0": [], "y1": []}  # nothing measured to draw
