@@ -4,7 +4,7 @@ Eq 6 gives the impact speed V(θ) that makes θ a root, so one sweep of θ answe
 speed at once: F(θ; V) < 0 exactly where V(θ) > V (or N(θ) ≤ 0), hence the FIRST root for a
 speed V lies in the first grid interval where V(θ) exceeds V, found by a binary search on
 the running maximum of V(θ). Later roots (the head passing back out through the line) are
-never used. A vectorised, bracketed Newton step then refines each root to machine precision.
+never used. A vectorised, bracketed Halley iteration then refines each root to machine precision.
 Speeds above the largest V(θ) within one revolution give no contact (NaN). `speed_sweep`
 says how the same search works when braking outpulls gravity along the line.
 """
@@ -76,7 +76,8 @@ def first_contact_angle(collision: Collision, speeds) -> np.ndarray:
     if not found.any():
         return theta
     index = upper[found]
-    theta[found] = _refine(c, speeds[found], theta_grid[index - 1], theta_grid[index])
+    weights = _residual_weights(c, speeds[found])
+    theta[found] = _refine(weights, theta_grid[index - 1], theta_grid[index])
     return theta
 
 
@@ -93,55 +94,11 @@ def _coefficients(c: Collision, speeds) -> dict[str, np.ndarray]:
     return {name: np.broadcast_to(value, speeds.shape) for name, value in values.items()}
 
 
-def _residual(r: dict, theta, sin_cos):
-    """F(θ) = N(θ) − g' θ² / (2ω²) for the gathered coefficients `r`."""
-    numerator = eq.contact_numerator(
-        theta, r["h"], r["lift_arm"], r["half_width"], r["head_arm"], r["tan_alpha"], sin_cos
-    )
-    return numerator - r["curvature"] * theta**2
-
-
-def _refine(c: Collision, speeds, low, high, start=None):
-    """Bracketed Newton on F(θ; V) with F(low) > 0 ≥ F(high), vectorised over speeds, from
-    `start` (default: mid-bracket); a step that leaves the bracket bisects instead;
-    converged rows drop out."""
-    coefficients = _coefficients(c, speeds)
-    theta = 0.5 * (low + high) if start is None else start.copy()
-    low, high = low.copy(), high.copy()
-    active = np.arange(speeds.size)
-    for _ in range(_REFINE_STEPS):
-        r = {name: value[active] for name, value in coefficients.items()}
-        t, lo, hi = theta[active], low[active], high[active]
-        sin_cos = (np.sin(t), np.cos(t))
-        residual = _residual(r, t, sin_cos)
-        positive = residual > 0
-        lo, hi = np.where(positive, t, lo), np.where(positive, hi, t)
-        slope = (
-            eq.contact_numerator_slope(
-                t, r["h"], r["lift_arm"], r["head_arm"], r["tan_alpha"], sin_cos
-            )
-            - 2.0 * r["curvature"] * t
-        )
-        with np.errstate(divide="ignore", invalid="ignore"):
-            step = t - residual / slope
-        new = np.where((step >= lo) & (step <= hi), step, 0.5 * (lo + hi))
-        theta[active], low[active], high[active] = new, lo, hi
-        tolerance = 2e-15 * np.abs(t)  # a few ulp: Newton is quadratic, so this is converged
-        active = active[(np.abs(new - t) > tolerance) & (hi - lo > tolerance)]
-        if active.size == 0:
-            break
-    return theta
-
-
-BATCH_STEP = 0.1
-"""θ grid spacing [rad] of the batch scan (`first_contact_scan`)."""
-_BATCH_BLOCK = 10
-
-
-def _residual_weights(r: dict) -> np.ndarray:
+def _residual_weights(c: Collision, speeds) -> np.ndarray:
     """F(θ; V) = N(θ) − g' θ² / (2ω²) (eq 5: the head's height above the line less its fall)
     as weights, one row per speed, of `_residual_basis`: F is linear in 1, θ, sin θ, cos θ
-    and θ², so a block of the scan is one matrix product."""
+    and θ², so a scan of F is one matrix product."""
+    r = _coefficients(c, np.asarray(speeds, dtype=float))
     tan_a, d_c = r["tan_alpha"], r["head_arm"]
     return np.stack(
         [
@@ -160,34 +117,78 @@ def _residual_basis(theta) -> np.ndarray:
     return np.stack([np.ones_like(theta), theta, np.sin(theta), np.cos(theta), theta**2])
 
 
+def _refine(weights, low, high, start=None):
+    """Bracketed Halley iteration on F(θ) = weights · (1, θ, sin θ, cos θ, θ²), one root per
+    row of `weights`, with F(low) > 0 ≥ F(high), from `start` (default: mid-bracket); a step
+    that leaves the bracket bisects instead.
+
+    A row is done when its step is a few ulp, or when it is below 1e-6 |θ| and a thousandth
+    of the step before: Halley's error then cubes at each step, so the next one would not
+    change θ. Converged rows drop out once they are half of those left."""
+    w = np.ascontiguousarray(weights.T)
+    t = 0.5 * (low + high) if start is None else start.copy()
+    low, high = low.copy(), high.copy()
+    theta, rows, last = np.empty_like(t), np.arange(t.size), np.full(t.size, np.inf)
+    for _ in range(_REFINE_STEPS):
+        sin_t, cos_t = np.sin(t), np.cos(t)
+        residual = w[0] + (w[1] + w[4] * t) * t + w[2] * sin_t + w[3] * cos_t
+        slope = w[1] + 2.0 * w[4] * t + w[2] * cos_t - w[3] * sin_t
+        bend = 2.0 * w[4] - w[2] * sin_t - w[3] * cos_t
+        positive = residual > 0
+        low, high = np.where(positive, t, low), np.where(positive, high, t)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = residual / slope
+            step = t - newton / (1.0 - 0.5 * newton * bend / slope)
+        new = np.where((step >= low) & (step <= high), step, 0.5 * (low + high))
+        change, size = np.abs(new - t), np.abs(t)
+        settled = (change <= 1e-6 * size) & (change <= 1e-3 * last)
+        going = (change > 2e-15 * size) & (high - low > 2e-15 * size) & ~settled
+        t, last = new, change
+        remaining = np.count_nonzero(going)
+        if remaining == 0:
+            break
+        if remaining <= t.size // 2:
+            theta[rows] = t
+            rows, t, last, w = rows[going], t[going], last[going], w[:, going]
+            low, high = low[going], high[going]
+    theta[rows] = t
+    return theta
+
+
+BATCH_STEP = 0.1
+"""θ grid spacing [rad] of the batch scan (`first_contact_scan`)."""
+_BATCH_GRID = np.arange(0.0, MAX_ANGLE + BATCH_STEP, BATCH_STEP)
+_BATCH_BASIS = _residual_basis(_BATCH_GRID)
+_BATCH_ROWS = 8192
+"""Rows of F values computed at once: 8192 × 63 grid points stay within the CPU cache."""
+
+
 def first_contact_scan(collision: Collision, speeds) -> np.ndarray:
     """θ at first head contact for a batch: row i of every array field of `collision` at
     speeds[i] [rad]; NaN where there is none within one revolution.
 
-    F(θ) is scanned on a grid of BATCH_STEP in blocks of columns, only for the rows still
-    without a sign change, then each first bracket is refined by the bracketed Newton step.
+    F(θ) is evaluated on a grid of BATCH_STEP over one revolution (one matrix product per
+    chunk of rows), then each row's first bracket is refined by `_refine`.
     A contact that grazes the line within less than BATCH_STEP of rotation can be missed;
     `first_contact_angle` (4096 points per revolution) is the reference.
     """
-    c = collision
-    speeds = np.asarray(speeds, dtype=float)
-    grid = np.arange(0.0, MAX_ANGLE + BATCH_STEP, BATCH_STEP)[1:]
-    weights = _residual_weights(_coefficients(c, speeds))
-    previous = weights[:, 0] + weights[:, 3]  # F(0) > 0
-    low, high, f_low, f_high = first_sign_change(
-        lambda r, block: r["weights"][:, 0] @ _residual_basis(block),
-        {"weights": weights},
-        grid,
-        previous,
-        np.arange(speeds.size),
-    )
-    theta = np.full(speeds.size, np.nan)
-    done = np.nonzero(~np.isnan(high))[0]
-    if done.size:
-        f_low, f_high = f_low[done], f_high[done]
-        guess = high[done] - BATCH_STEP * f_high / (f_high - f_low)  # secant
-        theta[done] = _refine(c.take(done), speeds[done], low[done], high[done], guess)
+    weights = _residual_weights(collision, speeds)
+    theta = np.full(len(weights), np.nan)
+    for start in range(0, len(weights), _BATCH_ROWS):
+        chunk = weights[start : start + _BATCH_ROWS]
+        values = chunk @ _BATCH_BASIS
+        first = (values <= 0).argmax(axis=1)  # 0 where F stays > 0 (F(0) > 0 in the domain)
+        rows = np.arange(len(first))
+        f_low, f_high = values[rows, first - 1], values[rows, first]
+        found = np.nonzero((first > 0) & (f_high <= 0))[0]
+        high = _BATCH_GRID[first[found]]
+        guess = high - BATCH_STEP * f_high[found] / (f_high[found] - f_low[found])  # secant
+        theta[start + found] = _refine(chunk[found], high - BATCH_STEP, high, guess)
     return theta
+
+
+_SCAN_BLOCK = 10
+"""Grid columns per block of `first_sign_change`."""
 
 
 def first_sign_change(gap, rows: dict, grid, previous, active):
@@ -200,10 +201,10 @@ def first_sign_change(gap, rows: dict, grid, previous, active):
     previous = previous.copy()
     low, high = np.zeros(previous.size), np.full(previous.size, np.nan)
     gap_low, gap_high = np.zeros(previous.size), np.zeros(previous.size)
-    for start in range(0, grid.size, _BATCH_BLOCK):
+    for start in range(0, grid.size, _SCAN_BLOCK):
         if active.size == 0:
             break
-        block = grid[start : start + _BATCH_BLOCK]
+        block = grid[start : start + _SCAN_BLOCK]
         values = gap({name: value[active, None] for name, value in rows.items()}, block)
         crossed = values <= 0
         hit = crossed.any(axis=1)

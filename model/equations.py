@@ -87,12 +87,6 @@ def contact_numerator(theta, h, lift_arm, half_width, head_arm, tan_alpha, sin_c
     )
 
 
-def contact_numerator_slope(theta, h, lift_arm, head_arm, tan_alpha, sin_cos=None):
-    """dN/dθ [m/rad], for Newton steps on the contact condition (sin_cos as above)."""
-    sin_theta, cos_theta = (np.sin(theta), np.cos(theta)) if sin_cos is None else sin_cos
-    return (lift_arm - h * tan_alpha) - head_arm * (tan_alpha * cos_theta + sin_theta)
-
-
 def effective_gravity(braking, tan_alpha):
     """g(1 − μ_c tanα) [m/s²]: gravity less the braking pull, projected on the secant line.
 

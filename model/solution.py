@@ -87,12 +87,13 @@ PER_SPEED = (
 SECANT_REGION, NO_REGION = "secant", "none"
 """`region` of a contact on the paper's secant line, and where there is no contact."""
 
-CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL = (
+CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL = STATUSES = (
     "contact",
     "no_contact",
     "car_stopped",
     "outside_model",
 )
+_STATUS_NAMES = np.array(STATUSES, dtype="U16")
 
 
 def check_speeds(speeds) -> np.ndarray:
@@ -123,8 +124,21 @@ def evaluate(
         nan = np.full(speeds.shape, np.nan)
         out = {name: nan for name in PER_SPEED} | {"region": np.full(speeds.shape, NO_REGION)}
         return out, np.full(speeds.shape, OUTSIDE_MODEL, "U16")
-    if not inside.all():
-        return _evaluate_inside(c, speeds, inside, first_contact, surface)
+    if inside.all():
+        return _evaluate(c, speeds, first_contact, surface)
+    # a batch with some rows outside the model: computed like the others, then blanked
+    with np.errstate(all="ignore"):
+        out, status = _evaluate(c, speeds, first_contact, surface)
+    outside = np.nonzero(~inside)[0]
+    for name in PER_SPEED:
+        out[name][outside] = np.nan
+    out["region"][outside] = NO_REGION
+    status[outside] = OUTSIDE_MODEL
+    return out, status
+
+
+def _evaluate(c: Collision, speeds, first_contact, surface):
+    """evaluate() for collisions taken as inside the model (h > 0)."""
     k, h, b_w, b, d_c = c.impact_gyration, c.h, c.half_width, c.lift_arm, c.head_arm
     V_ph = eq.pedestrian_horizontal_velocity(speeds, k, h, *c.masses)
     omega = eq.angular_velocity(speeds, k, h, *c.masses)
@@ -143,18 +157,15 @@ def evaluate(
     else:
         theta, starts_inside = surface.first_contact(c, speeds)
         t_hc = theta / omega  # θ = ωt; on the secant line this is eq 5
-    status = np.where(np.isnan(theta), NO_CONTACT, CONTACT).astype("U16")
+    code = np.isnan(theta).astype(np.intp)  # index into STATUSES: contact or no contact
     if np.any(c.braking > 0):
         with np.errstate(over="ignore", divide="ignore"):  # no braking never stops the car
             stop_time = eq.car_speed_after_impact(speeds, V_ph, *c.masses) / c.braking
         # no contact within one revolution is only known if the car still brakes by then
-        revolution_time = MAX_ANGLE / omega
-        stopped = ((status == CONTACT) & (t_hc >= stop_time)) | (
-            (status == NO_CONTACT) & (revolution_time >= stop_time)
-        )
-        status[stopped] = CAR_STOPPED
-    status[starts_inside] = OUTSIDE_MODEL
-    lost = status != CONTACT
+        stop_by = np.where(code == 0, t_hc, MAX_ANGLE / omega)
+        code[stop_by >= stop_time] = STATUSES.index(CAR_STOPPED)
+    code[starts_inside] = STATUSES.index(OUTSIDE_MODEL)
+    lost = code != 0
     theta, t_hc = np.where(lost, np.nan, theta), np.where(lost, np.nan, t_hc)
     C_h = eq.head_contact_distance(theta, t_hc, h, b_w, d_c, c.braking)
     V_rh = eq.head_velocity_rearward(omega, theta, t_hc, h, d_c, c.braking)
@@ -180,20 +191,7 @@ def evaluate(
         "V_t": V_t,
         "V_t_ratio": V_t / speeds,
     }
-    return {name: out[name] for name in (*PER_SPEED, "region")}, status
-
-
-def _evaluate_inside(c: Collision, speeds, inside, first_contact, surface):
-    """evaluate() for a batch in which some collisions are outside the model (h ≤ 0)."""
-    rows = np.nonzero(inside)[0]
-    part, part_status = evaluate(c.take(rows), speeds[rows], first_contact, surface)
-    out = {name: np.full(speeds.shape, np.nan) for name in PER_SPEED}
-    out["region"] = np.full(speeds.shape, NO_REGION, dtype=part["region"].dtype)
-    for name, values in part.items():
-        out[name][rows] = values
-    status = np.full(speeds.shape, OUTSIDE_MODEL, "U16")
-    status[rows] = part_status
-    return out, status
+    return {name: out[name] for name in (*PER_SPEED, "region")}, _STATUS_NAMES[code]
 
 
 def _speed_span(speeds: np.ndarray, mask: np.ndarray) -> str:
