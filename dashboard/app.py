@@ -3,6 +3,12 @@
 Each browser session runs this file and so gets its own Dashboard and ImpactModel.
 """
 
+import os
+
+# Bokeh checks every new session's document for mistakes, 0.1-0.4 s per page load; the
+# tests check the page's document once instead (tests/dashboard/test_page_document.py).
+os.environ.setdefault("BOKEH_VALIDATE_DOC", "false")
+
 import panel as pn
 
 from dashboard.browser_fixes import js_files
@@ -11,4 +17,6 @@ from dashboard.session import session_page
 pn.extension(design="bootstrap", notifications=False, js_files=js_files())
 
 if pn.state.served:
-    session_page().servable()
+    # one walk over the page's models for all the template's roots, not one per root
+    with pn.state.curdoc.models.freeze():
+        session_page().servable()

@@ -36,7 +36,7 @@ from model.uncertainty import (
 )
 
 from .jobs import Job
-from .style import CURRENT, MARKER, OKABE_ITO, add_legend, style_figure
+from .style import CURRENT, MARKER, OKABE_ITO, add_legend, figure_pane, style_figure
 from .units import speed_in
 
 AXIS_LABELS = {"wrap_distance": "WAD", "C_h": "C_h"}
@@ -154,8 +154,8 @@ class ReconstructionTab(param.Parameterized):
         self.evidence_figure = self._evidence_figure()
         self.density_figure = self._density_figure()
         self.plots = pn.Row(
-            pn.pane.Bokeh(self.evidence_figure, sizing_mode="stretch_both"),
-            pn.pane.Bokeh(self.density_figure, sizing_mode="stretch_both"),
+            figure_pane(self.evidence_figure, sizing_mode="stretch_both"),
+            figure_pane(self.density_figure, sizing_mode="stretch_both"),
             sizing_mode="stretch_both",
             min_height=260,
             visible=False,  # empty plots until there is an answer

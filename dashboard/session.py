@@ -25,7 +25,7 @@ from .controls import Controls
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
-from .style import PIN_COLOURS
+from .style import PIN_COLOURS, figure_pane
 from .units import SPEED_UNITS
 from .variability import SETTLE_MS, Variability
 
@@ -208,16 +208,13 @@ class Dashboard(param.Parameterized):
 
     def main(self) -> pn.Column:
         plots = pn.GridBox(
-            *(
-                pn.pane.Bokeh(fig, sizing_mode="stretch_both")
-                for fig in self.plots.figures.values()
-            ),
+            *(figure_pane(fig, sizing_mode="stretch_both") for fig in self.plots.figures.values()),
             ncols=2,
             sizing_mode="stretch_both",
             min_height=2 * self.plots.min_height,
         )
         top = pn.Row(
-            pn.pane.Bokeh(self.side_view.figure, sizing_mode="fixed"),
+            figure_pane(self.side_view.figure, sizing_mode="fixed"),
             pn.Column(
                 pn.pane.Bokeh(self.side_view.controls, sizing_mode="stretch_width"),
                 self.readout,
@@ -229,13 +226,22 @@ class Dashboard(param.Parameterized):
         collision = pn.Column(top, plots, sizing_mode="stretch_both")
         self.tabs = pn.Tabs(
             ("Collision: speed → head strike", collision),
-            ("Reconstruct: head strike → speed", self.reconstruction.panel()),
+            ("Reconstruct: head strike → speed", pn.Column(sizing_mode="stretch_both")),
             sizing_mode="stretch_both",
             dynamic=False,  # True would fetch stylesheets from a CDN when a tab is first shown
             margin=(0, 5),
             stylesheets=[TAB_CSS],
         )
+        self.tabs.param.watch(self.fill_reconstruction, "active")
         return self.tabs
+
+    def fill_reconstruction(self, *_events) -> None:
+        """Put the reconstruction tab's content in place. It is a fifth of the page, so it is
+        sent once the first view has loaded (pn.state.onload), or when the tab is opened if
+        that is sooner: the first plot shows that much earlier."""
+        later = self.tabs[1]
+        if not later.objects:
+            later.objects = [self.reconstruction.panel()]
 
     def open_about(self, *_events) -> None:
         if self.template is not None:
@@ -284,4 +290,6 @@ def session_page() -> pn.template.BootstrapTemplate:
             log.info("pedimpact: session closed, %d live sessions", len(LIVE_SESSIONS))
 
     pn.state.on_session_destroyed(destroyed)
-    return dashboard.page()
+    page = dashboard.page()
+    pn.state.onload(dashboard.fill_reconstruction)
+    return page
