@@ -193,6 +193,10 @@ def batch_benchmark() -> tuple[float, float]:
     return batch, loop * BATCH / sample
 
 
+REPEATS = 3
+"""Drags and cold starts per browser run (the median is reported): one of each is noisy."""
+
+
 def browser_benchmarks(steps: int) -> list[str]:
     """Markdown lines: slider-to-redraw latency, drag rate, animation, cold start."""
     from benchmarks import browser as b
@@ -216,11 +220,14 @@ def browser_benchmarks(steps: int) -> list[str]:
         with b.served("dashboard/app.py") as (url, process, _):
             b.wait_for_http(url, process)
             ours = b.dashboard_latency(chrome, url, steps)
-            page = b.open_page(chrome, url, "curve")
-            drag = b.drag_rate(page, "Car mass (kg)", ["curve", "marker", "body"])
-            page.context.close()
+            drags = []
+            for _ in range(REPEATS):
+                page = b.open_page(chrome, url, "curve")
+                drags.append(b.drag_rate(page, "Car mass (kg)", ["curve", "marker", "body"]))
+                page.context.close()
             animation = b.animation_rate(chrome, url)
-        cold = b.cold_start(chrome, "dashboard/app.py")
+        colds = [b.cold_start(chrome, "dashboard/app.py") for _ in range(REPEATS)]
+    drag, cold = statistics.median(drags), statistics.median(colds)
     floor = pages["bare Bokeh floor (1 slider, 5 plots)"]["median"]
     lines = [
         "## Slider to redraw, in the browser",
@@ -240,11 +247,12 @@ def browser_benchmarks(steps: int) -> list[str]:
         "",
         "Targets: median ≤ 80 ms, p95 ≤ 120 ms on each pedimpact slider.",
         "",
-        f"- Mouse drag on the car-mass slider: {drag:.1f} redraws/s (target ≥ 10).",
+        f"- Mouse drag on the car-mass slider: {drag:.1f} redraws/s, median of {REPEATS} drags "
+        f"({', '.join(f'{d:.1f}' for d in drags)}) (target ≥ 10).",
         f"- Animation: {animation['fps']:.0f} frames painted/s during playback (target ≥ 50), "
         f"{animation['messages']} messages from the browser to the server meanwhile (target 0).",
-        f"- Cold start, `panel serve` launched to first rendered plot: {cold:.1f} s "
-        "(target ≤ 3 s).",
+        f"- Cold start, `panel serve` launched to first rendered plot: {cold:.1f} s, median of "
+        f"{REPEATS} starts ({', '.join(f'{c:.1f}' for c in colds)} s) (target ≤ 3 s).",
         "",
     ]
     return lines

@@ -96,7 +96,7 @@ def wait_for_http(url: str, process, timeout: float = 60) -> None:
         if process.poll() is not None:
             raise RuntimeError(f"server for {url} exited")
         try:
-            urllib.request.urlopen(url, timeout=2).read()
+            urllib.request.urlopen(url, timeout=30).read()  # a first page can take seconds
             return
         except OSError:
             time.sleep(0.1)
