@@ -81,35 +81,23 @@ def first_contact_angle(collision: Collision, speeds) -> np.ndarray:
     return theta
 
 
-def _coefficients(c: Collision, speeds) -> dict[str, np.ndarray]:
-    """The coefficients of F(θ; V) for each speed (or each row of a batch), full length."""
-    values = {
-        "h": c.h,
-        "lift_arm": c.lift_arm,
-        "half_width": c.half_width,
-        "head_arm": c.head_arm,
-        "tan_alpha": c.tan_alpha,
-        "curvature": c.line_gravity / (2.0 * (c.omega_per_speed * speeds) ** 2),
-    }
-    return {name: np.broadcast_to(value, speeds.shape) for name, value in values.items()}
-
-
 def _residual_weights(c: Collision, speeds) -> np.ndarray:
     """F(θ; V) = N(θ) − g' θ² / (2ω²) (eq 5: the head's height above the line less its fall)
-    as weights, one row per speed, of `_residual_basis`: F is linear in 1, θ, sin θ, cos θ
-    and θ², so a scan of F is one matrix product."""
-    r = _coefficients(c, np.asarray(speeds, dtype=float))
-    tan_a, d_c = r["tan_alpha"], r["head_arm"]
-    return np.stack(
-        [
-            r["h"] + r["half_width"] * tan_a,
-            r["lift_arm"] - r["h"] * tan_a,
-            -d_c * tan_a,
-            d_c,
-            -r["curvature"],
-        ],
-        axis=1,
+    as weights, one row per speed (or per row of a batch), of `_residual_basis`: F is linear
+    in 1, θ, sin θ, cos θ and θ², so a scan of F is one matrix product."""
+    speeds = np.asarray(speeds, dtype=float)
+    tan_a, d_c, h = c.tan_alpha, c.head_arm, c.h
+    columns = (
+        h + c.half_width * tan_a,
+        c.lift_arm - h * tan_a,
+        -d_c * tan_a,
+        d_c,
+        -c.line_gravity / (2.0 * (c.omega_per_speed * speeds) ** 2),
     )
+    weights = np.empty((speeds.size, len(columns)))
+    for i, column in enumerate(columns):
+        weights[:, i] = column
+    return weights
 
 
 def _residual_basis(theta) -> np.ndarray:
