@@ -12,9 +12,11 @@ os.environ.setdefault("BOKEH_VALIDATE_DOC", "false")
 import panel as pn
 
 from dashboard.browser_fixes import js_files
+from dashboard.design import LeanBootstrap
 from dashboard.session import session_page
 
-pn.extension(design="bootstrap", notifications=False, js_files=js_files())
+pn.extension(notifications=False, js_files=js_files())
+pn.config.design = LeanBootstrap  # every component is made with it (dashboard/design.py)
 
 if pn.state.served:
     # one walk over the page's models for all the template's roots, not one per root

@@ -5,11 +5,12 @@ BokehJS (3.9) rewrites the `<style>` of every renderer's DOM element at each pai
 position, `RendererView.update_position`) and then reads the element's computed style for
 CSS-variable theming (`VisualProperties._get_css_value`). Replacing a stylesheet's text,
 even with the same text, makes the browser rebuild its style rules before that read. With
-the Bootstrap design every Panel component's shadow root holds Bootstrap's stylesheet, so
-each rebuild costs 1.5-3 ms on this page instead of ~0.1 ms, and a redraw during a slider
-drag forced ~44 of them (60-100 ms). The text is the same for all but a few renderers at a
-time, so skipping the identical rewrites changes nothing on the page and leaves ~9 rebuilds
-a redraw. (Upstream: bokeh/bokeh#15286, on the cost of the computed-style reads.)
+Panel's Bootstrap design every component's shadow root held Bootstrap's stylesheet, so each
+rebuild cost 1.5-3 ms on this page instead of ~0.1 ms, and a redraw during a slider drag
+forced ~44 of them (60-100 ms). The text is the same for all but a few renderers at a time,
+so skipping the identical rewrites changes nothing on the page and leaves ~9 rebuilds a
+redraw; dashboard/design.py has since made each rebuild cheaper too. (Upstream:
+bokeh/bokeh#15286, on the cost of the computed-style reads.)
 
 The script runs after bokeh.min.js and before the document renders (it is one of the page's
 `js_files`), and does nothing if BokehJS does not have the method it wraps.

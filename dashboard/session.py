@@ -22,6 +22,7 @@ from model.profile import CarProfile
 
 from .animation import FRAMES, SideView
 from .controls import Controls
+from .design import LeanBootstrap
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
@@ -249,6 +250,7 @@ class Dashboard(param.Parameterized):
 
     def page(self) -> pn.template.BootstrapTemplate:
         self.template = pn.template.BootstrapTemplate(
+            design=LeanBootstrap,
             title="pedimpact: where, when and how hard the pedestrian's head strikes the car",
             sidebar=[self.sidebar()],
             main=[self.main()],

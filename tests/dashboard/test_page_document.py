@@ -1,8 +1,12 @@
 """The page's Bokeh document as the server builds it for a new session."""
 
+import base64
+
+import panel as pn
 from bokeh.core.validation import check_integrity
 from bokeh.document import Document
 
+from dashboard.design import LeanBootstrap
 from dashboard.session import Dashboard
 
 
@@ -41,3 +45,24 @@ def test_reconstruction_tab_is_sent_after_the_first_view():
     content = dashboard.tabs[1].objects
     dashboard.fill_reconstruction()  # then the page's onload comes: nothing is built twice
     assert dashboard.tabs[1].objects == content
+
+
+def test_components_carry_bootstraps_reboot_not_the_whole_of_bootstrap():
+    """dashboard/design.py: the 220 KB stylesheet stays at the page level; each component
+    gets only the reboot, one stylesheet shared by all."""
+    assert LeanBootstrap.reboot is not None, "bootstrap.min.css changed shape: see design.py"
+    encoded = LeanBootstrap.reboot.removeprefix("data:text/css;base64,").split("#")[0]
+    reboot = base64.b64decode(encoded).decode()
+    assert "box-sizing:border-box" in reboot and "th{text-align:inherit" in reboot
+    assert ".btn{" not in reboot and len(reboot) < 10_000
+    with pn.config.set(design=LeanBootstrap):  # as dashboard/app.py sets it
+        doc = served(Dashboard())
+    sheets = [
+        sheet
+        for model in doc.models
+        for sheet in getattr(model, "stylesheets", None) or []
+        if not isinstance(sheet, str)
+    ]
+    assert not [sheet.url for sheet in sheets if sheet.url.endswith("bootstrap.min.css")]
+    reboots = [sheet for sheet in sheets if sheet.url == LeanBootstrap.reboot]
+    assert len(reboots) > 50 and len({id(sheet) for sheet in reboots}) == 1

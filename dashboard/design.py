@@ -1,0 +1,52 @@
+"""The page's design: Panel's Bootstrap look, without Bootstrap's 220 KB stylesheet inside
+every component.
+
+Panel's Bootstrap design puts bootstrap.min.css into the shadow root of every component
+(81 on this page). The browser parses it once per root and matches its rules at every
+restyle: a fifth of a redraw's cost during a slider drag, and 0.3 s of the first load. Inside
+a component our widgets are drawn by Panel's own stylesheets and its Bootstrap theme; what
+they take from Bootstrap itself is its reboot (box sizing, headings, paragraphs, tables). So
+each component gets just that part of the same file, as one small stylesheet shared by all
+of them. The page itself (template, header, sidebar) still loads the whole of Bootstrap.
+"""
+
+from __future__ import annotations
+
+import base64
+from pathlib import Path
+
+import panel as pn
+from panel.io.resources import CSS_URLS
+from panel.theme import Bootstrap
+
+BOOTSTRAP_URL = CSS_URLS["bootstrap5"]
+BOOTSTRAP_FILE = Path(pn.__file__).parent / "dist/bundled/bootstrap5/css/bootstrap.min.css"
+REBOOT_START, REBOOT_END = "*,::after,::before{box-sizing:border-box}", ".lead{"
+"""Where Bootstrap 5's reboot begins and what follows it in bootstrap.min.css."""
+
+
+def reboot_url(bootstrap_css: str) -> str | None:
+    """Bootstrap's reboot from the text of bootstrap.min.css, as a data URL; None if the file
+    does not have the expected shape. The URL ends in '#reboot.css' (a fragment, ignored by
+    the browser) because Panel shares only stylesheets whose name ends in .css."""
+    start, end = bootstrap_css.find(REBOOT_START), bootstrap_css.find(REBOOT_END)
+    if not 0 <= start < end:
+        return None
+    encoded = base64.b64encode(bootstrap_css[start:end].encode()).decode()
+    return f"data:text/css;base64,{encoded}#reboot.css"
+
+
+class LeanBootstrap(Bootstrap):
+    """Bootstrap with the reboot, not the whole of Bootstrap, in each component."""
+
+    reboot = reboot_url(BOOTSTRAP_FILE.read_text(encoding="utf-8"))
+
+    @classmethod
+    def _get_modifiers(cls, viewable, theme=None, isolated: bool = True):
+        modifiers, child_modifiers = super()._get_modifiers(viewable, theme, isolated)
+        if cls.reboot is not None and "stylesheets" in modifiers:
+            modifiers["stylesheets"] = [
+                cls.reboot if sheet == BOOTSTRAP_URL else sheet
+                for sheet in modifiers["stylesheets"]
+            ]
+        return modifiers, child_modifiers
