@@ -97,7 +97,10 @@ class Job:
             if current():
                 WORKERS.submit(run, hand_over)
 
+        # via the server's loop, never at once: a job started while the session is being
+        # created (bands asked for in the URL) would otherwise hand its result to a document
+        # whose session does not listen yet, and the result could be lost
         if delay_ms:
             doc.add_timeout_callback(submit, delay_ms)
         else:
-            submit()
+            doc.add_next_tick_callback(submit)

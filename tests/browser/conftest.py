@@ -46,7 +46,7 @@ def server():
         deadline = time.monotonic() + 60
         while True:
             try:
-                urllib.request.urlopen(url, timeout=2).read()
+                urllib.request.urlopen(url, timeout=30).read()  # a first page can take seconds
                 break
             except OSError:
                 if process.poll() is not None or time.monotonic() > deadline:
