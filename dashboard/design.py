@@ -3,7 +3,7 @@ every component.
 
 Panel's Bootstrap design puts bootstrap.min.css into the shadow root of every component
 (81 on this page). The browser parses it once per root and matches its rules at every
-restyle: a fifth of a redraw's cost during a slider drag, and 0.3 s of the first load. Inside
+restyle: a fifth of a redraw's cost during a slider drag, and 0.5 s of the first load. Inside
 a component our widgets are drawn by Panel's own stylesheets and its Bootstrap theme; what
 they take from Bootstrap itself is its reboot (box sizing, headings, paragraphs, tables). So
 each component gets just that part of the same file, as one small stylesheet shared by all
@@ -37,7 +37,9 @@ def reboot_url(bootstrap_css: str) -> str | None:
 
 
 class LeanBootstrap(Bootstrap):
-    """Bootstrap with the reboot, not the whole of Bootstrap, in each component."""
+    """Bootstrap with the reboot, not the whole of Bootstrap, in each component. It overrides
+    Panel's (private) `Design._get_modifiers`, and falls back to the whole of Bootstrap if the
+    reboot cannot be found (tests/dashboard/test_page_document.py then fails)."""
 
     reboot = reboot_url(BOOTSTRAP_FILE.read_text(encoding="utf-8"))
 
