@@ -61,8 +61,6 @@ def curve_columns(curves: ImpactCurves, unit: str, mode: str) -> dict:
 
 SPREADS = ((0.05, 0.95, 0.15, "5–95 % of sampled"), (0.25, 0.75, 0.3, "25–75 % of sampled"))
 """The Monte Carlo bands drawn: (low level, high level, fill alpha, legend label)."""
-BAND_SOURCES = {"C_h": "C_h", "t_hc": "t_hc", "V_t_ratio": "V_t_ratio"}
-"""The output of model.uncertainty.bands behind each plot but the wrap plot (by mode)."""
 
 
 def spread_column(key: str, level: float) -> str:
@@ -75,7 +73,10 @@ def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
     levels = sorted({level for low, high, _, _ in SPREADS for level in (low, high)})
     if bands is None:
         return {"speed": [], **{spread_column(k, q): [] for k in KEYS for q in levels}}
-    outputs = {**BAND_SOURCES, "wrap": "wrap_distance" if mode == "distance" else "wrap_ratio"}
+    # each plot shows the output of its own name, but the wrap plot (by mode)
+    outputs = {key: key for key in KEYS} | {
+        "wrap": "wrap_distance" if mode == "distance" else "wrap_ratio"
+    }
     return {
         "speed": speed_in(bands.speeds, unit),
         **{

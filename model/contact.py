@@ -173,35 +173,3 @@ def first_contact_scan(collision: Collision, speeds) -> np.ndarray:
         guess = high - BATCH_STEP * f_high[found] / (f_high[found] - f_low[found])  # secant
         theta[start + found] = _refine(chunk[found], high - BATCH_STEP, high, guess)
     return theta
-
-
-_SCAN_BLOCK = 10
-"""Grid columns per block of `first_sign_change`."""
-
-
-def first_sign_change(gap, rows: dict, grid, previous, active):
-    """The first interval of the evenly spaced `grid` [rad] in which gap(rows, θ) falls to
-    ≤ 0, for each of the `active` rows: scanned in blocks of columns, only for the rows still
-    without one. gap(r, block) takes the rows' coefficients `r` gathered as columns;
-    previous: the gap at the point before grid[0], for every row. Returns (low, high,
-    gap_low, gap_high) per row, high NaN where there is no sign change."""
-    step = grid[1] - grid[0]
-    previous = previous.copy()
-    low, high = np.zeros(previous.size), np.full(previous.size, np.nan)
-    gap_low, gap_high = np.zeros(previous.size), np.zeros(previous.size)
-    for start in range(0, grid.size, _SCAN_BLOCK):
-        if active.size == 0:
-            break
-        block = grid[start : start + _SCAN_BLOCK]
-        values = gap({name: value[active, None] for name, value in rows.items()}, block)
-        crossed = values <= 0
-        hit = crossed.any(axis=1)
-        first = crossed[hit].argmax(axis=1)
-        found = active[hit]
-        high[found] = block[first]
-        low[found] = block[first] - step
-        gap_high[found] = values[hit, first]
-        gap_low[found] = np.where(first > 0, values[hit, first - 1], previous[found])
-        previous[active] = values[:, -1]
-        active = active[~hit]
-    return low, high, gap_low, gap_high

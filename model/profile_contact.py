@@ -19,19 +19,50 @@ from functools import cached_property
 import numpy as np
 
 from .collision import Collision
-from .contact import first_sign_change
+from .contact import MAX_ANGLE
 from .equations import G
 from .profile import CarProfile, rotate
 
 CONTACT_MODES = ("centre", "surface")
 """centre: the head centre meets the profile (as eqs 5–11 on the secant line); surface:
 the head's surface, a circle of radius h_w about its centre, meets it."""
-MAX_ANGLE = 2.0 * np.pi
 SCAN_STEP = 0.02
 """θ step of the scan [rad]: a contact that dips less than about 1 mm into the profile
 within one step can be missed."""
 _REFINE_STEPS = 80
 _TOLERANCE = 1e-13
+
+
+_SCAN_BLOCK = 10
+"""Grid columns per block of `first_sign_change`."""
+
+
+def first_sign_change(gap, rows: dict, grid, previous, active):
+    """The first interval of the evenly spaced `grid` [rad] in which gap(rows, θ) falls to
+    ≤ 0, for each of the `active` rows: scanned in blocks of columns, only for the rows still
+    without one. gap(r, block) takes the rows' coefficients `r` gathered as columns;
+    previous: the gap at the point before grid[0], for every row. Returns (low, high,
+    gap_low, gap_high) per row, high NaN where there is no sign change."""
+    step = grid[1] - grid[0]
+    previous = previous.copy()
+    low, high = np.zeros(previous.size), np.full(previous.size, np.nan)
+    gap_low, gap_high = np.zeros(previous.size), np.zeros(previous.size)
+    for start in range(0, grid.size, _SCAN_BLOCK):
+        if active.size == 0:
+            break
+        block = grid[start : start + _SCAN_BLOCK]
+        values = gap({name: value[active, None] for name, value in rows.items()}, block)
+        crossed = values <= 0
+        hit = crossed.any(axis=1)
+        first = crossed[hit].argmax(axis=1)
+        found = active[hit]
+        high[found] = block[first]
+        low[found] = block[first] - step
+        gap_high[found] = values[hit, first]
+        gap_low[found] = np.where(first > 0, values[hit, first - 1], previous[found])
+        previous[active] = values[:, -1]
+        active = active[~hit]
+    return low, high, gap_low, gap_high
 
 
 @dataclass(frozen=True, eq=False)

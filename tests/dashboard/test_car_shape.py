@@ -5,18 +5,10 @@ import pytest
 
 from dashboard.car_shape import SECANT
 from dashboard.plots import HEAD_TEST_ZONES
-from dashboard.session import Dashboard
 from model import ImpactModel
 from model.profile_io import MAX_FILE_BYTES, profile_to_json, read_profile, shipped_profiles
 
 HATCHBACK = shipped_profiles()["small_hatchback"]
-
-
-@pytest.fixture
-def board():
-    dashboard = Dashboard()
-    dashboard.page()
-    return dashboard
 
 
 def choose(board, shape):

@@ -12,13 +12,6 @@ from dashboard.session import Dashboard
 from model import ImpactModel
 
 
-@pytest.fixture
-def board():
-    dashboard = Dashboard()
-    dashboard.page()  # builds every widget, as the server does
-    return dashboard
-
-
 def curve(board, key):
     return np.asarray(board.plots.curve.data[key], dtype=float)
 

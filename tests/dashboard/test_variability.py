@@ -8,18 +8,10 @@ import numpy as np
 import pytest
 
 from dashboard.jobs import Job
-from dashboard.session import Dashboard
 from model import ImpactModel
 from model.reconstruct import reconstruct
 from model.uncertainty import BAND_SPEEDS, InputDistributions, Uniform, bands
 from model.uncertainty import sample_output_steps as steps_of
-
-
-@pytest.fixture
-def board():
-    dashboard = Dashboard()
-    dashboard.page()
-    return dashboard
 
 
 def spread(board, column):
