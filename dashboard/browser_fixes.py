@@ -1,44 +1,46 @@
-"""A script for the page head that makes BokehJS skip rewriting a stylesheet with the text it
-already holds.
+"""Fixes for BokehJS 3.9 and Panel 1.9 that the page loads (dashboard/browser_fixes.js). Each
+skips work whose result is already on the page; together they raised the redraw rate of a
+mouse drag from ~7 to ~9-10 a second on this page and cut the slider-to-redraw time.
 
-BokehJS (3.9) rewrites the `<style>` of every renderer's DOM element at each paint (its
-position, `RendererView.update_position`) and then reads the element's computed style for
-CSS-variable theming (`VisualProperties._get_css_value`). Replacing a stylesheet's text,
-even with the same text, makes the browser rebuild its style rules before that read. With
-Panel's Bootstrap design every component's shadow root held Bootstrap's stylesheet, so each
-rebuild cost 1.5-3 ms on this page instead of ~0.1 ms, and a redraw during a slider drag
-forced ~44 of them (60-100 ms). The text is the same for all but a few renderers at a time,
-so skipping the identical rewrites changes nothing on the page and leaves ~9 rebuilds a
-redraw; dashboard/design.py has since made each rebuild cheaper too. (Upstream:
-bokeh/bokeh#15286, on the cost of the computed-style reads.)
+1. Stylesheet rewrite skip. BokehJS rewrites the `<style>` of every renderer's element at each
+   paint (`RendererView.update_position`), then reads computed styles for CSS-variable theming
+   (`VisualProperties._get_css_value`). Replacing a stylesheet's text, even with the same text,
+   makes the browser rebuild its style rules before that read: ~44 rebuilds a redraw here.
+   (Upstream: bokeh/bokeh#15286, on the cost of the computed-style reads.)
+2. Glyph renderer placement skip. Of those rewrites, the ones left were glyph renderers: their
+   element follows the bounding box of their glyphs, so it moves whenever the data change
+   (~15 rewrites a redraw). The element is empty (nothing but its stylesheets, no pointer
+   events), so after its first placement it is left where it is.
+3. Legend rebuild skip. A legend rebuilds the DOM of all its items, a new canvas for each,
+   whenever anything its items reference changes, the data of the renderers included: on
+   this page ~10 legends at every update. The items are rebuilt only when what they show
+   changes (items, labels, visibility), or when the legend itself is rendered again.
+4. Address bar update coalescing. Panel's location sync (the inputs in the page URL) pushed a
+   new browser-history entry for every slider step, so Back walked through a whole drag
+   (without restoring it). The URL is now replaced, once the inputs have rested for 300 ms.
 
 The script runs after bokeh.min.js and before the document renders (it is one of the page's
-`js_files`), and does nothing if BokehJS does not have the method it wraps.
+`js_files`); a fix whose method is missing is not installed, with a warning in the console.
+tests/browser/test_dashboard_e2e.py checks that all four are installed and keep the page right.
 """
 
 from __future__ import annotations
 
 import base64
+from pathlib import Path
 
-SAME_STYLESHEET_SKIP_JS = """\
-(function () {
-  try {
-    const proto = Bokeh.require("core/dom").InlineStyleSheet.prototype
-    if (proto.__pedimpact_skip_same_css || typeof proto._update !== "function") return
-    const update = proto._update
-    proto._update = function (css) {
-      if (this.el.textContent !== css) update.call(this, css)
-    }
-    proto.__pedimpact_skip_same_css = true
-  } catch (error) {
-    console.warn("pedimpact: stylesheet rewrite skip not installed", error)
-  }
-})()
-"""
+BROWSER_FIXES_JS = Path(__file__).with_suffix(".js").read_text(encoding="utf-8")
+FIXES = (
+    "stylesheet rewrite skip",
+    "glyph renderer placement skip",
+    "legend rebuild skip",
+    "address bar update coalescing",
+)
+"""The fixes' names, as the script's console warnings give them."""
 
 
 def js_files() -> dict[str, str]:
-    """`pn.extension(js_files=...)` entries: the script above as a data URL (no file to
-    serve, so no static route is needed)."""
-    encoded = base64.b64encode(SAME_STYLESHEET_SKIP_JS.encode()).decode()
-    return {"pedimpact-skip-same-css": f"data:text/javascript;base64,{encoded}"}
+    """`pn.extension(js_files=...)` entries: the script as a data URL (no file to serve, so no
+    static route is needed)."""
+    encoded = base64.b64encode(BROWSER_FIXES_JS.encode()).decode()
+    return {"pedimpact-browser-fixes": f"data:text/javascript;base64,{encoded}"}

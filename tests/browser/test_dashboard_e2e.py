@@ -147,6 +147,46 @@ def test_url_query_restores_the_state(dashboard):
     assert "car_mass=1600" in page.page.url
 
 
+JS_FIXES_INSTALLED = """() => [
+  Bokeh.require("core/dom").InlineStyleSheet.prototype,
+  Bokeh.require("models/renderers/glyph_renderer").GlyphRendererView.prototype,
+  Bokeh.require("models/annotations/legend").LegendView.prototype,
+  Bokeh.Models.get("panel.models.location.Location").prototype.default_view.prototype,
+].map((proto) => Object.hasOwn(proto, "__pedimpact_fixed"))"""
+JS_LEGEND_ITEMS = """() => {
+  const plot = window.__pedimpactModel("plot-V_t_ratio")
+  const view = Bokeh.index.find_one(plot.center.find((m) => m.type === "Legend" && m.visible))
+  return view.entries.map(({el, label_el}) => {
+    const seen = el.dataset.seen === "1"
+    el.dataset.seen = "1"
+    return [label_el.textContent, seen]
+  })
+}"""
+
+
+def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
+    """dashboard/browser_fixes.js: all four fixes are installed; a slider step leaves the
+    legend's items in place but a new pin rebuilds them with its label; steps replace the
+    URL once they rest instead of adding a history entry each."""
+    page = dashboard.open()
+    assert page.page.evaluate(JS_FIXES_INSTALLED) == [True] * 4
+    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", False], ["no head contact", False]]
+    history = page.page.evaluate("() => history.length")
+    for _ in range(3):
+        marker = page.source("marker")["C_h"]
+        page.press("Car mass (kg)", "ArrowRight")
+        page.wait_for_change("marker", "C_h", marker)
+    page.page.wait_for_timeout(800)
+    assert page.page.evaluate("() => history.length") == history
+    assert "car_mass=1130" in page.page.url
+    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", True], ["no head contact", True]]
+    page.page.get_by_role("button", name="Pin curves").click()
+    page.page.wait_for_function(f"() => ({JS_LEGEND_ITEMS})().length === 3")
+    labels = [label for label, _ in page.page.evaluate(JS_LEGEND_ITEMS)]
+    assert labels == ["current", "car mass 1130 kg", "no head contact"]
+    assert dashboard.console_errors == []
+
+
 def test_csv_download_matches_the_model(dashboard):
     page = dashboard.open()
     marker = page.source("marker")["C_h"]
