@@ -25,16 +25,17 @@ VIEWPORT = {"width": 1366, "height": 768}
 JS_SIGNATURE = """
   const serial = new WeakMap(); let next = 0
   const id = (o) => { if (!serial.has(o)) serial.set(o, next++); return serial.get(o) }
-  const signature = (name) => {
-    const parts = []
+  const sources = {}
+  for (const name of names) {
+    sources[name] = []
     for (const doc of Bokeh.documents)
-      for (const m of doc._all_models.values())
-        if (m.name === name && m.data) parts.push(m.id + ':' + id(m.data))
-    return parts.join(',')
+      for (const m of doc._all_models.values()) if (m.name === name && m.data) sources[name].push(m)
   }
+  const signature = (name) => sources[name].map((m) => m.id + ':' + id(m.data)).join(',')
 """
 """JavaScript: signature(name) changes whenever the data of the sources named `name` are
-replaced (a new object), the test of an update having arrived."""
+replaced (a new object), the test of an update having arrived. The sources are looked up once,
+so that the check at every frame costs the page next to nothing."""
 JS_WATCH = (
     """
 (names) => {"""

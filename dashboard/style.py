@@ -68,7 +68,9 @@ def figure_pane(fig, **options) -> pn.pane.Bokeh:
     """`fig` as a page element. Its renderers' non-selected and muted looks are left to
     BokehJS to derive ("auto"): nothing on the page selects or mutes, and the figure methods'
     own copies are two more glyph models per renderer, a seventh of the page's models to
-    build, send and draw on every page load."""
-    for renderer in fig.select(GlyphRenderer):
-        renderer.update(nonselection_glyph="auto", muted_glyph="auto")
+    build, send and draw on every page load. (fig.renderers, not fig.select: a search of every
+    model the figure references cost more than the rest of this function.)"""
+    for renderer in fig.renderers:
+        if isinstance(renderer, GlyphRenderer):
+            renderer.update(nonselection_glyph="auto", muted_glyph="auto")
     return pn.pane.Bokeh(fig, **options)
