@@ -17,6 +17,7 @@ from model.presets import car_presets, preset_inputs, preset_profile
 from model.profile_io import shipped_profiles
 
 from .car_shape import CarShape
+from .deferred import Deferred
 from .units import speed_from, speed_in
 
 DEFAULT_PRESET = "1980s saloon (paper)"
@@ -243,29 +244,29 @@ class Controls:
         self.car_shape.reset()
         self.preset.value = DEFAULT_PRESET
 
-    def panel(self, unit_switch, wrap_switch, bands, buttons) -> pn.Column:
+    def panel(self, unit_switch, wrap_switch, bands, buttons, deferred: Deferred) -> pn.Column:
         s = self.sliders
-        advanced = pn.Card(
-            pn.pane.HTML("<b>Pedestrian</b>", margin=(0, 10)),
-            s["cg_ratio"],
-            s["gyration_ratio"],
-            self.body.follow,
-            *self.body.sliders.values(),
-            pn.pane.HTML("<b>Dive car</b>", margin=(0, 10)),
-            s["wheelbase"],
-            s["front_axle_share"],
-            s["overhang"],
-            s["car_cg_height"],
-            s["bounce_frequency"],
-            self.assumption,
+        advanced = deferred.card(
+            lambda: [
+                pn.pane.HTML("<b>Pedestrian</b>", margin=(0, 10)),
+                s["cg_ratio"],
+                s["gyration_ratio"],
+                self.body.follow,
+                *self.body.sliders.values(),
+                pn.pane.HTML("<b>Dive car</b>", margin=(0, 10)),
+                s["wheelbase"],
+                s["front_axle_share"],
+                s["overhang"],
+                s["car_cg_height"],
+                s["bounce_frequency"],
+                self.assumption,
+            ],
             title="Advanced",
-            collapsed=True,
             sizing_mode="stretch_width",
         )
-        profile = pn.Card(
-            self.car_shape.panel(),
+        profile = deferred.card(
+            lambda: [self.car_shape.panel()],
             title="Car profile: head contact, your own car",
-            collapsed=True,
             sizing_mode="stretch_width",
         )
         return pn.Column(

@@ -22,6 +22,7 @@ from model.profile import CarProfile
 
 from .animation import FRAMES, SideView
 from .controls import Controls
+from .deferred import Deferred
 from .design import LeanBootstrap
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
@@ -82,6 +83,7 @@ class Dashboard(param.Parameterized):
             alert_type="warning", visible=False, sizing_mode="stretch_width", name="warnings"
         )
         self.pins: list[tuple[str, str, object]] = []
+        self.deferred = Deferred()  # the parts sent after the first view (dashboard/deferred.py)
         self.template = None
         self.curves = None
         self.result = None
@@ -205,7 +207,8 @@ class Dashboard(param.Parameterized):
         about.on_click(self.open_about)
         buttons = [pn.Row(pin, clear, reset), download, about]
         self.buttons = {"pin": pin, "clear": clear, "reset": reset, "download": download}
-        return self.controls.panel(unit_switch, wrap_switch, self.variability.panel(), buttons)
+        bands = self.variability.panel(self.deferred)
+        return self.controls.panel(unit_switch, wrap_switch, bands, buttons, self.deferred)
 
     def main(self) -> pn.Column:
         plots = pn.GridBox(
@@ -225,24 +228,18 @@ class Dashboard(param.Parameterized):
             sizing_mode="stretch_width",
         )
         collision = pn.Column(top, plots, sizing_mode="stretch_both")
+        reconstruct = pn.Column(sizing_mode="stretch_both")
         self.tabs = pn.Tabs(
             ("Collision: speed → head strike", collision),
-            ("Reconstruct: head strike → speed", pn.Column(sizing_mode="stretch_both")),
+            ("Reconstruct: head strike → speed", reconstruct),
             sizing_mode="stretch_both",
             dynamic=False,  # True would fetch stylesheets from a CDN when a tab is first shown
             margin=(0, 5),
             stylesheets=[TAB_CSS],
         )
-        self.tabs.param.watch(self.fill_reconstruction, "active")
+        tab = (self.tabs, "active")
+        self.deferred.part(reconstruct, lambda: [self.reconstruction.panel()], opened_by=tab)
         return self.tabs
-
-    def fill_reconstruction(self, *_events) -> None:
-        """Put the reconstruction tab's content in place. It is a fifth of the page, so it is
-        sent once the first view has loaded (pn.state.onload), or when the tab is opened if
-        that is sooner: the first plot shows that much earlier."""
-        later = self.tabs[1]
-        if not later.objects:
-            later.objects = [self.reconstruction.panel()]
 
     def open_about(self, *_events) -> None:
         if self.template is not None:
@@ -293,5 +290,5 @@ def session_page() -> pn.template.BootstrapTemplate:
 
     pn.state.on_session_destroyed(destroyed)
     page = dashboard.page()
-    pn.state.onload(dashboard.fill_reconstruction)
+    pn.state.onload(dashboard.deferred.fill_all)
     return page

@@ -11,6 +11,7 @@ import param
 from model import ImpactModel
 from model.uncertainty import BAND_OUTPUTS, BAND_SPEEDS, Bands, InputDistributions, band_steps
 
+from .deferred import Deferred
 from .jobs import Job
 
 OUTPUTS = (*BAND_OUTPUTS, "wrap_ratio")
@@ -108,20 +109,20 @@ class Variability(param.Parameterized):
         self.status.object = status
         self.draw(bands)
 
-    def panel(self) -> pn.Column:
-        """The switch, progress, what the shading shows, and the sampling options."""
-        switch = pn.widgets.Switch.from_param(self.param.show, label="", margin=(8, 10))
+    def _options(self) -> list:
         who = pn.widgets.RadioButtonGroup.from_param(
             self.param.who, options=WHO, label="", color="primary", variant="outline"
         )
-        options = pn.Card(
+        return [
             pn.Row(pn.pane.HTML("Sample", margin=(8, 10)), who),
             pn.widgets.Select.from_param(self.param.samples, label="Samples"),
             pn.widgets.IntInput.from_param(self.param.seed, label="Seed (same seed, same bands)"),
-            title="Band options",
-            collapsed=True,
-            sizing_mode="stretch_width",
-        )
+        ]
+
+    def panel(self, deferred: Deferred) -> pn.Column:
+        """The switch, progress, what the shading shows, and the sampling options."""
+        switch = pn.widgets.Switch.from_param(self.param.show, label="", margin=(8, 10))
+        options = deferred.card(self._options, title="Band options", sizing_mode="stretch_width")
         return pn.Column(
             pn.Row(switch, pn.pane.HTML("Bands: spread of real pedestrians", margin=(8, 4))),
             self.job.progress,

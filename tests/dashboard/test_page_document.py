@@ -28,23 +28,42 @@ def test_the_whole_page_passes_bokeh_validation():
     whole page, the reconstruction tab included, is checked here instead."""
     dashboard = Dashboard()
     doc = served(dashboard)
-    dashboard.fill_reconstruction()
+    dashboard.deferred.fill_all()
     assert "reconstruct-density" in names(doc)
     issues = check_integrity(doc.models)
     assert not issues.error and not issues.warning, issues
 
 
-def test_reconstruction_tab_is_sent_after_the_first_view():
+def card(dashboard: Dashboard, title: str) -> pn.Card:
+    cards = [c for c in dashboard.template.sidebar[0].select(pn.Card) if c.title == title]
+    assert len(cards) == 1, title
+    return cards[0]
+
+
+def test_reconstruction_tab_and_collapsed_cards_are_sent_after_the_first_view():
+    """dashboard/deferred.py: each part is filled when opened or at the page's onload,
+    whichever comes first, and nothing is built twice."""
     dashboard = Dashboard()
     doc = served(dashboard)
     first_view = len(doc.models)
     assert "reconstruct-density" not in names(doc)
+    advanced, bands = card(dashboard, "Advanced"), card(dashboard, "Band options")
+    assert advanced.objects == [] and bands.objects == []
     dashboard.tabs.active = 1  # the user opens the tab before the page has told it loaded
     assert "reconstruct-density" in names(doc)
-    assert len(doc.models) > 1.2 * first_view
-    content = dashboard.tabs[1].objects
-    dashboard.fill_reconstruction()  # then the page's onload comes: nothing is built twice
-    assert dashboard.tabs[1].objects == content
+    advanced.collapsed = False  # and the Advanced card
+    assert dashboard.controls.sliders["wheelbase"] in advanced.objects
+    assert bands.objects == []
+    opened = [list(part.objects) for part in (dashboard.tabs[1], advanced)]
+    dashboard.deferred.fill_all()  # then the page's onload comes
+    assert [list(part.objects) for part in (dashboard.tabs[1], advanced)] == opened
+    assert [type(w).__name__ for w in bands.select(pn.widgets.Widget)] == [
+        "RadioButtonGroup",
+        "Select",
+        "IntInput",
+    ]
+    assert card(dashboard, "Car profile: head contact, your own car").objects
+    assert len(doc.models) > 1.25 * first_view
 
 
 def test_components_carry_bootstraps_reboot_not_the_whole_of_bootstrap():

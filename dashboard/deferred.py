@@ -1,0 +1,41 @@
+"""Page parts that start empty: the reconstruction tab and the collapsed cards. Their content
+is sent once the page has shown its first view (pn.state.onload), or when the user opens the
+part, whichever comes first. They are a quarter of the page's models, 11 of its sliders
+among them, so the first plot shows sooner. Nothing is built twice."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import panel as pn
+
+
+class Deferred:
+    """The deferred parts of one page; `fill_all` puts in every content not yet in."""
+
+    def __init__(self):
+        self._fills: list[Callable[..., None]] = []
+
+    def part(
+        self, container: pn.layout.ListPanel, content: Callable[[], list], opened_by: tuple
+    ) -> pn.layout.ListPanel:
+        """`container`, to be filled with `content()` when the parameter `opened_by` =
+        (owner, name) first changes, or at `fill_all`."""
+
+        def fill(*_events) -> None:
+            if not container.objects:
+                container.objects = content()
+
+        owner, name = opened_by
+        owner.param.watch(fill, name)
+        self._fills.append(fill)
+        return container
+
+    def card(self, content: Callable[[], list], **options) -> pn.Card:
+        """A collapsed Card whose content comes when it is first opened, or at `fill_all`."""
+        card = pn.Card(collapsed=True, **options)
+        return self.part(card, content, (card, "collapsed"))
+
+    def fill_all(self, *_events) -> None:
+        for fill in self._fills:
+            fill()
