@@ -197,38 +197,52 @@ REPEATS = 3
 """Drags and cold starts per browser run (the median is reported): one of each is noisy."""
 
 
+OURS, PANEL_FLOOR, BOKEH_FLOOR = (
+    "pedimpact",
+    "same page in Panel",
+    "bare Bokeh floor (1 slider, 5 plots)",
+)
+RECREATE = "baseline: re-creates its figures"
+
+
 def browser_benchmarks(steps: int) -> list[str]:
-    """Markdown lines: slider-to-redraw latency, drag rate, animation, cold start."""
+    """Markdown lines: slider-to-redraw latency, drag rate, animation, cold start, each on our
+    page and on the floor pages (the same measure, in the same run)."""
     from benchmarks import browser as b
 
     floor_watch = [f"s{i}" for i in range(5)]
-    pages = {}
+    ours_app, ours_watch = "dashboard/app.py", ["curve", "marker", "body"]
+    floors = {
+        # page: (app, ready source, slider, watched sources)
+        BOKEH_FLOOR: ("benchmarks/pages/bokeh_floor.py", "s0", "Impact speed (m/s)", floor_watch),
+        PANEL_FLOOR: ("benchmarks/pages/panel_floor.py", "s0", "Impact speed (m/s)", floor_watch),
+        RECREATE: ("benchmarks/pages/recreate.py", "curve", "Car mass (kg)", ["curve"]),
+    }
+    pages, drags = {}, {OURS: []}
     with b.chromium() as chrome:
-        for name, app, ready, label, watched in (
-            ("bare Bokeh floor (1 slider, 5 plots)", "benchmarks/pages/bokeh_floor.py", "s0",
-             "Impact speed (m/s)", floor_watch),
-            ("same page in Panel", "benchmarks/pages/panel_floor.py", "s0",
-             "Impact speed (m/s)", floor_watch),
-            ("baseline: re-creates its figures", "benchmarks/pages/recreate.py", "curve",
-             "Car mass (kg)", ["curve"]),
-        ):  # fmt: skip
+        for name, (app, ready, label, watched) in floors.items():
             with b.served(app) as (url, process, _):
                 b.wait_for_http(url, process)
                 page = b.open_page(chrome, url, ready)
                 pages[name] = b.summary(b.slider_latency(page, label, watched, steps))
                 page.context.close()
-        with b.served("dashboard/app.py") as (url, process, _):
+                if name != RECREATE:
+                    drags[name] = [
+                        drag(b, chrome, url, ready, label, watched) for _ in range(REPEATS)
+                    ]
+        with b.served(ours_app) as (url, process, _):
             b.wait_for_http(url, process)
             ours = b.dashboard_latency(chrome, url, steps)
-            drags = []
-            for _ in range(REPEATS):
-                page = b.open_page(chrome, url, "curve")
-                drags.append(b.drag_rate(page, "Car mass (kg)", ["curve", "marker", "body"]))
-                page.context.close()
+            drags[OURS] = [
+                drag(b, chrome, url, "curve", "Car mass (kg)", ours_watch) for _ in range(REPEATS)
+            ]
             animation = b.animation_rate(chrome, url)
-        colds = [b.cold_start(chrome, "dashboard/app.py") for _ in range(REPEATS)]
-    drag, cold = statistics.median(drags), statistics.median(colds)
-    floor = pages["bare Bokeh floor (1 slider, 5 plots)"]["median"]
+        colds = {OURS: [], PANEL_FLOOR: [], BOKEH_FLOOR: []}
+        for _ in range(REPEATS):  # interleaved, so that each page sees the same machine
+            colds[OURS].append(b.cold_start(chrome, ours_app))
+            for name in (PANEL_FLOOR, BOKEH_FLOOR):
+                colds[name].append(b.cold_start(chrome, floors[name][0], ready=floors[name][1]))
+    floor = pages[BOKEH_FLOOR]["median"]
     lines = [
         "## Slider to redraw, in the browser",
         "",
@@ -238,7 +252,7 @@ def browser_benchmarks(steps: int) -> list[str]:
         "| page and slider | median | p95 | median / bare-Bokeh floor |",
         "|---|---|---|---|",
     ]
-    for name, stats in {**{f"pedimpact: {k}": v for k, v in ours.items()}, **pages}.items():
+    for name, stats in {**{f"{OURS}: {k}": v for k, v in ours.items()}, **pages}.items():
         lines.append(
             f"| {name} | {stats['median']:.0f} ms | {stats['p95']:.0f} ms | "
             f"{stats['median'] / floor:.2f}× |"
@@ -247,15 +261,40 @@ def browser_benchmarks(steps: int) -> list[str]:
         "",
         "Targets: median ≤ 80 ms, p95 ≤ 120 ms on each pedimpact slider.",
         "",
-        f"- Mouse drag on the car-mass slider: {drag:.1f} redraws/s, median of {REPEATS} drags "
-        f"({', '.join(f'{d:.1f}' for d in drags)}) (target ≥ 10).",
+        "Mouse drag (redraws/s while the slider is dragged, car mass on ours) and cold start",
+        "(`panel serve` launched to the first rendered plot, all three pages served the same",
+        f"way, started in turn): medians of {REPEATS}, single runs in brackets.",
+        "",
+        "| page | mouse drag | cold start |",
+        "|---|---|---|",
+    ]
+    for name in (OURS, PANEL_FLOOR, BOKEH_FLOOR):
+        rates, starts = drags[name], colds[name]
+        lines.append(
+            f"| {name} | {statistics.median(rates):.1f} redraws/s ({listed(rates, '')}) | "
+            f"{statistics.median(starts):.1f} s ({listed(starts, ' s')}) |"
+        )
+    lines += [
+        "",
+        "Targets on ours: drag ≥ 10 redraws/s, cold start ≤ 3 s.",
+        "",
         f"- Animation: {animation['fps']:.0f} frames painted/s during playback (target ≥ 50), "
         f"{animation['messages']} messages from the browser to the server meanwhile (target 0).",
-        f"- Cold start, `panel serve` launched to first rendered plot: {cold:.1f} s, median of "
-        f"{REPEATS} starts ({', '.join(f'{c:.1f}' for c in colds)} s) (target ≤ 3 s).",
         "",
     ]
     return lines
+
+
+def drag(b, chrome, url: str, ready: str, label: str, watched: list[str]) -> float:
+    """One mouse drag on a freshly opened page [redraws/s]."""
+    page = b.open_page(chrome, url, ready)
+    rate = b.drag_rate(page, label, watched)
+    page.context.close()
+    return rate
+
+
+def listed(values: list[float], unit: str) -> str:
+    return ", ".join(f"{v:.1f}{unit}" for v in values)
 
 
 def load_benchmarks(sessions: int, changes: int) -> list[str]:

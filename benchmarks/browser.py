@@ -25,17 +25,27 @@ VIEWPORT = {"width": 1366, "height": 768}
 JS_SIGNATURE = """
   const serial = new WeakMap(); let next = 0
   const id = (o) => { if (!serial.has(o)) serial.set(o, next++); return serial.get(o) }
-  const sources = {}
-  for (const name of names) {
-    sources[name] = []
+  const find = (name) => {
+    const found = []
     for (const doc of Bokeh.documents)
-      for (const m of doc._all_models.values()) if (m.name === name && m.data) sources[name].push(m)
+      for (const m of doc._all_models.values()) if (m.name === name && m.data) found.push([doc, m])
+    return found
   }
-  const signature = (name) => sources[name].map((m) => m.id + ':' + id(m.data)).join(',')
+  const size = () => Bokeh.documents.reduce((n, doc) => n + doc._all_models.size, 0)
+  const sources = {}, sizes = {}
+  const signature = (name) => {
+    const now = size()  // models added or removed (a page that re-creates its figures)
+    if (sizes[name] !== now || sources[name].some(([d, m]) => d._all_models.get(m.id) !== m)) {
+      sources[name] = find(name)
+      sizes[name] = now
+    }
+    return sources[name].map(([, m]) => m.id + ':' + id(m.data)).join(',')
+  }
 """
 """JavaScript: signature(name) changes whenever the data of the sources named `name` are
-replaced (a new object), the test of an update having arrived. The sources are looked up once,
-so that the check at every frame costs the page next to nothing."""
+replaced (a new object), or such sources come or go: the test of an update having arrived. The
+sources are searched for again only when the documents' models have changed, so that the check
+at every frame costs the page next to nothing."""
 JS_WATCH = (
     """
 (names) => {"""
@@ -59,6 +69,13 @@ JS_WATCH = (
 }
 """
 )
+
+
+JS_READY = (
+    "(name) => window.Bokeh && Bokeh.documents.some((d) => [...d._all_models.values()]"
+    ".some((m) => m.name === name && m.data && Object.keys(m.data).length))"
+)
+"""JavaScript: whether the page's source named `name` holds data (the page has loaded)."""
 
 
 def free_port() -> int:
@@ -138,12 +155,7 @@ def chromium():
 def open_page(browser, url: str, ready: str):
     page = browser.new_context(viewport=VIEWPORT, device_scale_factor=1).new_page()
     page.goto(url)
-    page.wait_for_function(
-        "(n) => window.Bokeh && Bokeh.documents.some((d) => [...d._all_models.values()]"
-        ".some((m) => m.name === n && m.data && Object.keys(m.data).length))",
-        arg=ready,
-        timeout=30_000,
-    )
+    page.wait_for_function(JS_READY, arg=ready, timeout=30_000)
     page.wait_for_timeout(500)
     return page
 
@@ -221,18 +233,14 @@ def animation_rate(browser, url: str) -> dict:
     return {"fps": painted / 2.0, "messages": len(during)}
 
 
-def cold_start(browser, app: str) -> float:
-    """Seconds from launching `panel serve` to the first rendered plot in the browser."""
+def cold_start(browser, app: str, ready: str = "curve") -> float:
+    """Seconds from launching `panel serve` to the first rendered plot in the browser: the
+    frame after the source named `ready` holds data."""
     with served(app) as (url, process, started):
         page = browser.new_context(viewport=VIEWPORT).new_page()
         wait_for_port(url, process)  # as a user would: open the page once the server listens
         page.goto(url, timeout=60_000)
-        page.wait_for_function(
-            "() => window.Bokeh && Bokeh.documents.some((d) => [...d._all_models.values()]"
-            ".some((m) => m.name === 'curve' && m.data && Object.keys(m.data).length))"
-            " && document.querySelector('div') !== null",
-            timeout=60_000,
-        )
+        page.wait_for_function(JS_READY, arg=ready, timeout=60_000)
         page.evaluate("() => new Promise((r) => requestAnimationFrame(() => r()))")
         elapsed = time.monotonic() - started
         page.context.close()

@@ -27,7 +27,7 @@ import re
 import time
 from pathlib import Path
 
-from benchmarks.browser import JS_SIGNATURE, served, wait_for_http
+from benchmarks.browser import JS_READY, JS_SIGNATURE, served, wait_for_http
 from benchmarks.protocol_client import ProtocolSession
 from tests.browser.chromium import LAUNCH_ARGS, find_chromium
 
@@ -45,10 +45,6 @@ PROBE_PAUSE = 0.2
 STEP_TIMEOUT = 60.0
 TICK = os.sysconf("SC_CLK_TCK")
 """Clock ticks per second, the unit of CPU times in /proc."""
-READY = (
-    "() => window.Bokeh && Bokeh.documents.some((d) => [...d._all_models.values()]"
-    ".some((m) => m.name === 'curve' && m.data && Object.keys(m.data).length))"
-)
 JS_PROBE = (
     """
 (names) => {"""
@@ -119,7 +115,7 @@ async def open_page(browser, url: str, errors: list[str]):
     page.on("pageerror", lambda error: errors.append(f"page error: {error}"))
     try:
         await page.goto(url, timeout=60_000)
-        await page.wait_for_function(READY, timeout=60_000)
+        await page.wait_for_function(JS_READY, arg="curve", timeout=60_000)
         await page.evaluate(JS_PROBE, WATCHED)
         group = page.locator(".bk-input-group", has_text=SLIDER).first
         await group.locator(".noUi-handle").first.focus()
