@@ -2,7 +2,7 @@
 for projection in a lecture hall."""
 
 import panel as pn
-from bokeh.models import GlyphRenderer, Legend, LegendItem
+from bokeh.models import DataRange1d, GlyphRenderer, Legend, LegendItem
 
 OKABE_ITO = {
     "black": "#000000",
@@ -48,7 +48,9 @@ def add_legend(fig, items: list[tuple[str | dict, object]]):
 
 
 def style_figure(fig) -> None:
-    """Large, offline-safe type and a quiet grid on a Bokeh figure."""
+    """Large, offline-safe type and a quiet grid on a Bokeh figure. Its auto-fitted ranges are not
+    sent back to the server: each update of the curves had made the browser send the new
+    start and end of three of them, three more messages per slider step."""
     fig.title.text_font_size = TITLE_SIZE
     fig.title.text_font = FONT
     for axis in (*fig.xaxis, *fig.yaxis):
@@ -58,6 +60,9 @@ def style_figure(fig) -> None:
         axis.major_label_text_font_size = TICK_SIZE
         axis.major_label_text_font = FONT
     fig.grid.grid_line_alpha = 0.4
+    for fitted in (fig.x_range, fig.y_range):
+        if isinstance(fitted, DataRange1d):
+            fitted.syncable = False  # fitted to the data by the browser; nothing here reads it
     fig.toolbar.logo = None
     fig.outline_line_color = None
     fig.background_fill_color = "#FFFFFF"

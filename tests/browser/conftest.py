@@ -84,17 +84,19 @@ class Page:
         self.base_url = base_url
         self.console_errors: list[str] = []
         self.foreign_requests: list[str] = []
-        self.sent: list[float] = []
+        self.sent: list[tuple[float, str]] = []
+        """(time, text) of each WebSocket frame the page sends (binary frames as "")."""
         page.on("console", self._console)
         page.on("pageerror", lambda error: self.console_errors.append(str(error)))
         page.on("request", self._request)
-        page.on(
-            "websocket", lambda ws: ws.on("framesent", lambda _: self.sent.append(time.monotonic()))
-        )
+        page.on("websocket", lambda ws: ws.on("framesent", self._frame_sent))
 
     def _console(self, message) -> None:
         if message.type == "error":
             self.console_errors.append(message.text)
+
+    def _frame_sent(self, payload) -> None:
+        self.sent.append((time.monotonic(), payload if isinstance(payload, str) else ""))
 
     def _request(self, request) -> None:
         own = self.base_url.split("/app")[0]

@@ -86,7 +86,7 @@ def test_animation_plays_in_the_browser_without_messages_to_the_server(dashboard
     page.page.wait_for_timeout(1200)  # playback (2 s) ends
     painted = page.page.evaluate("() => window.__pedimpactModel('frames').__pedimpact.painted")
     assert painted >= 60
-    during = [t for t in page.sent if clicked + 0.05 < t < clicked + 1.9]
+    during = [t for t, _ in page.sent if clicked + 0.05 < t < clicked + 1.9]
     assert during == [], "no message from the browser to the server during playback"
     final = page.source("clock")["text"][0]
     assert final.startswith("t = 199 of 199 ms")
@@ -185,6 +185,21 @@ def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
     labels = [label for label, _ in page.page.evaluate(JS_LEGEND_ITEMS)]
     assert labels == ["current", "car mass 1130 kg", "no head contact"]
     assert dashboard.console_errors == []
+
+
+def test_slider_steps_send_the_server_their_values_and_no_fitted_ranges(dashboard):
+    """The plots fit their ranges in the browser; sending them back (dashboard/style.py) was
+    three more messages per step, for the server to apply before the next step."""
+    page = dashboard.open()
+    before = len(page.sent)
+    for _ in range(2):
+        marker = page.source("marker")["C_h"]
+        page.press("Car mass (kg)", "ArrowRight")
+        page.wait_for_change("marker", "C_h", marker)
+    page.page.wait_for_timeout(300)
+    changed = set(re.findall(r'"attr":"(\w+)"', "".join(text for _, text in page.sent[before:])))
+    assert "value" in changed
+    assert not changed & {"start", "end"}, changed
 
 
 def test_csv_download_matches_the_model(dashboard):
