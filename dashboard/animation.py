@@ -18,6 +18,7 @@ from model.collision import Collision, DiveCar
 from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
+from .sources import replace_data
 from .style import (
     CAR_FILL,
     CURRENT,
@@ -368,23 +369,19 @@ class SideView:
         collision = path.collision
         d_b, tan_a = collision.bonnet_height, collision.tan_alpha
         frames, poses = body_points(path, d_b)
-        self.frames.data = frames
-        self.poses.data = poses
         last = path.time.size - 1
-        for name, data in frame_data(frames, poses, last).items():
-            getattr(self, name).data = data
-        self.head.data = {**self.head.data, "radius": [path.pedestrian.head_radius]}
-        outline = car_outline(collision, dive_car, surface)
-        self.car.data = outline["car"]
-        self.wheels.data = outline["wheels"]
+        shown = frame_data(frames, poses, last)
+        shown["head"] |= {"radius": [path.pedestrian.head_radius]}
         result = path.result
         scene = (
             secant_scene(result, d_b, tan_a)
             if surface is None
             else profile_scene(result, collision, surface)
         )
-        for name, data in scene.items():
-            getattr(self, name).data = data
+        outline = car_outline(collision, dive_car, surface)
+        everything = {"frames": frames, "poses": poses, **shown, **outline, **scene}
+        for name, data in everything.items():
+            replace_data(getattr(self, name), data)
         self.slider.update(end=last if last > 0 else 1, value=last)
 
 

@@ -12,6 +12,7 @@ from bokeh.plotting import figure
 from model import ImpactCurves, ImpactResult
 from model.uncertainty import Bands
 
+from .sources import replace_data
 from .style import CURRENT, FONT, MARKER, REGION_COLOURS, SHADE, add_legend, style_figure
 from .units import speed_in
 
@@ -245,31 +246,32 @@ class CurvePlots:
     ) -> None:
         """Put a new curve, bands and marker on every plot (call inside pn.io.hold);
         `stature` [m] places the head-test zones in ratio mode."""
-        self.curve.data = curve_columns(curves, unit, mode)
-        self.bands.data = no_contact_bands(curves, unit)
-        self.regions.data = region_bands(curves, unit)
+        replace_data(self.curve, curve_columns(curves, unit, mode))
+        replace_data(self.bands, no_contact_bands(curves, unit))
+        replace_data(self.regions, region_bands(curves, unit))
         self.show_marker(result, unit, mode)
         low, high = speed_in(curves.impact_speed[[0, -1]], unit)
-        self.zones.data = zone_lines(mode, stature, float(low))
+        replace_data(self.zones, zone_lines(mode, stature, float(low)))
         self.x_range.update(start=float(low), end=float(high))
         self._label(unit, mode)
 
     def show_marker(self, result: ImpactResult, unit: str, mode: str) -> None:
         speed = float(speed_in(result.impact_speed, unit))
-        self.marker.data = {
+        marker = {
             "speed": [speed],
             "C_h": [result.C_h],
             "t_hc": [result.t_hc],
             "V_t_ratio": [result.V_t_ratio],
             "wrap": [wrap_values(result, mode)],
         }
+        replace_data(self.marker, marker)
         for span in self.spans:
             span.location = speed
 
     def show_spread(self, bands: Bands | None, unit: str, mode: str) -> None:
         """Draw the Monte Carlo bands (model.uncertainty.bands, with wrap_distance and
         wrap_ratio), or none."""
-        self.spread.data = spread_columns(bands, unit, mode)
+        replace_data(self.spread, spread_columns(bands, unit, mode))
         self.spread_legend.visible = bands is not None
         for strips in self._region_strips.values():  # paler under the bands, to read them
             strips.glyph.fill_alpha = 0.3 if bands is None else 0.15
@@ -277,12 +279,13 @@ class CurvePlots:
     def show_pins(self, pins: list, unit: str, mode: str) -> None:
         """pins: (label, colour, ImpactCurves) triples, drawn dashed."""
         columns = [curve_columns(curves, unit, mode) for _, _, curves in pins]
-        self.pins.data = {
+        pins = {
             "xs": [c["speed"] for c in columns],
             "label": [label for label, _, _ in pins],
             "colour": [colour for _, colour, _ in pins],
             **{key: [c[key] for c in columns] for key in KEYS},
         }
+        replace_data(self.pins, pins)
 
     def _label(self, unit: str, mode: str) -> None:
         for key, fig in self.figures.items():
