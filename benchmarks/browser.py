@@ -152,12 +152,27 @@ def chromium():
             browser.close()
 
 
+JS_SETTLED = """() => {
+  const n = Bokeh.documents.reduce((sum, doc) => sum + doc._all_models.size, 0)
+  const s = window.__settled ??= {n: -1, since: performance.now()}
+  if (n !== s.n) { s.n = n; s.since = performance.now() }
+  return performance.now() - s.since > 500
+}"""
+"""JavaScript: whether the page's models have not changed for 0.5 s (what a page sends after
+its first view, dashboard/deferred.py, has arrived and been built)."""
+
+
 def open_page(browser, url: str, ready: str):
     page = browser.new_context(viewport=VIEWPORT, device_scale_factor=1).new_page()
     page.goto(url)
     page.wait_for_function(JS_READY, arg=ready, timeout=30_000)
-    page.wait_for_timeout(500)
+    settle(page)
     return page
+
+
+def settle(page) -> None:
+    page.evaluate("() => { delete window.__settled }")
+    page.wait_for_function(JS_SETTLED, polling=100, timeout=30_000)
 
 
 def slider_latency(page, label: str, watched: list[str], steps: int) -> list[float]:
@@ -219,8 +234,8 @@ def animation_rate(browser, url: str) -> dict:
     sent = []
     page.on("websocket", lambda ws: ws.on("framesent", lambda _: sent.append(time.monotonic())))
     page.reload()
-    page.wait_for_function("() => window.Bokeh && Bokeh.documents.length > 0")
-    page.wait_for_timeout(1500)
+    page.wait_for_function(JS_READY, arg="curve", timeout=30_000)
+    settle(page)
     page.get_by_role("button", name="▶ Play").click()
     clicked = time.monotonic()
     page.wait_for_timeout(2300)

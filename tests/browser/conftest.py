@@ -108,6 +108,9 @@ class Page:
         self.page.goto(self.base_url + query)
         self.page.wait_for_function("() => window.Bokeh && Bokeh.documents.length > 0")
         self.wait_for_source("curve")
+        # the parts sent after the first view (dashboard/deferred.py): a test starts once the
+        # browser has built them, so that building them does not slow what it measures
+        self.page.wait_for_function("() => window.__pedimpactModel('reconstruct-density')")
         self.page.wait_for_timeout(300)
         return self
 
