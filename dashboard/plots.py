@@ -257,14 +257,14 @@ class CurvePlots:
 
     def show_marker(self, result: ImpactResult, unit: str, mode: str) -> None:
         speed = float(speed_in(result.impact_speed, unit))
-        marker = {
+        data = {
             "speed": [speed],
             "C_h": [result.C_h],
             "t_hc": [result.t_hc],
             "V_t_ratio": [result.V_t_ratio],
             "wrap": [wrap_values(result, mode)],
         }
-        replace_data(self.marker, marker)
+        replace_data(self.marker, data)
         for span in self.spans:
             span.location = speed
 
@@ -279,13 +279,13 @@ class CurvePlots:
     def show_pins(self, pins: list, unit: str, mode: str) -> None:
         """pins: (label, colour, ImpactCurves) triples, drawn dashed."""
         columns = [curve_columns(curves, unit, mode) for _, _, curves in pins]
-        pins = {
+        data = {
             "xs": [c["speed"] for c in columns],
             "label": [label for label, _, _ in pins],
             "colour": [colour for _, colour, _ in pins],
             **{key: [c[key] for c in columns] for key in KEYS},
         }
-        replace_data(self.pins, pins)
+        replace_data(self.pins, data)
 
     def _label(self, unit: str, mode: str) -> None:
         for key, fig in self.figures.items():
