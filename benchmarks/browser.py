@@ -171,7 +171,6 @@ def open_page(browser, url: str, ready: str):
 
 
 def settle(page) -> None:
-    page.evaluate("() => { delete window.__settled }")
     page.wait_for_function(JS_SETTLED, polling=100, timeout=30_000)
 
 

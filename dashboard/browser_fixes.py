@@ -30,13 +30,6 @@ import base64
 from pathlib import Path
 
 BROWSER_FIXES_JS = Path(__file__).with_suffix(".js").read_text(encoding="utf-8")
-FIXES = (
-    "stylesheet rewrite skip",
-    "glyph renderer placement skip",
-    "legend rebuild skip",
-    "address bar update coalescing",
-)
-"""The fixes' names, as the script's console warnings give them."""
 
 
 def js_files() -> dict[str, str]:

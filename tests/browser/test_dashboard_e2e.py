@@ -148,11 +148,12 @@ def test_url_query_restores_the_state(dashboard):
 
 
 JS_FIXES_INSTALLED = """() => [
-  Bokeh.require("core/dom").InlineStyleSheet.prototype,
-  Bokeh.require("models/renderers/glyph_renderer").GlyphRendererView.prototype,
-  Bokeh.require("models/annotations/legend").LegendView.prototype,
-  Bokeh.Models.get("panel.models.location.Location").prototype.default_view.prototype,
-].map((proto) => Object.hasOwn(proto, "__pedimpact_fixed"))"""
+  Bokeh.require("core/dom").InlineStyleSheet.prototype._update,
+  Bokeh.require("models/renderers/glyph_renderer").GlyphRendererView.prototype.update_position,
+  Bokeh.require("models/annotations/legend").LegendView.prototype._render_items,
+  Bokeh.Models.get("panel.models.location.Location").prototype.default_view.prototype
+    ._set_url_gated,
+].map((method) => method.__pedimpact_fixed === true)"""
 JS_LEGEND_ITEMS = """() => {
   const plot = window.__pedimpactModel("plot-V_t_ratio")
   const view = Bokeh.index.find_one(plot.center.find((m) => m.type === "Legend" && m.visible))
