@@ -1,6 +1,7 @@
 """The dashboard's entry point: ``panel serve dashboard/app.py`` (or ``make serve``).
 
-Each browser session runs this file and so gets its own Dashboard and ImpactModel.
+Each browser session runs this file and so gets its own page, Dashboard and ImpactModel
+(dashboard/page.py).
 """
 
 import os
@@ -13,12 +14,12 @@ import panel as pn
 
 from dashboard.browser_fixes import js_files
 from dashboard.design import LeanBootstrap
-from dashboard.session import session_page
+from dashboard.page import SessionPage
 
 pn.extension(notifications=False, js_files=js_files())
 pn.config.design = LeanBootstrap  # every component is made with it (dashboard/design.py)
 
-if pn.state.served:
+if __name__.startswith("bokeh_app"):  # run by the server (pn.state.served walks the stack)
     # one walk over the page's models for all the template's roots, not one per root
     with pn.state.curdoc.models.freeze():
-        session_page().servable()
+        SessionPage().template.servable()

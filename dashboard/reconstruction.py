@@ -151,15 +151,22 @@ class ReconstructionTab(param.Parameterized):
         self.strips = ColumnDataSource({"x0": [], "x1": []}, name="interval")
         self.evidence_band = ColumnDataSource({"y0": [], "y1": []}, name="evidence-band")
         self.medians: list[Span] = []
-        self.evidence_figure = self._evidence_figure()
-        self.density_figure = self._density_figure()
-        self.plots = pn.Row(
-            figure_pane(self.evidence_figure, sizing_mode="stretch_both"),
-            figure_pane(self.density_figure, sizing_mode="stretch_both"),
-            sizing_mode="stretch_both",
-            min_height=260,
-            visible=False,  # empty plots until there is an answer
-        )
+        self.evidence_figure = self.density_figure = self.plots = None  # made with the tab
+
+    def _made_plots(self) -> pn.Row:
+        """The two plots, made when first needed: a new session's page does without them
+        until the tab is filled (dashboard/deferred.py)."""
+        if self.plots is None:
+            self.evidence_figure = self._evidence_figure()
+            self.density_figure = self._density_figure()
+            self.plots = pn.Row(
+                figure_pane(self.evidence_figure, sizing_mode="stretch_both"),
+                figure_pane(self.density_figure, sizing_mode="stretch_both"),
+                sizing_mode="stretch_both",
+                min_height=260,
+                visible=False,  # empty plots until there is an answer
+            )
+        return self.plots
 
     # --- running ---------------------------------------------------------------------------
     def distributions(self) -> InputDistributions:
@@ -222,7 +229,7 @@ class ReconstructionTab(param.Parameterized):
         if outcome is None:
             return
         r = outcome.result
-        self.plots.visible = True
+        self._made_plots().visible = True
         self.answer.object = self._answer()
         self.message.param.update(
             object="<br>".join(html.escape(w) for w in r.warnings), visible=bool(r.warnings)
@@ -365,5 +372,7 @@ class ReconstructionTab(param.Parameterized):
             css_classes=["note"],
             sizing_mode="stretch_width",
         )
-        right = pn.Column(intro, self.answer, self.message, self.plots, sizing_mode="stretch_both")
+        right = pn.Column(
+            intro, self.answer, self.message, self._made_plots(), sizing_mode="stretch_both"
+        )
         return pn.Row(form, right, sizing_mode="stretch_both")

@@ -9,8 +9,6 @@ place inside one `pn.io.hold()`, so the browser receives one batched message.
 from __future__ import annotations
 
 import io
-import logging
-from pathlib import Path
 
 import panel as pn
 import param
@@ -23,7 +21,7 @@ from model.profile import CarProfile
 from .animation import FRAMES, SideView
 from .controls import Controls
 from .deferred import Deferred
-from .design import LeanBootstrap
+from .page import page_template
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
@@ -31,10 +29,6 @@ from .style import PIN_COLOURS, figure_pane
 from .units import SPEED_UNITS
 from .variability import SETTLE_MS, Variability
 
-ASSETS = Path(__file__).resolve().parent.parent / "assets"
-CSS = (ASSETS / "dashboard.css").read_text(encoding="utf-8")
-ABOUT_HTML = (ASSETS / "about.html").read_text(encoding="utf-8")
-"""The About panel: the model in words and equations, plain HTML (rendered offline)."""
 TAB_CSS = ".bk-header .bk-tab { padding: 1px 10px; font-size: 14px; line-height: 1.3; }"
 """Compact tab headers: they take height from the plots at 1366 × 768."""
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
@@ -181,6 +175,8 @@ class Dashboard(param.Parameterized):
         location.sync(self.controls.car_shape, {"shape": "car"})
         location.sync(self, {"speed_unit": "unit", "wrap_mode": "wrap"})
         location.sync(self.variability, {"show": "bands"})
+        if self._pending:  # inputs read from the URL: into the page's first view, not later
+            self.refresh()
 
     def sidebar(self) -> pn.Column:
         unit_switch = pn.widgets.RadioButtonGroup.from_param(
@@ -246,49 +242,14 @@ class Dashboard(param.Parameterized):
             self.template.open_modal()
 
     def page(self) -> pn.template.BootstrapTemplate:
-        self.template = pn.template.BootstrapTemplate(
-            design=LeanBootstrap,
-            title="pedimpact: where, when and how hard the pedestrian's head strikes the car",
-            sidebar=[self.sidebar()],
-            main=[self.main()],
-            modal=[pn.pane.HTML(ABOUT_HTML, sizing_mode="stretch_width")],
-            sidebar_width=340,
-            header_background="#0072B2",
-            busy_indicator=None,
-            raw_css=[CSS],
-        )
+        """The whole page at once (the server sends it in two steps: dashboard/page.py)."""
+        template, sidebar, main = page_template()
+        self.put_in(template, sidebar, main)
         self.sync_url()
-        return self.template
+        return template
 
-
-log = logging.getLogger("pedimpact")
-"""Server-side events worth an operator's eye (sessions closing), on stderr."""
-if not log.handlers:
-    _handler = logging.StreamHandler()
-    _handler.setFormatter(logging.Formatter("%(asctime)s %(message)s"))
-    log.addHandler(_handler)
-    log.setLevel(logging.INFO)
-    log.propagate = False  # the server's own handlers would print it twice
-
-
-LIVE_SESSIONS: set[str] = set()
-"""Ids of the sessions of this server process whose page is still held."""
-
-
-def session_page() -> pn.template.BootstrapTemplate:
-    """The page of a new session, with its own model; released when the session ends."""
-    dashboard = Dashboard()
-    context = pn.state.curdoc.session_context if pn.state.curdoc is not None else None
-    if context is not None:
-        LIVE_SESSIONS.add(context.id)
-
-    def destroyed(context) -> None:
-        if context.id in LIVE_SESSIONS:
-            LIVE_SESSIONS.discard(context.id)
-            dashboard.release()
-            log.info("pedimpact: session closed, %d live sessions", len(LIVE_SESSIONS))
-
-    pn.state.on_session_destroyed(destroyed)
-    page = dashboard.page()
-    pn.state.onload(dashboard.deferred.fill_all)
-    return page
+    def put_in(self, template, sidebar: pn.Column, main: pn.Column) -> None:
+        """Fill the empty sidebar and main of the page's template (page_template)."""
+        self.template = template
+        sidebar.objects = [self.sidebar()]
+        main.objects = [self.main()]

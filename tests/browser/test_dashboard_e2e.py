@@ -138,13 +138,14 @@ def test_outside_the_model_warns_plots_nothing_and_recovers(dashboard):
 
 def test_url_query_restores_the_state(dashboard):
     page = dashboard.open("?car_mass=1600.0&orientation=front&braking=7.85&unit=km%2Fh")
-    page.page.wait_for_timeout(800)
     model = ImpactModel(car_mass=1600.0, orientation="front", braking=7.85)
     curve = page.source("curve")
     assert as_float(curve["C_h"]) == pytest.approx(model.curves().C_h, rel=1e-9, nan_ok=True)
     assert curve["speed"][0] == pytest.approx(2.0 * 3.6)
     assert "km/h" in page.readout()
     assert "car_mass=1600" in page.page.url
+    assert page.console_errors == []
+    assert page.foreign_requests == [], "the page must make no request outside its server"
 
 
 JS_FIXES_INSTALLED = """() => [

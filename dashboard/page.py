@@ -1,0 +1,136 @@
+"""A session's page, sent in two steps so that its first plot shows sooner.
+
+The browser's request for the page is answered at once with the template, its sidebar and main
+still empty. The session's Dashboard is built meanwhile on a worker thread, while the browser
+loads and starts BokehJS, and is then put into the template, all before the browser asks for
+the page's document: that request waits for the document lock this step holds. Built within
+the request, the dashboard kept the browser waiting for the HTML and then the server idle
+while the browser started; the first plot showed about 0.3 s later.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import panel as pn
+from panel.io.state import set_curdoc  # makes the document current inside a coroutine
+
+from .design import LeanBootstrap
+
+ASSETS = Path(__file__).resolve().parent.parent / "assets"
+CSS = (ASSETS / "dashboard.css").read_text(encoding="utf-8")
+ABOUT_HTML = (ASSETS / "about.html").read_text(encoding="utf-8")
+"""The About panel: the model in words and equations, plain HTML (rendered offline)."""
+
+BUILDER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="pedimpact-page")
+"""Builds new sessions' dashboards one at a time, off the server's event loop, which keeps
+serving files and the other sessions' updates meanwhile."""
+
+log = logging.getLogger("pedimpact")
+"""Server-side events worth an operator's eye (sessions closing), on stderr."""
+if not log.handlers:
+    _handler = logging.StreamHandler()
+    _handler.setFormatter(logging.Formatter("%(asctime)s %(message)s"))
+    log.addHandler(_handler)
+    log.setLevel(logging.INFO)
+    log.propagate = False  # the server's own handlers would print it twice
+
+BUILD_FAILED = (
+    "The dashboard could not be built (the server's log says why). Reload the page to try again."
+)
+LIVE_SESSIONS: set[str] = set()
+"""Ids of the sessions of this server process whose page is still held."""
+
+
+def page_template() -> tuple[pn.template.BootstrapTemplate, pn.Column, pn.Column]:
+    """The page's template with its About box, and its sidebar and main, both empty."""
+    sidebar = pn.Column(sizing_mode="stretch_width")
+    main = pn.Column(sizing_mode="stretch_both")
+    template = pn.template.BootstrapTemplate(
+        design=LeanBootstrap,
+        title="pedimpact: where, when and how hard the pedestrian's head strikes the car",
+        sidebar=[sidebar],
+        main=[main],
+        modal=[pn.pane.HTML(ABOUT_HTML, sizing_mode="stretch_width")],
+        sidebar_width=340,
+        header_background="#0072B2",
+        busy_indicator=None,
+        raw_css=[CSS],
+    )
+    return template, sidebar, main
+
+
+def new_dashboard():
+    """A Dashboard with its own model (on the builder thread, which also takes the ~0.1 s of
+    importing the dashboard's modules off the first request)."""
+    from .session import Dashboard
+
+    return Dashboard()
+
+
+class SessionPage:
+    """The page of one server session: `template` is what the server sends first; `fill`
+    puts the session's Dashboard in; `close` releases it when the session ends."""
+
+    def __init__(self):
+        self.template, self.sidebar, self.main = page_template()
+        self.dashboard = None
+        self.closed = False
+        self._doc, self._location = pn.state.curdoc, pn.state.location
+        self._id = self._doc.session_context.id
+        LIVE_SESSIONS.add(self._id)
+        pn.state.on_session_destroyed(self.close)
+        pn.state.onload(self.loaded)
+        self._doc.add_next_tick_callback(self.fill)  # run with the document locked
+
+    def _build(self):
+        # this session's document as the current one, not whichever document Bokeh's global
+        # (not per-thread) current-document stack holds for the event loop at the time
+        with set_curdoc(self._doc):
+            return new_dashboard()
+
+    async def fill(self) -> None:
+        try:
+            dashboard = await asyncio.get_running_loop().run_in_executor(BUILDER, self._build)
+        except Exception:
+            log.exception("pedimpact: the dashboard of a new session could not be built")
+            dashboard = None
+        if self.closed:  # the browser left while the dashboard was being built
+            if dashboard is not None:
+                dashboard.release()
+            return
+        with set_curdoc(self._doc), pn.io.hold(self._doc):
+            # Before the page has loaded, Panel defers each change of a shown component to a
+            # later callback, which could come after the browser's request for the document
+            # and is then lost. Marked connected, Panel applies the changes here, in time;
+            # the document the browser receives holds them all.
+            pn.state._connected[self._doc] = True
+            try:
+                if dashboard is None:
+                    self.main.objects = [pn.pane.Alert(BUILD_FAILED, alert_type="danger")]
+                else:
+                    with self._doc.models.freeze():  # one walk over the new models
+                        dashboard.put_in(self.template, self.sidebar, self.main)
+                    # after the freeze: an update of a model not yet in the document would
+                    # point Panel's shared stylesheets at its CDN
+                    dashboard.sync_url(self._location)
+            finally:
+                del pn.state._connected[self._doc]
+        self.dashboard = dashboard
+
+    def loaded(self) -> None:
+        """The browser has shown the page: send the parts left out of its first view."""
+        if self.dashboard is not None:
+            self.dashboard.deferred.fill_all()
+
+    def close(self, session_context) -> None:
+        self.closed = True
+        if self._id in LIVE_SESSIONS:
+            LIVE_SESSIONS.discard(self._id)
+            if self.dashboard is not None:
+                self.dashboard.release()
+                self.dashboard = None
+            log.info("pedimpact: session closed, %d live sessions", len(LIVE_SESSIONS))
