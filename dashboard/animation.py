@@ -11,7 +11,20 @@ from __future__ import annotations
 import numpy as np
 from bokeh.core.properties import value
 from bokeh.layouts import column, row
-from bokeh.models import Button, ColumnDataSource, CustomJS, Range1d, Slider
+from bokeh.models import (
+    Button,
+    Circle,
+    ColumnDataSource,
+    CustomJS,
+    HSpan,
+    Line,
+    MultiLine,
+    Patch,
+    Range1d,
+    Scatter,
+    Slider,
+    Text,
+)
 from bokeh.plotting import figure
 
 from model.collision import Collision, DiveCar
@@ -286,70 +299,81 @@ class SideView:
         style_figure(fig)
         fig.xaxis.axis_label = "distance behind the bonnet edge, car frame (m)"
         fig.yaxis.axis_label = "height (m)"
-        fig.hspan(y=[0.0], line_color="#555555", line_width=2)
-        fig.patch(
-            "x", "y", source=self.car, fill_color=CAR_FILL, line_color="#4D4D4D", line_width=2
+        ground = ColumnDataSource({"y": [0.0]})
+        fig.add_glyph(ground, HSpan(y="y", line_color="#555555", line_width=2))
+        fig.add_glyph(
+            self.car, Patch(x="x", y="y", fill_color=CAR_FILL, line_color="#4D4D4D", line_width=2)
         )
-        fig.circle(
-            "x", "y", radius=WHEEL_RADIUS, source=self.wheels, fill_color="#4D4D4D", line_alpha=0
+        fig.add_glyph(
+            self.wheels,
+            Circle(x="x", y="y", radius=WHEEL_RADIUS, fill_color="#4D4D4D", line_alpha=0),
         )
-        fig.multi_line("xs", "ys", source=self.regions, line_color="colour", line_width="width")
-        fig.text(
-            "x",
-            "y",
-            text="text",
-            source=self.region_labels,
-            text_color="colour",
-            text_font_size="13px",
-            text_font=value(FONT),
-            text_align="center",
-            y_offset=-10,
+        fig.add_glyph(
+            self.regions, MultiLine(xs="xs", ys="ys", line_color="colour", line_width="width")
         )
-        secant = fig.line(
-            "x",
-            "y",
-            source=self.secant,
-            line_dash="dashed",
-            line_color=OKABE_ITO["black"],
-            line_width=2,
+        fig.add_glyph(
+            self.region_labels,
+            Text(
+                x="x",
+                y="y",
+                text="text",
+                text_color="colour",
+                text_font_size="13px",
+                text_font=value(FONT),
+                text_align="center",
+                y_offset=-10,
+            ),
         )
-        wrap = fig.line(
-            "x", "y", source=self.wrap, line_color=OKABE_ITO["orange"], line_width=6, alpha=0.8
+        secant = fig.add_glyph(
+            self.secant,
+            Line(x="x", y="y", line_dash="dashed", line_color=OKABE_ITO["black"], line_width=2),
         )
-        trace = fig.line(
-            "x", "y", source=self.trace, line_color=OKABE_ITO["purple"], line_width=2.5
+        wrap = fig.add_glyph(
+            self.wrap,
+            Line(x="x", y="y", line_color=OKABE_ITO["orange"], line_width=6, line_alpha=0.8),
         )
-        fig.multi_line("xs", "ys", source=self.body, line_color=CURRENT, line_width=5)
-        fig.circle(
-            "x",
-            "y",
-            radius="radius",
-            source=self.head,
-            fill_color="white",
-            line_color=CURRENT,
-            line_width=4,
+        trace = fig.add_glyph(
+            self.trace, Line(x="x", y="y", line_color=OKABE_ITO["purple"], line_width=2.5)
         )
-        fig.scatter("x", "y", source=self.cg, size=10, color=OKABE_ITO["black"])
-        fig.scatter("x", "y", source=self.contact, marker="x", size=18, line_width=4, color=MARKER)
-        fig.text(
-            "x",
-            "y",
-            text="text",
-            source=self.contact,
-            text_font_size="14px",
-            text_font=value(FONT),
-            y_offset=18,
-            text_baseline="top",
-            text_color=MARKER,
+        fig.add_glyph(self.body, MultiLine(xs="xs", ys="ys", line_color=CURRENT, line_width=5))
+        fig.add_glyph(
+            self.head,
+            Circle(
+                x="x", y="y", radius="radius", fill_color="white", line_color=CURRENT, line_width=4
+            ),
         )
-        fig.text(
-            x=X_RANGE[0] + 0.08,
-            y=Y_RANGE[1] - 0.08,
-            text="text",
-            source=self.clock,
-            text_font_size="14px",
-            text_font=value(FONT),
-            text_baseline="top",
+        black = OKABE_ITO["black"]
+        fig.add_glyph(self.cg, Scatter(x="x", y="y", size=10, fill_color=black, line_color=black))
+        fig.add_glyph(
+            self.contact,
+            Scatter(
+                x="x", y="y", marker="x", size=18, line_width=4, line_color=MARKER,
+                fill_color=MARKER,
+            ),
+        )  # fmt: skip
+        fig.add_glyph(
+            self.contact,
+            Text(
+                x="x",
+                y="y",
+                text="text",
+                text_font_size="14px",
+                text_font=value(FONT),
+                y_offset=18,
+                text_baseline="top",
+                text_color=MARKER,
+            ),
+        )
+        fig.add_glyph(
+            self.clock,
+            Text(
+                x=X_RANGE[0] + 0.08,
+                y=Y_RANGE[1] - 0.08,
+                text="text",
+                text_font_size="14px",
+                text_font=value(FONT),
+                text_baseline="top",
+            ),
         )
         add_legend(
             fig,

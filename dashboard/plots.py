@@ -6,7 +6,19 @@ from dataclasses import dataclass
 
 import numpy as np
 from bokeh.core.properties import value
-from bokeh.models import ColumnDataSource, HoverTool, Range1d, Span
+from bokeh.models import (
+    ColumnDataSource,
+    HoverTool,
+    HSpan,
+    Line,
+    MultiLine,
+    Range1d,
+    Scatter,
+    Span,
+    Text,
+    VArea,
+    VStrip,
+)
 from bokeh.plotting import figure
 
 from model import ImpactCurves, ImpactResult
@@ -169,50 +181,54 @@ class CurvePlots:
             output_backend="canvas",
             name=f"plot-{spec.key}",
         )
-        regions = self._region_strips[spec.key] = fig.vstrip(
-            x0="x0", x1="x1", source=self.regions, fill_color="colour", fill_alpha=0.3,
-            line_alpha=0,
-        )  # fmt: skip
-        strips = fig.vstrip(
-            x0="x0", x1="x1", source=self.bands, fill_color=SHADE, fill_alpha=0.3, line_alpha=0
+        regions = self._region_strips[spec.key] = fig.add_glyph(
+            self.regions,
+            VStrip(x0="x0", x1="x1", fill_color="colour", fill_alpha=0.3, line_alpha=0),
+        )
+        strips = fig.add_glyph(
+            self.bands, VStrip(x0="x0", x1="x1", fill_color=SHADE, fill_alpha=0.3, line_alpha=0)
         )
         if spec.key == "wrap":
             fig.y_range.range_padding = 0.25  # room for the zone labels
-            fig.hspan(y="y", source=self.zones, line_color="#4D4D4D", line_dash="dotdash")
-            fig.text(
-                x="x",
-                y="y",
-                text="text",
-                source=self.zones,
-                text_font_size="11px",
-                text_font=value(FONT),
-                text_color="#4D4D4D",
-                x_offset=4,
-                text_baseline="bottom",
+            fig.add_glyph(self.zones, HSpan(y="y", line_color="#4D4D4D", line_dash="dotdash"))
+            fig.add_glyph(
+                self.zones,
+                Text(
+                    x="x",
+                    y="y",
+                    text="text",
+                    text_font_size="11px",
+                    text_font=value(FONT),
+                    text_color="#4D4D4D",
+                    x_offset=4,
+                    text_baseline="bottom",
+                ),
             )
         spreads = [
-            fig.varea(
-                x="speed",
-                y1=spread_column(spec.key, low),
-                y2=spread_column(spec.key, high),
-                source=self.spread,
-                fill_color=CURRENT,
-                fill_alpha=alpha,
+            fig.add_glyph(
+                self.spread,
+                VArea(
+                    x="speed",
+                    y1=spread_column(spec.key, low),
+                    y2=spread_column(spec.key, high),
+                    fill_color=CURRENT,
+                    fill_alpha=alpha,
+                ),
             )
             for low, high, alpha, _ in SPREADS
         ]
-
-        pinned = fig.multi_line(
-            xs="xs",
-            ys=spec.key,
-            source=self.pins,
-            line_color="colour",
-            line_dash="dashed",
-            line_width=2.5,
+        pinned = fig.add_glyph(
+            self.pins,
+            MultiLine(
+                xs="xs", ys=spec.key, line_color="colour", line_dash="dashed", line_width=2.5
+            ),
         )
-        line = fig.line("speed", spec.key, source=self.curve, line_width=3.5, color=CURRENT)
-        fig.scatter(
-            "speed", spec.key, source=self.marker, size=13, color=MARKER, line_color="white"
+        line = fig.add_glyph(
+            self.curve, Line(x="speed", y=spec.key, line_width=3.5, line_color=CURRENT)
+        )
+        fig.add_glyph(
+            self.marker,
+            Scatter(x="speed", y=spec.key, size=13, fill_color=MARKER, line_color="white"),
         )
         span = Span(dimension="height", line_color=MARKER, line_dash="dotted", line_width=2)
         fig.add_layout(span)

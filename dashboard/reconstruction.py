@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import panel as pn
 import param
-from bokeh.models import ColumnDataSource, Range1d, Span
+from bokeh.models import ColumnDataSource, HStrip, Line, Range1d, Span, VArea, VBar, VStrip
 from bokeh.plotting import figure
 
 from model import ImpactModel
@@ -36,7 +36,7 @@ from model.uncertainty import (
 )
 
 from .jobs import Job
-from .style import CURRENT, MARKER, OKABE_ITO, add_legend, figure_pane, style_figure
+from .style import CURRENT, MARKER, OKABE_ITO, add_legend, style_figure
 from .units import speed_in
 
 AXIS_LABELS = {"wrap_distance": "WAD", "C_h": "C_h"}
@@ -160,8 +160,8 @@ class ReconstructionTab(param.Parameterized):
             self.evidence_figure = self._evidence_figure()
             self.density_figure = self._density_figure()
             self.plots = pn.Row(
-                figure_pane(self.evidence_figure, sizing_mode="stretch_both"),
-                figure_pane(self.density_figure, sizing_mode="stretch_both"),
+                pn.pane.Bokeh(self.evidence_figure, sizing_mode="stretch_both"),
+                pn.pane.Bokeh(self.density_figure, sizing_mode="stretch_both"),
                 sizing_mode="stretch_both",
                 min_height=260,
                 visible=False,  # empty plots until there is an answer
@@ -267,10 +267,10 @@ class ReconstructionTab(param.Parameterized):
         self.density_figure.yaxis.axis_label = f"probability per {unit}"
 
     def _interval_layers(self, fig) -> list:
-        strip = fig.vstrip(
-            x0="x0", x1="x1", source=self.strips, fill_color=MARKER, fill_alpha=0.12,
-            line_alpha=0,
-        )  # fmt: skip
+        strip = fig.add_glyph(
+            self.strips,
+            VStrip(x0="x0", x1="x1", fill_color=MARKER, fill_alpha=0.12, line_alpha=0),
+        )
         median = Span(dimension="height", line_color=MARKER, line_width=3, location=None)
         fig.add_layout(median)
         self.medians.append(median)
@@ -283,17 +283,19 @@ class ReconstructionTab(param.Parameterized):
             toolbar_location="right", name="reconstruct-evidence",
         )  # fmt: skip
         items = self._interval_layers(fig)
-        evidence = fig.hstrip(
-            y0="y0", y1="y1", source=self.evidence_band, fill_color=OKABE_ITO["orange"],
-            fill_alpha=0.45, line_alpha=0,
-        )  # fmt: skip
-        outer = fig.varea(
-            x="speed", y1="q05", y2="q95", source=self.curve, fill_color=CURRENT, fill_alpha=0.15
+        evidence = fig.add_glyph(
+            self.evidence_band,
+            HStrip(y0="y0", y1="y1", fill_color=OKABE_ITO["orange"], fill_alpha=0.45, line_alpha=0),
         )
-        inner = fig.varea(
-            x="speed", y1="q25", y2="q75", source=self.curve, fill_color=CURRENT, fill_alpha=0.3
+        outer = fig.add_glyph(
+            self.curve, VArea(x="speed", y1="q05", y2="q95", fill_color=CURRENT, fill_alpha=0.15)
         )
-        median = fig.line("speed", "q50", source=self.curve, line_width=3, color=CURRENT)
+        inner = fig.add_glyph(
+            self.curve, VArea(x="speed", y1="q25", y2="q75", fill_color=CURRENT, fill_alpha=0.3)
+        )
+        median = fig.add_glyph(
+            self.curve, Line(x="speed", y="q50", line_width=3, line_color=CURRENT)
+        )
         style_figure(fig)
         fig.xaxis.axis_label = "Impact speed (m/s)"
         add_legend(
@@ -315,9 +317,12 @@ class ReconstructionTab(param.Parameterized):
             toolbar_location="right", name="reconstruct-density",
         )  # fmt: skip
         items = self._interval_layers(fig)
-        bars = fig.vbar(
-            x="speed", width="width", top="density", source=self.density, fill_color=CURRENT,
-            line_color=CURRENT, fill_alpha=0.7,
+        bars = fig.add_glyph(
+            self.density,
+            VBar(
+                x="speed", width="width", top="density", fill_color=CURRENT, line_color=CURRENT,
+                fill_alpha=0.7,
+            ),
         )  # fmt: skip
         style_figure(fig)
         fig.xaxis.axis_label = "Impact speed (m/s)"

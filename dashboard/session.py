@@ -25,7 +25,7 @@ from .page import page_template
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
-from .style import PIN_COLOURS, figure_pane
+from .style import PIN_COLOURS
 from .units import SPEED_UNITS
 from .variability import SETTLE_MS, Variability
 
@@ -208,13 +208,16 @@ class Dashboard(param.Parameterized):
 
     def main(self) -> pn.Column:
         plots = pn.GridBox(
-            *(figure_pane(fig, sizing_mode="stretch_both") for fig in self.plots.figures.values()),
+            *(
+                pn.pane.Bokeh(fig, sizing_mode="stretch_both")
+                for fig in self.plots.figures.values()
+            ),
             ncols=2,
             sizing_mode="stretch_both",
             min_height=2 * self.plots.min_height,
         )
         top = pn.Row(
-            figure_pane(self.side_view.figure, sizing_mode="fixed"),
+            pn.pane.Bokeh(self.side_view.figure, sizing_mode="fixed"),
             pn.Column(
                 pn.pane.Bokeh(self.side_view.controls, sizing_mode="stretch_width"),
                 self.readout,

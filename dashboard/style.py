@@ -1,8 +1,7 @@
 """Colours and text sizes shared by every figure: Okabe-Ito (colour-blind safe), large type
 for projection in a lecture hall."""
 
-import panel as pn
-from bokeh.models import DataRange1d, GlyphRenderer, Legend, LegendItem
+from bokeh.models import DataRange1d, Legend, LegendItem
 
 OKABE_ITO = {
     "black": "#000000",
@@ -67,15 +66,3 @@ def style_figure(fig) -> None:
     fig.outline_line_color = None
     fig.background_fill_color = "#FFFFFF"
     fig.border_fill_color = "#FFFFFF"
-
-
-def figure_pane(fig, **options) -> pn.pane.Bokeh:
-    """`fig` as a page element. Its renderers' non-selected and muted looks are left to
-    BokehJS to derive ("auto"): nothing on the page selects or mutes, and the figure methods'
-    own copies are two more glyph models per renderer, a seventh of the page's models to
-    build, send and draw on every page load. (fig.renderers, not fig.select: a search of every
-    model the figure references cost more than the rest of this function.)"""
-    for renderer in fig.renderers:
-        if isinstance(renderer, GlyphRenderer):
-            renderer.update(nonselection_glyph="auto", muted_glyph="auto")
-    return pn.pane.Bokeh(fig, **options)
