@@ -234,7 +234,8 @@ def browser_benchmarks(steps: int) -> list[str]:
             b.wait_for_http(url, process)
             ours = b.dashboard_latency(chrome, url, steps)
             drags[OURS] = [
-                drag(b, chrome, url, "curve", "Car mass (kg)", ours_watch) for _ in range(REPEATS)
+                drag(b, chrome, url, "curve", "Car mass (kg)", ours_watch, b.DEFERRED)
+                for _ in range(REPEATS)
             ]
             animation = b.animation_rate(chrome, url)
         colds = {OURS: [], PANEL_FLOOR: [], BOKEH_FLOOR: []}
@@ -285,9 +286,9 @@ def browser_benchmarks(steps: int) -> list[str]:
     return lines
 
 
-def drag(b, chrome, url: str, ready: str, label: str, watched: list[str]) -> float:
+def drag(b, chrome, url, ready: str, label: str, watched: list[str], loaded=None) -> float:
     """One mouse drag on a freshly opened page [redraws/s]."""
-    page = b.open_page(chrome, url, ready)
+    page = b.open_page(chrome, url, ready, loaded)
     rate = b.drag_rate(page, label, watched)
     page.context.close()
     return rate

@@ -162,15 +162,29 @@ JS_SETTLED = """() => {
 its first view, dashboard/deferred.py, has arrived and been built)."""
 
 
-def open_page(browser, url: str, ready: str):
+DEFERRED = "reconstruct-density"
+"""A model of the parts of our page sent once its first view has loaded (dashboard/deferred.py):
+a measurement on our page starts after they have come, as a user's first move would. (In a slow
+hour they could take more than the half second `settle` waits for.)"""
+JS_HAS_MODEL = (
+    "(name) => window.Bokeh && Bokeh.documents.some((d) => [...d._all_models.values()]"
+    ".some((m) => m.name === name))"
+)
+
+
+def open_page(browser, url: str, ready: str, loaded: str | None = None):
+    """A new page at `url`, once its source `ready` holds data, its model `loaded` (if any)
+    has come, and its models have settled."""
     page = browser.new_context(viewport=VIEWPORT, device_scale_factor=1).new_page()
     page.goto(url)
-    page.wait_for_function(JS_READY, arg=ready, timeout=30_000)
-    settle(page)
+    settle(page, ready, loaded)
     return page
 
 
-def settle(page) -> None:
+def settle(page, ready: str, loaded: str | None = None) -> None:
+    page.wait_for_function(JS_READY, arg=ready, timeout=30_000)
+    if loaded is not None:
+        page.wait_for_function(JS_HAS_MODEL, arg=loaded, timeout=30_000)
     page.wait_for_function(JS_SETTLED, polling=100, timeout=30_000)
 
 
@@ -221,7 +235,7 @@ def dashboard_latency(browser, url: str, steps: int) -> dict:
     }
     out = {}
     for label, watched in cases.items():
-        page = open_page(browser, url, "curve")
+        page = open_page(browser, url, "curve", DEFERRED)
         out[label] = summary(slider_latency(page, label, watched, steps))
         page.context.close()
     return out
@@ -229,12 +243,11 @@ def dashboard_latency(browser, url: str, steps: int) -> dict:
 
 def animation_rate(browser, url: str) -> dict:
     """Frames painted per second while the animation plays, and messages sent meanwhile."""
-    page = open_page(browser, url, "curve")
+    page = open_page(browser, url, "curve", DEFERRED)
     sent = []
     page.on("websocket", lambda ws: ws.on("framesent", lambda _: sent.append(time.monotonic())))
     page.reload()
-    page.wait_for_function(JS_READY, arg="curve", timeout=30_000)
-    settle(page)
+    settle(page, "curve", DEFERRED)
     page.get_by_role("button", name="▶ Play").click()
     clicked = time.monotonic()
     page.wait_for_timeout(2300)
