@@ -162,7 +162,7 @@ JS_SETTLED = """() => {
 its first view, dashboard/deferred.py, has arrived and been built)."""
 
 
-DEFERRED = "reconstruct-density"
+DEFERRED = "reconstruct-plots"
 """A model of the parts of our page sent once its first view has loaded (dashboard/deferred.py):
 a measurement on our page starts after they have come, as a user's first move would. (In a slow
 hour they could take more than the half second `settle` waits for.)"""

@@ -151,24 +151,22 @@ class ReconstructionTab(param.Parameterized):
         self.strips = ColumnDataSource({"x0": [], "x1": []}, name="interval")
         self.evidence_band = ColumnDataSource({"y0": [], "y1": []}, name="evidence-band")
         self.medians: list[Span] = []
-        self.evidence_figure = self.density_figure = self.plots = None  # made with the tab
+        self.evidence_figure = self.density_figure = None  # made for the first answer
+        self.plots = pn.Row(
+            sizing_mode="stretch_both", min_height=260, visible=False, name="reconstruct-plots"
+        )
 
-    def _made_plots(self) -> pn.Row:
-        """The two plots, made when first needed: a new session's page does without them
-        until the tab is filled (dashboard/deferred.py)."""
-        if self.plots is None:
-            self.evidence_figure = self._evidence_figure()
-            self.density_figure = self._density_figure()
-            self.plots = pn.Row(
+    def _place_plots(self) -> None:
+        """Put the two plots on the tab, once they hold the first answer: an empty plot's data
+        ranges cannot be set (BokehJS warns in the console)."""
+        self.plots.param.update(
+            objects=[
                 pn.pane.Bokeh(self.evidence_figure, sizing_mode="stretch_both"),
                 pn.pane.Bokeh(self.density_figure, sizing_mode="stretch_both"),
-                sizing_mode="stretch_both",
-                min_height=260,
-                visible=False,  # empty plots until there is an answer
-            )
-        return self.plots
+            ],
+            visible=True,
+        )
 
-    # --- running ---------------------------------------------------------------------------
     def distributions(self) -> InputDistributions:
         """Default distributions; the side bar's pedestrian and braking known if chosen."""
         distributions = InputDistributions()
@@ -229,7 +227,9 @@ class ReconstructionTab(param.Parameterized):
         if outcome is None:
             return
         r = outcome.result
-        self._made_plots().visible = True
+        if self.evidence_figure is None:  # the first answer
+            self.evidence_figure = self._evidence_figure()
+            self.density_figure = self._density_figure()
         self.answer.object = self._answer()
         self.message.param.update(
             object="<br>".join(html.escape(w) for w in r.warnings), visible=bool(r.warnings)
@@ -265,6 +265,8 @@ class ReconstructionTab(param.Parameterized):
         for fig in (self.evidence_figure, self.density_figure):
             fig.xaxis.axis_label = f"Impact speed ({unit})"
         self.density_figure.yaxis.axis_label = f"probability per {unit}"
+        if not self.plots.objects:
+            self._place_plots()
 
     def _interval_layers(self, fig) -> list:
         strip = fig.add_glyph(
@@ -377,7 +379,5 @@ class ReconstructionTab(param.Parameterized):
             css_classes=["note"],
             sizing_mode="stretch_width",
         )
-        right = pn.Column(
-            intro, self.answer, self.message, self._made_plots(), sizing_mode="stretch_both"
-        )
+        right = pn.Column(intro, self.answer, self.message, self.plots, sizing_mode="stretch_both")
         return pn.Row(form, right, sizing_mode="stretch_both")

@@ -83,6 +83,7 @@ class Page:
         self.page = page
         self.base_url = base_url
         self.console_errors: list[str] = []
+        self.console_warnings: list[str] = []
         self.foreign_requests: list[str] = []
         self.sent: list[tuple[float, str]] = []
         """(time, text) of each WebSocket frame the page sends (binary frames as "")."""
@@ -94,6 +95,8 @@ class Page:
     def _console(self, message) -> None:
         if message.type == "error":
             self.console_errors.append(message.text)
+        elif message.type == "warning":
+            self.console_warnings.append(message.text)
 
     def _frame_sent(self, payload) -> None:
         self.sent.append((time.monotonic(), payload if isinstance(payload, str) else ""))
@@ -110,7 +113,7 @@ class Page:
         self.wait_for_source("curve")
         # the parts sent after the first view (dashboard/deferred.py): a test starts once the
         # browser has built them, so that building them does not slow what it measures
-        self.page.wait_for_function("() => window.__pedimpactModel('reconstruct-density')")
+        self.page.wait_for_function("() => window.__pedimpactModel('reconstruct-plots')")
         self.page.wait_for_timeout(300)
         return self
 

@@ -27,9 +27,11 @@ def as_float(values):
     return np.array([np.nan if v is None else v for v in values], dtype=float)
 
 
-def test_page_loads_offline_without_console_errors(dashboard):
+def test_page_loads_offline_without_console_errors_or_warnings(dashboard):
     dashboard.open()
     assert dashboard.console_errors == []
+    # e.g. BokehJS's "could not set initial ranges" for a plot without data
+    assert dashboard.console_warnings == []
     assert dashboard.foreign_requests == [], "the page must make no request outside its server"
     for name in ("plot-C_h", "plot-t_hc", "plot-V_t_ratio", "plot-wrap", "animation"):
         assert dashboard.page.evaluate("(n) => window.__pedimpactModel(n) !== null", name)
@@ -254,6 +256,7 @@ def test_reconstruction_tab_answers_from_a_typed_wrap_distance(dashboard):
     assert answer.inner_text().startswith(f"Impact speed {expected.speed_median:.1f} m/s")
     assert page.page.get_by_text("upper end of the interval is set by that range").count() == 1
     assert not page.console_errors
+    assert not page.console_warnings  # the plots came with their data (dashboard/reconstruction.py)
 
 
 def test_slow_bands_show_progress_and_the_page_keeps_answering(dashboard):

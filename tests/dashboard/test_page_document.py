@@ -29,7 +29,9 @@ def test_the_whole_page_passes_bokeh_validation():
     dashboard = Dashboard()
     doc = served(dashboard)
     dashboard.deferred.fill_all()
-    assert "reconstruct-density" in names(doc)
+    dashboard.reconstruction.param.update(wrap_distance=1.45, samples=500)
+    dashboard.reconstruction.run()  # its plots join the page with the first answer
+    assert {"reconstruct-plots", "reconstruct-density", "reconstruct-evidence"} <= names(doc)
     issues = check_integrity(doc.models)
     assert not issues.error and not issues.warning, issues
 
@@ -46,11 +48,11 @@ def test_reconstruction_tab_and_collapsed_cards_are_sent_after_the_first_view():
     dashboard = Dashboard()
     doc = served(dashboard)
     first_view = len(doc.models)
-    assert "reconstruct-density" not in names(doc)
+    assert "reconstruct-plots" not in names(doc)
     advanced, bands = card(dashboard, "Advanced"), card(dashboard, "Band options")
     assert advanced.objects == [] and bands.objects == []
     dashboard.tabs.active = 1  # the user opens the tab before the page has told it loaded
-    assert "reconstruct-density" in names(doc)
+    assert "reconstruct-plots" in names(doc)
     advanced.collapsed = False  # and the Advanced card
     assert dashboard.controls.sliders["wheelbase"] in advanced.objects
     assert bands.objects == []
@@ -63,7 +65,8 @@ def test_reconstruction_tab_and_collapsed_cards_are_sent_after_the_first_view():
         "IntInput",
     ]
     assert card(dashboard, "Car profile: head contact, your own car").objects
-    assert len(doc.models) > 1.25 * first_view
+    assert len(doc.models) > 1.1 * first_view
+    assert "reconstruct-density" not in names(doc)  # the tab's plots wait for its first answer
 
 
 def test_components_carry_bootstraps_reboot_not_the_whole_of_bootstrap():

@@ -88,8 +88,13 @@ def test_a_job_reports_progress_and_a_bad_input_as_one_line():
 
 def test_reconstruction_tab_matches_the_python_api(board):
     tab = board.reconstruction
+    assert not tab.plots.visible and tab.plots.objects == []  # no empty plots before an answer
     tab.param.update(wrap_distance=1.45, samples=500, seed=2)
     tab.run()
+    assert tab.plots.visible and [p.object for p in tab.plots] == [
+        tab.evidence_figure,
+        tab.density_figure,
+    ]
     expected = reconstruct(1.45, nominal_inputs=ImpactModel().inputs(), n=500, seed=2)
     result = tab.outcome.result
     assert result.speed_median == pytest.approx(expected.speed_median, rel=1e-12)
