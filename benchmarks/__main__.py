@@ -348,7 +348,8 @@ def load_benchmarks(sessions: int, changes: int) -> list[str]:
         f"- Leak test, 3 rounds of {sessions} sessions opened, used and closed "
         "(`--check-unused-sessions 500 --unused-session-lifetime 1000`; sessions open per "
         f"round: {', '.join(map(str, result['round_open']))}): live sessions after: "
-        f"{result['live_after']}; memory after each round "
+        f"{result['live_after']}; memory after each round, read once Panel's garbage "
+        "collection 5 s after the last session has run: "
         + ", ".join(f"{mb:.0f} MB" for mb in result["round_mb"])
         + f" (round 3 is {100 * (last - first) / first:+.1f} % of round 1; target within 10 %)",
         "",

@@ -27,6 +27,8 @@ import re
 import time
 from pathlib import Path
 
+from panel.io.document import GC_DEBOUNCE
+
 from benchmarks.browser import JS_READY, JS_SIGNATURE, served, wait_for_http
 from benchmarks.protocol_client import ProtocolSession
 from tests.browser.chromium import LAUNCH_ARGS, find_chromium
@@ -197,8 +199,9 @@ async def drive(pages: list, clients: list, steps: int, errors: list[str]):
 
 
 async def close_all(pages: list, clients: list, log: Path, timeout: float = 30) -> int | None:
-    """Close every session, then wait until the dashboard logs zero live sessions; the
-    number of sessions live on the server before (None if it logged nothing)."""
+    """Close every session, then wait until the dashboard logs zero live sessions and the
+    server has collected their garbage; the number of sessions live on the server before
+    (None if it logged nothing)."""
     offset = log.stat().st_size
     for client in clients:
         client.close()
@@ -207,7 +210,7 @@ async def close_all(pages: list, clients: list, log: Path, timeout: float = 30) 
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline and logged_live(log, offset)[-1:] != [0]:
         await asyncio.sleep(0.5)
-    await asyncio.sleep(1.0)
+    await asyncio.sleep(GC_DEBOUNCE + 1.0)  # Panel's gc.collect(), 5 s after the last session
     counts = logged_live(log, offset)
     return counts[0] + 1 if counts else None
 
