@@ -9,7 +9,6 @@ server while the animation plays.
 from __future__ import annotations
 
 import numpy as np
-from bokeh.core.properties import value
 from bokeh.layouts import column, row
 from bokeh.models import (
     Button,
@@ -23,7 +22,6 @@ from bokeh.models import (
     Range1d,
     Scatter,
     Slider,
-    Text,
 )
 from bokeh.plotting import figure
 
@@ -35,11 +33,11 @@ from .sources import replace_data
 from .style import (
     CAR_FILL,
     CURRENT,
-    FONT,
     MARKER,
     OKABE_ITO,
     REGION_COLOURS,
     add_legend,
+    label_glyph,
     style_figure,
 )
 
@@ -313,15 +311,8 @@ class SideView:
         )
         fig.add_glyph(
             self.region_labels,
-            Text(
-                x="x",
-                y="y",
-                text="text",
-                text_color="colour",
-                text_font_size="13px",
-                text_font=value(FONT),
-                text_align="center",
-                y_offset=-10,
+            label_glyph(
+                text_color="colour", text_font_size="13px", text_align="center", y_offset=-10
             ),
         )
         secant = fig.add_glyph(
@@ -353,25 +344,14 @@ class SideView:
         )  # fmt: skip
         fig.add_glyph(
             self.contact,
-            Text(
-                x="x",
-                y="y",
-                text="text",
-                text_font_size="14px",
-                text_font=value(FONT),
-                y_offset=18,
-                text_baseline="top",
-                text_color=MARKER,
-            ),
+            label_glyph(text_font_size="14px", y_offset=18, text_baseline="top", text_color=MARKER),
         )
         fig.add_glyph(
             self.clock,
-            Text(
+            label_glyph(
                 x=X_RANGE[0] + 0.08,
                 y=Y_RANGE[1] - 0.08,
-                text="text",
                 text_font_size="14px",
-                text_font=value(FONT),
                 text_baseline="top",
             ),
         )

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from bokeh.core.properties import value
 from bokeh.models import (
     ColumnDataSource,
     HoverTool,
@@ -15,7 +14,6 @@ from bokeh.models import (
     Range1d,
     Scatter,
     Span,
-    Text,
     VArea,
     VStrip,
 )
@@ -25,7 +23,7 @@ from model import ImpactCurves, ImpactResult
 from model.uncertainty import Bands
 
 from .sources import replace_data
-from .style import CURRENT, FONT, MARKER, REGION_COLOURS, SHADE, add_legend, style_figure
+from .style import CURRENT, MARKER, REGION_COLOURS, SHADE, add_legend, label_glyph, style_figure
 from .units import speed_in
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
@@ -193,15 +191,8 @@ class CurvePlots:
             fig.add_glyph(self.zones, HSpan(y="y", line_color="#4D4D4D", line_dash="dotdash"))
             fig.add_glyph(
                 self.zones,
-                Text(
-                    x="x",
-                    y="y",
-                    text="text",
-                    text_font_size="11px",
-                    text_font=value(FONT),
-                    text_color="#4D4D4D",
-                    x_offset=4,
-                    text_baseline="bottom",
+                label_glyph(
+                    text_font_size="11px", text_color="#4D4D4D", x_offset=4, text_baseline="bottom"
                 ),
             )
         spreads = [

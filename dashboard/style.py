@@ -1,7 +1,8 @@
 """Colours and text sizes shared by every figure: Okabe-Ito (colour-blind safe), large type
 for projection in a lecture hall."""
 
-from bokeh.models import DataRange1d, Legend, LegendItem
+from bokeh.core.properties import value
+from bokeh.models import DataRange1d, Legend, LegendItem, Text
 
 OKABE_ITO = {
     "black": "#000000",
@@ -29,6 +30,11 @@ FONT = "'DejaVu Sans', 'Liberation Sans', Arial, sans-serif"
 LABEL_SIZE = "15px"
 TICK_SIZE = "13px"
 TITLE_SIZE = "16px"
+
+
+def label_glyph(x="x", y="y", **style) -> Text:
+    """A Text glyph in the figures' font, its text from the source's `text` column."""
+    return Text(x=x, y=y, text="text", text_font=value(FONT), **style)
 
 
 def add_legend(fig, items: list[tuple[str | dict, object]]):
