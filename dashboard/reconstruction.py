@@ -167,6 +167,7 @@ class ReconstructionTab(param.Parameterized):
             visible=True,
         )
 
+    # --- running ---------------------------------------------------------------------------
     def distributions(self) -> InputDistributions:
         """Default distributions; the side bar's pedestrian and braking known if chosen."""
         distributions = InputDistributions()
@@ -227,7 +228,8 @@ class ReconstructionTab(param.Parameterized):
         if outcome is None:
             return
         r = outcome.result
-        if self.evidence_figure is None:  # the first answer
+        first = self.evidence_figure is None  # the plots are made for the first answer
+        if first:
             self.evidence_figure = self._evidence_figure()
             self.density_figure = self._density_figure()
         self.answer.object = self._answer()
@@ -265,7 +267,7 @@ class ReconstructionTab(param.Parameterized):
         for fig in (self.evidence_figure, self.density_figure):
             fig.xaxis.axis_label = f"Impact speed ({unit})"
         self.density_figure.yaxis.axis_label = f"probability per {unit}"
-        if not self.plots.objects:
+        if first:
             self._place_plots()
 
     def _interval_layers(self, fig) -> list:
