@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 PORT ?= 5006
 
-.PHONY: serve test test-fast snapshots bench clean
+.PHONY: serve test test-fast test-long snapshots bench clean
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "pedimpact needs Python 3.11 or newer (found " + sys.version.split()[0] + ")")'
@@ -28,6 +28,10 @@ test: $(STAMP)
 # everything but the browser and snapshot tests (marked slow)
 test-fast: $(STAMP)
 	$(BIN)/python -m pytest -m "not slow"
+
+# the library, dashboard and fuzz tests with fresh random draws and many more examples and steps
+test-long: $(STAMP)
+	PEDIMPACT_HYPOTHESIS=long $(BIN)/python -m pytest -m "not slow"
 
 # rewrite the snapshot baselines in tests/snapshots after a deliberate visual change
 snapshots: $(STAMP)

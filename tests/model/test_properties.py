@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import param
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from model import ImpactModel
@@ -12,11 +12,6 @@ from model.impact import Quantity
 from model.profile_io import shipped_profiles
 from model.simulate import simulate_flight
 from model.solution import PER_SPEED
-
-settings.register_profile(
-    "pedimpact", derandomize=True, deadline=None, suppress_health_check=[HealthCheck.too_slow]
-)
-settings.load_profile("pedimpact")
 
 
 def _strategy(parameter):
