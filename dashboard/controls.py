@@ -18,30 +18,27 @@ from model.profile_io import shipped_profiles
 
 from .car_shape import CarShape
 from .deferred import Deferred
+from .steps import INPUT_STEPS, SPEED_STEP, round_to_step, slider_format
 from .units import speed_from, speed_in
 
 DEFAULT_PRESET = "1980s saloon (paper)"
-STEPS = {
-    "car_mass": 10.0,
-    "bonnet_height": 0.01,
-    "bonnet_angle": 0.5,
-    "pedestrian_height": 0.01,
-    "braking": 0.05,
-    "cg_ratio": 0.005,
-    "gyration_ratio": 0.001,
-    "wheelbase": 0.05,
-    "front_axle_share": 0.01,
-    "overhang": 0.01,
-    "car_cg_height": 0.01,
-    "bounce_frequency": 0.05,
-}
-BODY_SIZES = {
-    # name: (reference value at 1.67 m, or the mass rule), step
-    "pedestrian_mass": 1.0,
-    "head_radius": 0.005,
-    "half_width": 0.005,
-    "half_depth": 0.005,
-}
+SLIDERS = (
+    "car_mass",
+    "bonnet_height",
+    "bonnet_angle",
+    "pedestrian_height",
+    "braking",
+    "cg_ratio",
+    "gyration_ratio",
+    "wheelbase",
+    "front_axle_share",
+    "overhang",
+    "car_cg_height",
+    "bounce_frequency",
+)
+"""The inputs with a slider of their own (the speed and the body sizes have theirs)."""
+BODY_SIZES = ("pedestrian_mass", "head_radius", "half_width", "half_depth")
+"""Inputs that follow the stature (None in the model) unless the user sets them."""
 
 
 def auto_body_size(name: str, stature: float) -> float:
@@ -67,112 +64,110 @@ class LiveSlider(pn.widgets.FloatSlider):
 
 def slider(model: ImpactModel, name: str) -> pn.widgets.FloatSlider:
     """A slider bound to one model param, with the param's label, bounds and doc."""
-    parameter = model.param[name]
+    step = INPUT_STEPS[name]
     return LiveSlider.from_param(
-        parameter,
-        step=STEPS[name],
-        sizing_mode="stretch_width",
+        model.param[name], step=step, format=slider_format(step), sizing_mode="stretch_width"
     )
 
 
 class SpeedSlider:
-    """The impact-speed slider, shown in the display unit, bound to model.impact_speed [m/s]."""
+    """The impact-speed slider, shown in the display unit, bound to model.impact_speed [m/s].
+
+    The slider holds the model's speed converted exactly, shown to its step; only a move of
+    the slider itself sets the model's speed."""
 
     def __init__(self, model: ImpactModel, unit: str):
         self.model = model
         self.unit = unit
-        low, high = model.param.impact_speed.softbounds
         self.widget = LiveSlider(
-            label=f"Impact speed ({unit})",
-            start=low,
-            end=high,
-            step=0.1,
-            value=model.impact_speed,
-            sizing_mode="stretch_width",
+            step=SPEED_STEP, format=slider_format(SPEED_STEP), sizing_mode="stretch_width"
         )
+        self._syncing = False
+        self.set_unit(unit)
         self.widget.param.watch(self._from_widget, "value")
         model.param.watch(self._from_model, "impact_speed")
 
     def set_unit(self, unit: str) -> None:
         self.unit = unit
-        low, high = self.model.param.impact_speed.softbounds
-        self.widget.param.update(
+        low, high = self.model.param.impact_speed.get_soft_bounds()
+        self._show(
             label=f"Impact speed ({unit})",
-            start=round(float(speed_in(low, unit)), 1),
-            end=round(float(speed_in(high, unit)), 1),
-            value=round(float(speed_in(self.model.impact_speed, unit)), 2),
+            start=round_to_step(float(speed_in(low, unit)), SPEED_STEP),
+            end=round_to_step(float(speed_in(high, unit)), SPEED_STEP),
+            value=float(speed_in(self.model.impact_speed, unit)),
         )
 
+    def _show(self, **values) -> None:
+        self._syncing = True
+        try:
+            self.widget.param.update(**values)
+        finally:
+            self._syncing = False
+
     def _from_widget(self, event) -> None:
-        speed = float(speed_from(event.new, self.unit))
-        if abs(speed - self.model.impact_speed) > 1e-9:
-            self.model.impact_speed = speed
+        if not self._syncing:
+            self.model.impact_speed = float(speed_from(event.new, self.unit))
 
     def _from_model(self, event) -> None:
-        shown = round(float(speed_in(event.new, self.unit)), 2)
-        if abs(shown - self.widget.value) > 0.005:
-            self.widget.value = shown
+        self._show(value=float(speed_in(event.new, self.unit)))
 
 
 class BodySizes:
-    """Mass and body sizes that follow height (model value None) unless unticked."""
+    """Mass and body sizes that follow height (model value None) unless unticked. The
+    widgets follow the model: a size set there (from a link, say) unticks the box."""
 
     def __init__(self, model: ImpactModel):
         self.model = model
         self.follow = pn.widgets.Checkbox(label="Mass and body sizes follow height", value=True)
         self.sliders = {}
-        for name, step in BODY_SIZES.items():
+        for name in BODY_SIZES:
             parameter = model.param[name]
-            low, high = parameter.softbounds or parameter.bounds
+            step = INPUT_STEPS[name]
             self.sliders[name] = pn.widgets.FloatSlider(
                 label=parameter.label,
-                start=low,
-                end=high,
+                start=parameter.get_soft_bounds()[0],
+                end=parameter.get_soft_bounds()[1],
                 step=step,
-                value=auto_body_size(name, model.pedestrian_height),
+                format=slider_format(step),
                 disabled=True,
                 sizing_mode="stretch_width",
             )
             self.sliders[name].param.watch(self._from_slider, "value")
+        self._syncing = False
+        self._show_model_values()
         self.follow.param.watch(self._follow_changed, "value")
-        model.param.watch(self._height_changed, "pedestrian_height")
-        self._syncing = False
-        explicit = any(getattr(model, name) is not None for name in BODY_SIZES)
-        if explicit:
-            self.follow.value = False
-            self._show_model_values()
+        model.param.watch(self._show_model_values, ["pedestrian_height", *BODY_SIZES])
 
-    def _show_model_values(self) -> None:
+    def _show_model_values(self, *_events) -> None:
+        """Tick, enable and set the widgets as the model stands."""
+        explicit = any(getattr(self.model, name) is not None for name in BODY_SIZES)
         self._syncing = True
-        for name, widget in self.sliders.items():
-            value = getattr(self.model, name)
-            widget.value = (
-                auto_body_size(name, self.model.pedestrian_height) if value is None else value
-            )
-        self._syncing = False
+        try:
+            self.follow.value = not explicit
+            for name, widget in self.sliders.items():
+                value = getattr(self.model, name)
+                auto = auto_body_size(name, self.model.pedestrian_height)
+                widget.param.update(value=auto if value is None else value, disabled=not explicit)
+        finally:
+            self._syncing = False
 
     def _follow_changed(self, event) -> None:
-        for widget in self.sliders.values():
-            widget.disabled = event.new
+        if self._syncing:
+            return
         if event.new:
-            self.model.param.update({name: None for name in BODY_SIZES})
-            self._show_model_values()
-        else:
-            self.model.param.update({name: w.value for name, w in self.sliders.items()})
-
-    def _height_changed(self, event) -> None:
-        if self.follow.value:
-            self._show_model_values()
+            self.model.param.update(dict.fromkeys(BODY_SIZES))
+        else:  # the sizes as shown, to the sliders' steps
+            self.model.param.update(
+                {
+                    name: round_to_step(widget.value, INPUT_STEPS[name])
+                    for name, widget in self.sliders.items()
+                }
+            )
 
     def _from_slider(self, event) -> None:
         if not self._syncing and not self.follow.value:
             name = next(n for n, w in self.sliders.items() if w is event.obj)
             setattr(self.model, name, event.new)
-
-    def reset(self) -> None:
-        self.follow.value = True
-        self.model.param.update({name: None for name in BODY_SIZES})
-        self._show_model_values()
 
 
 class Controls:
@@ -181,23 +176,7 @@ class Controls:
     def __init__(self, model: ImpactModel, unit: str):
         self.model = model
         self.speed = SpeedSlider(model, unit)
-        self.sliders = {
-            name: slider(model, name)
-            for name in (
-                "car_mass",
-                "bonnet_height",
-                "bonnet_angle",
-                "pedestrian_height",
-                "braking",
-                "cg_ratio",
-                "gyration_ratio",
-                "wheelbase",
-                "front_axle_share",
-                "overhang",
-                "car_cg_height",
-                "bounce_frequency",
-            )
-        }
+        self.sliders = {name: slider(model, name) for name in SLIDERS}
         self.dive = pn.widgets.Switch.from_param(model.param.dive, label="Braking dive")
         self.orientation = pn.widgets.RadioButtonGroup.from_param(
             model.param.orientation, color="primary", variant="outline"
@@ -240,7 +219,6 @@ class Controls:
             if name != "name"
         }
         self.model.param.update(defaults)
-        self.body.reset()
         self.car_shape.reset()
         self.preset.value = DEFAULT_PRESET
 

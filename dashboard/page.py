@@ -63,12 +63,12 @@ def page_template() -> tuple[pn.template.BootstrapTemplate, pn.Column, pn.Column
     return template, sidebar, main
 
 
-def new_dashboard():
-    """A Dashboard with its own model (on the builder thread, which also takes the ~0.1 s of
-    importing the dashboard's modules off the first request)."""
+def new_dashboard(link: str):
+    """A Dashboard with its own model, in the state of the page's link (on the builder thread,
+    which also takes the ~0.1 s of importing the dashboard's modules off the first request)."""
     from .session import Dashboard
 
-    return Dashboard()
+    return Dashboard(link=link)
 
 
 class SessionPage:
@@ -90,7 +90,7 @@ class SessionPage:
         # this session's document as the current one, not whichever document Bokeh's global
         # (not per-thread) current-document stack holds for the event loop at the time
         with set_curdoc(self._doc):
-            return new_dashboard()
+            return new_dashboard(self._location.search if self._location else "")
 
     async def fill(self) -> None:
         try:

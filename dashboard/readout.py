@@ -19,6 +19,7 @@ ROWS = (
     ("t<sub>hc</sub> time to head contact", "t_hc", "ms", 0),
     ("C<sub>h</sub> head contact distance", "C_h", "m", 3),
     ("WAD wrap-around distance", "wrap_distance", "m", 2),
+    ("WAD / height, wrap-around ratio", "wrap_ratio", "", 2),
     ("V<sub>t</sub> head impact speed", "V_t", "speed", 2),
     ("V<sub>t</sub> / V<sub>ci</sub>", "V_t_ratio", "", 2),
 )
@@ -35,13 +36,20 @@ def format_value(value: float, kind: str, digits: int, unit: str) -> tuple[str, 
     return f"{value:.{digits}f}", kind
 
 
-def readout_html(result: ImpactResult, unit: str) -> str:
-    """The readout table for one result, speeds in `unit`."""
+WRAP_ROWS = {"distance": "wrap_distance", "ratio": "wrap_ratio"}
+"""The wrap-around row the readout shows in each mode of the wrap-around plot."""
+
+
+def readout_html(result: ImpactResult, unit: str, wrap_mode: str = "distance") -> str:
+    """The readout table for one result, speeds in `unit`, the wrap-around as the plot
+    shows it (`wrap_mode`: distance or ratio)."""
     speed, _ = format_value(result.impact_speed, "speed", 1, unit)
+    hidden = {name for mode, name in WRAP_ROWS.items() if mode != wrap_mode}
     rows = [
         f'<tr title="{html.escape(OUTPUT_DESCRIPTIONS[name])}"><th scope="row">{label}</th>'
         f'<td class="num">{number}</td><td>{html.escape(u)}</td></tr>'
         for label, name, kind, digits in ROWS
+        if name not in hidden
         for number, u in [format_value(getattr(result, name), kind, digits, unit)]
     ]
     after_dive = (

@@ -8,6 +8,7 @@ place inside one `pn.io.hold()`, so the browser receives one batched message.
 
 from __future__ import annotations
 
+import html
 import io
 
 import panel as pn
@@ -19,14 +20,16 @@ from model.impact import INPUT_UNITS
 from model.profile import CarProfile
 
 from .animation import FRAMES, SideView
-from .controls import Controls
+from .car_shape import SECANT
+from .controls import DEFAULT_PRESET, Controls
 from .deferred import Deferred
+from .links import BAND_OPTIONS, DEFAULT_WRAP, LinkState, read_link, speed_on_grid, write_link
 from .page import page_template
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
 from .style import PIN_COLOURS
-from .units import SPEED_UNITS
+from .units import DEFAULT_UNIT, SPEED_UNITS
 from .variability import SETTLE_MS, Variability
 
 TAB_CSS = ".bk-header .bk-tab { padding: 1px 10px; font-size: 14px; line-height: 1.3; }"
@@ -57,12 +60,16 @@ def difference_label(model: ImpactModel) -> str:
 class Dashboard(param.Parameterized):
     """The page of one session. `layout` is what the server shows."""
 
-    speed_unit = param.Selector(default="m/s", objects=list(SPEED_UNITS), doc="Speed unit shown")
+    speed_unit = param.Selector(
+        default=DEFAULT_UNIT, objects=list(SPEED_UNITS), doc="Speed unit shown"
+    )
     wrap_mode = param.Selector(
-        default="distance", objects=list(WRAP_MODES), doc="Wrap-around plot: distance or ratio"
+        default=DEFAULT_WRAP, objects=list(WRAP_MODES), doc="Wrap-around plot: distance or ratio"
     )
 
-    def __init__(self, model: ImpactModel | None = None, **params):
+    def __init__(self, model: ImpactModel | None = None, link: str = "", **params):
+        """A session's dashboard, in the state the query string `link` asks for (its keys that
+        cannot be used are said in the side bar, `link_note`)."""
         super().__init__(**params)
         self.model = model or ImpactModel()
         self.plots = CurvePlots()
@@ -76,6 +83,10 @@ class Dashboard(param.Parameterized):
         self.alert = pn.pane.Alert(
             alert_type="warning", visible=False, sizing_mode="stretch_width", name="warnings"
         )
+        self.link_note = pn.pane.Alert(
+            alert_type="info", visible=False, sizing_mode="stretch_width", name="link-note"
+        )
+        self.location = None  # the page's URL, once it has one (sync_url)
         self.pins: list[tuple[str, str, object]] = []
         self.deferred = Deferred()  # the parts sent after the first view (dashboard/deferred.py)
         self.template = None
@@ -83,9 +94,11 @@ class Dashboard(param.Parameterized):
         self.result = None
         self._curve_inputs = None
         self._pending = False
+        self.open_link(link)
         self._watchers = [
             self.model.param.watch(self._input_changed, INPUT_NAMES),
             self.param.watch(self._display_changed, ["speed_unit", "wrap_mode"]),
+            self.variability.param.watch(self._write_link, list(BAND_OPTIONS)),
         ]
         self.refresh()
 
@@ -99,12 +112,15 @@ class Dashboard(param.Parameterized):
         else:
             self.refresh()
 
-    def _display_changed(self, event) -> None:
-        if event.name == "speed_unit":
-            self.controls.speed.set_unit(event.new)
-            self.reconstruction.show(event.new)
+    def _display_changed(self, *events) -> None:
+        if any(event.name == "speed_unit" for event in events):
+            self._show_unit()
         self._curve_inputs = None  # redraw the curves in the new unit or mode
         self.refresh()
+
+    def _show_unit(self) -> None:
+        self.controls.speed.set_unit(self.speed_unit)
+        self.reconstruction.show(self.speed_unit)
 
     def refresh(self) -> None:
         """Recompute what the inputs changed and update every source in one batch."""
@@ -126,9 +142,10 @@ class Dashboard(param.Parameterized):
             else:
                 self.plots.show_marker(self.result, unit, mode)
             self.side_view.show(path, model.car(), model.surface())
-            self.readout.object = readout_html(self.result, unit)
+            self.readout.object = readout_html(self.result, unit, mode)
             self.alert.object = warnings_html(self.result)
             self.alert.visible = bool(self.result.warnings)
+        self._write_link()
 
     # --- actions --------------------------------------------------------------------------
     def pin(self, *_events) -> None:
@@ -145,15 +162,21 @@ class Dashboard(param.Parameterized):
         self.plots.show_pins(self.pins, self.speed_unit, self.wrap_mode)
 
     def reset(self, *_events) -> None:
+        """Every input, switch and option back to its default."""
         with pn.io.hold():
             self.controls.reset()
-            self.variability.show = False
-            self.param.update(speed_unit="m/s", wrap_mode="distance")
+            self.variability.param.update(
+                {name: self.variability.param[name].default for name in BAND_OPTIONS}
+            )
+            self.param.update(speed_unit=DEFAULT_UNIT, wrap_mode=DEFAULT_WRAP)
+            self.link_note.visible = False
 
     def release(self, *_context) -> None:
         """Drop what the session holds once its browser is gone (on_session_destroyed)."""
-        self.model.param.unwatch(self._watchers[0])
-        self.param.unwatch(self._watchers[1])
+        model_watcher, display_watcher, bands_watcher = self._watchers
+        self.model.param.unwatch(model_watcher)
+        self.param.unwatch(display_watcher)
+        self.variability.param.unwatch(bands_watcher)
         self.variability.job.cancel()
         self.reconstruction.job.cancel()
         self.pins.clear()
@@ -164,19 +187,53 @@ class Dashboard(param.Parameterized):
         return curves_to_csv(self.curves, self.model.inputs())
 
     # --- page -----------------------------------------------------------------------------
+    # --- the page's link ----------------------------------------------------------------
+    def open_link(self, query: str) -> None:
+        """Put the page in the state a link's query string asks for: the preset first, then
+        the car shape (which may bring its class's preset), then the link's own inputs, the
+        display and the bands; each key that cannot be used is said in `link_note`."""
+        link = read_link(query, self.controls.car_shape.param.shape.objects)
+        if link.preset is not None:
+            self.controls.preset.value = link.preset
+        if link.car is not None:
+            self.controls.car_shape.shape = link.car
+        inputs = dict(link.inputs)
+        if "impact_speed" in inputs:
+            unit = link.display.get("speed_unit", self.speed_unit)
+            inputs["impact_speed"] = speed_on_grid(inputs["impact_speed"], unit)
+        self.model.param.update(inputs)
+        self.param.update(link.display)
+        self._show_unit()
+        self.variability.param.update(link.bands)
+        lines = ["Some settings of this link were not used:", *link.rejected]
+        self.link_note.object = "<br>".join(html.escape(line) for line in lines)
+        self.link_note.visible = bool(link.rejected)
+
+    def link(self) -> str:
+        """The query string of the page's state (no leading '?'): open it to get it back."""
+        state = LinkState(
+            inputs=self.model.inputs(),
+            preset=self.controls.preset.value,
+            car=self.controls.car_shape.shape,
+            display={"speed_unit": self.speed_unit, "wrap_mode": self.wrap_mode},
+            bands={name: getattr(self.variability, name) for name in BAND_OPTIONS},
+        )
+        return write_link(state, DEFAULT_PRESET, SECANT)
+
     def sync_url(self, location=None) -> None:
-        """Mirror every input, the car shape, the unit, the wrap mode and whether the bands
-        are shown in the page URL's query string (of this session's page, or of the given
-        panel Location); an uploaded profile is named there but cannot be restored from it."""
-        location = location or pn.state.location
-        if location is None:
+        """Keep the page's URL (this session's, or the given panel Location) showing the
+        state's link from now on; an uploaded car is named there, but a link cannot bring it
+        back."""
+        self.location = location or pn.state.location
+        self._write_link()
+
+    def _write_link(self, *_events) -> None:
+        if self.location is None:
             return
-        location.sync(self.model, {name: name for name in INPUT_NAMES if name != "profile"})
-        location.sync(self.controls.car_shape, {"shape": "car"})
-        location.sync(self, {"speed_unit": "unit", "wrap_mode": "wrap"})
-        location.sync(self.variability, {"show": "bands"})
-        if self._pending:  # inputs read from the URL: into the page's first view, not later
-            self.refresh()
+        query = self.link()
+        search = f"?{query}" if query else ""
+        if self.location.search != search:
+            self.location.search = search
 
     def sidebar(self) -> pn.Column:
         unit_switch = pn.widgets.RadioButtonGroup.from_param(
@@ -204,7 +261,8 @@ class Dashboard(param.Parameterized):
         buttons = [pn.Row(pin, clear, reset), download, about]
         self.buttons = {"pin": pin, "clear": clear, "reset": reset, "download": download}
         bands = self.variability.panel(self.deferred)
-        return self.controls.panel(unit_switch, wrap_switch, bands, buttons, self.deferred)
+        controls = self.controls.panel(unit_switch, wrap_switch, bands, buttons, self.deferred)
+        return pn.Column(self.link_note, controls, sizing_mode="stretch_width")
 
     def main(self) -> pn.Column:
         plots = pn.GridBox(

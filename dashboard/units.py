@@ -2,6 +2,8 @@
 
 SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6, "mph": 3600.0 / 1609.344}
 """Display unit → factor from m/s."""
+DEFAULT_UNIT = "m/s"
+"""The unit a page opens with."""
 
 
 def speed_in(value, unit: str):

@@ -115,19 +115,19 @@ def test_two_sessions_are_independent():
 
 
 def test_query_string_round_trip():
-    location = Location(search="?car_mass=1500.0&orientation=front&braking=7.85&unit=km%2Fh")
-    board = Dashboard()
+    board = Dashboard(link="car_mass=1500.0&orientation=front&braking=7.85&unit=km%2Fh")
+    location = Location()
     board.sync_url(location)
     assert board.model.car_mass == 1500.0
     assert board.model.orientation == "front"
     assert board.model.braking == 7.85
     assert board.speed_unit == "km/h"
+    assert board.controls.speed.widget.label == "Impact speed (km/h)"
     board.model.bonnet_angle = 12.5
     assert "bonnet_angle=12.5" in location.search
     board.model.pedestrian_mass = 70.0
     board.model.pedestrian_mass = None  # back to "follows height"
-    restored = Dashboard()
-    restored.sync_url(Location(search=location.search))
+    restored = Dashboard(link=location.search)
     assert restored.model.inputs() == board.model.inputs()
 
 
@@ -148,9 +148,14 @@ def test_presets_and_reset(board):
     assert "SUV" in board.controls.preset_note.object
     board.controls.sliders["braking"].value = 5.0
     board.speed_unit = "mph"
+    board.wrap_mode = "ratio"  # reset changes both switches at once: one event each
+    board.variability.param.update(who="height", seed=3)
     board.reset()
     assert board.model.inputs() == ImpactModel().inputs()
-    assert board.speed_unit == "m/s"
+    assert board.speed_unit == "m/s" and board.wrap_mode == "distance"
+    assert board.controls.speed.widget.label == "Impact speed (m/s)"
+    assert (board.variability.who, board.variability.seed) == ("any", 0)
+    assert board.link() == ""
     assert curve(board, "C_h") == pytest.approx(ImpactModel().curves().C_h)
 
 
