@@ -11,6 +11,7 @@ import os
 os.environ.setdefault("BOKEH_VALIDATE_DOC", "false")
 
 import panel as pn
+from panel.io.location import Location
 
 from dashboard.browser_fixes import js_files
 from dashboard.design import LeanBootstrap
@@ -22,4 +23,4 @@ pn.config.design = LeanBootstrap  # every component is made with it (dashboard/d
 if __name__.startswith("bokeh_app"):  # run by the server (pn.state.served walks the stack)
     # one walk over the page's models for all the template's roots, not one per root
     with pn.state.curdoc.models.freeze():
-        SessionPage().template.servable()
+        SessionPage().template.servable(location=Location())  # dashboard/page.py says why

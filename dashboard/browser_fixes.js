@@ -50,23 +50,4 @@
     this.__pedimpact_items = null // a full render always rebuilds the items
     render.call(this)
   })
-
-  // 4. The address bar: a new history entry for every slider step (Panel's location sync).
-  // Panel's models load after this script, so this one is installed once the page has parsed.
-  const URL_DELAY_MS = 300
-  const LocationView = () =>
-    Bokeh.Models.get("panel.models.location.Location").prototype.default_view.prototype
-  const coalesce_url_updates = () =>
-    wrap("address bar update coalescing", LocationView, "_set_url_gated", () => function (url) {
-      clearTimeout(this.__pedimpact_url_timer)
-      this.__pedimpact_url_timer = setTimeout(() => {
-        window.history.replaceState(window.history.state, "", url)
-        this.model.href = window.location.href
-      }, URL_DELAY_MS)
-    })
-  if (document.readyState === "loading") {
-    document.addEventListener("DOMContentLoaded", coalesce_url_updates, {once: true})
-  } else {
-    coalesce_url_updates()
-  }
 })()

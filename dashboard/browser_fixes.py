@@ -15,13 +15,9 @@ mouse drag from ~7 to ~9-10 a second on this page and cut the slider-to-redraw t
    whenever anything its items reference changes, the data of the renderers included: on
    this page ~10 legends at every update. The items are rebuilt only when what they show
    changes (items, labels, visibility), or when the legend itself is rendered again.
-4. Address bar update coalescing. Panel's location sync (the inputs in the page URL) pushed a
-   new browser-history entry for every slider step, so Back walked through a whole drag
-   (without restoring it). The URL is now replaced, once the inputs have rested for 300 ms.
-
 The script runs after bokeh.min.js and before the document renders (it is one of the page's
 `js_files`); a fix whose method is missing is not installed, with a warning in the console.
-tests/browser/test_dashboard_e2e.py checks that all four are installed and keep the page right.
+tests/browser/test_dashboard_e2e.py checks that all three are installed and keep the page right.
 """
 
 from __future__ import annotations
@@ -29,11 +25,26 @@ from __future__ import annotations
 import base64
 from pathlib import Path
 
+from .links import MAX_VALUE_CHARS
+
 BROWSER_FIXES_JS = Path(__file__).with_suffix(".js").read_text(encoding="utf-8")
+LINK_GUARD_JS = (
+    (Path(__file__).parent / "link_guard.js")
+    .read_text(encoding="utf-8")
+    .replace("__MAX_VALUE_CHARS__", str(MAX_VALUE_CHARS))
+)
+"""Takes a query Panel's parser would raise on out of the address bar before the page
+renders (dashboard/link_guard.js)."""
+
+
+def _data_url(script: str) -> str:
+    return "data:text/javascript;base64," + base64.b64encode(script.encode()).decode()
 
 
 def js_files() -> dict[str, str]:
-    """`pn.extension(js_files=...)` entries: the script as a data URL (no file to serve, so no
-    static route is needed)."""
-    encoded = base64.b64encode(BROWSER_FIXES_JS.encode()).decode()
-    return {"pedimpact-browser-fixes": f"data:text/javascript;base64,{encoded}"}
+    """`pn.extension(js_files=...)` entries: the page's scripts as data URLs (no file to
+    serve, so no static route is needed)."""
+    return {
+        "pedimpact-link-guard": _data_url(LINK_GUARD_JS),
+        "pedimpact-browser-fixes": _data_url(BROWSER_FIXES_JS),
+    }

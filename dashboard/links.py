@@ -217,4 +217,4 @@ def write_link(state: LinkState, default_preset: str, default_car: str) -> str:
         value = state.bands[name]
         if value != Variability.param[name].default:
             pairs.append(("bands" if name == "show" else f"bands_{name}", _text(value)))
-    return urlencode(pairs)
+    return urlencode(pairs, safe="/()")

@@ -79,8 +79,12 @@ class SessionPage:
         self.template, self.sidebar, self.main = page_template()
         self.dashboard = None
         self.closed = False
-        self._doc, self._location = pn.state.curdoc, pn.state.location
-        self._id = self._doc.session_context.id
+        self._doc = pn.state.curdoc
+        context = self._doc.session_context
+        self._id = context.id
+        # the query as sent, read here: Panel's own Location parses it and raises on values
+        # such as '²', so the page has none (app.py serves it with location=False)
+        self._query = (context.request.query or "") if context.request else ""
         LIVE_SESSIONS.add(self._id)
         pn.state.on_session_destroyed(self.close)
         pn.state.onload(self.loaded)
@@ -90,7 +94,7 @@ class SessionPage:
         # this session's document as the current one, not whichever document Bokeh's global
         # (not per-thread) current-document stack holds for the event loop at the time
         with set_curdoc(self._doc):
-            return new_dashboard(self._location.search if self._location else "")
+            return new_dashboard(self._query)
 
     async def fill(self) -> None:
         try:
@@ -114,9 +118,6 @@ class SessionPage:
                 else:
                     with self._doc.models.freeze():  # one walk over the new models
                         dashboard.put_in(self.template, self.sidebar, self.main)
-                    # after the freeze: an update of a model not yet in the document would
-                    # point Panel's shared stylesheets at its CDN
-                    dashboard.sync_url(self._location)
             finally:
                 del pn.state._connected[self._doc]
         self.dashboard = dashboard
@@ -124,6 +125,7 @@ class SessionPage:
     def loaded(self) -> None:
         """The browser has shown the page: send the parts left out of its first view."""
         if self.dashboard is not None:
+            self.dashboard.show_link()
             self.dashboard.deferred.fill_all()
 
     def close(self, session_context) -> None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import html
 import io
+from pathlib import Path
 
 import panel as pn
 import param
@@ -32,6 +33,7 @@ from .style import PIN_COLOURS
 from .units import DEFAULT_UNIT, SPEED_UNITS
 from .variability import SETTLE_MS, Variability
 
+ADDRESS_BAR_JS = (Path(__file__).parent / "address_bar.js").read_text(encoding="utf-8")
 TAB_CSS = ".bk-header .bk-tab { padding: 1px 10px; font-size: 14px; line-height: 1.3; }"
 """Compact tab headers: they take height from the plots at 1366 × 768."""
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
@@ -86,7 +88,10 @@ class Dashboard(param.Parameterized):
         self.link_note = pn.pane.Alert(
             alert_type="info", visible=False, sizing_mode="stretch_width", name="link-note"
         )
-        self.location = None  # the page's URL, once it has one (sync_url)
+        self.address = pn.widgets.TextInput(value="", visible=False, label="link")
+        """The state's link, for the browser's address bar (dashboard/address_bar.js)."""
+        self.address.jscallback(value=ADDRESS_BAR_JS)
+        self._address_shown = False
         self.pins: list[tuple[str, str, object]] = []
         self.deferred = Deferred()  # the parts sent after the first view (dashboard/deferred.py)
         self.template = None
@@ -220,20 +225,15 @@ class Dashboard(param.Parameterized):
         )
         return write_link(state, DEFAULT_PRESET, SECANT)
 
-    def sync_url(self, location=None) -> None:
-        """Keep the page's URL (this session's, or the given panel Location) showing the
-        state's link from now on; an uploaded car is named there, but a link cannot bring it
-        back."""
-        self.location = location or pn.state.location
+    def show_link(self) -> None:
+        """From now on, keep the browser's address bar showing the state's link (once the
+        page is shown: a change before would not reach the browser's script)."""
+        self._address_shown = True
         self._write_link()
 
     def _write_link(self, *_events) -> None:
-        if self.location is None:
-            return
-        query = self.link()
-        search = f"?{query}" if query else ""
-        if self.location.search != search:
-            self.location.search = search
+        if self._address_shown:
+            self.address.value = self.link()
 
     def sidebar(self) -> pn.Column:
         unit_switch = pn.widgets.RadioButtonGroup.from_param(
@@ -262,7 +262,7 @@ class Dashboard(param.Parameterized):
         self.buttons = {"pin": pin, "clear": clear, "reset": reset, "download": download}
         bands = self.variability.panel(self.deferred)
         controls = self.controls.panel(unit_switch, wrap_switch, bands, buttons, self.deferred)
-        return pn.Column(self.link_note, controls, sizing_mode="stretch_width")
+        return pn.Column(self.link_note, controls, self.address, sizing_mode="stretch_width")
 
     def main(self) -> pn.Column:
         plots = pn.GridBox(
@@ -306,7 +306,7 @@ class Dashboard(param.Parameterized):
         """The whole page at once (the server sends it in two steps: dashboard/page.py)."""
         template, sidebar, main = page_template()
         self.put_in(template, sidebar, main)
-        self.sync_url()
+        self.show_link()
         return template
 
     def put_in(self, template, sidebar: pn.Column, main: pn.Column) -> None:

@@ -145,7 +145,8 @@ def test_url_query_restores_the_state(dashboard):
     assert as_float(curve["C_h"]) == pytest.approx(model.curves().C_h, rel=1e-9, nan_ok=True)
     assert curve["speed"][0] == pytest.approx(2.0 * 3.6)
     assert "km/h" in page.readout()
-    assert "car_mass=1600" in page.page.url
+    page.page.wait_for_function("() => location.search.includes('car_mass=1600')")
+    assert "car_mass=1600.0" not in page.page.url  # the canonical link: to the slider's step
     assert page.console_errors == []
     assert page.foreign_requests == [], "the page must make no request outside its server"
 
@@ -154,8 +155,6 @@ JS_FIXES_INSTALLED = """() => [
   Bokeh.require("core/dom").InlineStyleSheet.prototype._update,
   Bokeh.require("models/renderers/glyph_renderer").GlyphRendererView.prototype.update_position,
   Bokeh.require("models/annotations/legend").LegendView.prototype._render_items,
-  Bokeh.Models.get("panel.models.location.Location").prototype.default_view.prototype
-    ._set_url_gated,
 ].map((method) => method.__pedimpact_fixed === true)"""
 JS_LEGEND_ITEMS = """() => {
   const plot = window.__pedimpactModel("plot-V_t_ratio")
@@ -169,20 +168,19 @@ JS_LEGEND_ITEMS = """() => {
 
 
 def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
-    """dashboard/browser_fixes.js: all four fixes are installed; a slider step leaves the
+    """dashboard/browser_fixes.js: all three fixes are installed; a slider step leaves the
     legend's items in place but a new pin rebuilds them with its label; steps replace the
-    URL once they rest instead of adding a history entry each."""
+    URL once they rest (dashboard/address_bar.js) instead of adding a history entry each."""
     page = dashboard.open()
-    assert page.page.evaluate(JS_FIXES_INSTALLED) == [True] * 4
+    assert page.page.evaluate(JS_FIXES_INSTALLED) == [True] * 3
     assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", False], ["no head contact", False]]
     history = page.page.evaluate("() => history.length")
     for _ in range(3):
         marker = page.source("marker")["C_h"]
         page.press("Car mass (kg)", "ArrowRight")
         page.wait_for_change("marker", "C_h", marker)
-    page.page.wait_for_timeout(800)
+    page.page.wait_for_function("() => location.search.includes('car_mass=1130')")
     assert page.page.evaluate("() => history.length") == history
-    assert "car_mass=1130" in page.page.url
     assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", True], ["no head contact", True]]
     page.page.get_by_role("button", name="Pin curves").click()
     page.page.wait_for_function(f"() => ({JS_LEGEND_ITEMS})().length === 3")

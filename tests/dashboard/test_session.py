@@ -5,7 +5,6 @@ import io
 
 import numpy as np
 import pytest
-from panel.io.location import Location
 
 from dashboard.animation import FRAMES, SEGMENT_POINTS
 from dashboard.session import Dashboard
@@ -116,18 +115,17 @@ def test_two_sessions_are_independent():
 
 def test_query_string_round_trip():
     board = Dashboard(link="car_mass=1500.0&orientation=front&braking=7.85&unit=km%2Fh")
-    location = Location()
-    board.sync_url(location)
+    board.show_link()
     assert board.model.car_mass == 1500.0
     assert board.model.orientation == "front"
     assert board.model.braking == 7.85
     assert board.speed_unit == "km/h"
     assert board.controls.speed.widget.label == "Impact speed (km/h)"
     board.model.bonnet_angle = 12.5
-    assert "bonnet_angle=12.5" in location.search
+    assert "bonnet_angle=12.5" in board.address.value
     board.model.pedestrian_mass = 70.0
     board.model.pedestrian_mass = None  # back to "follows height"
-    restored = Dashboard(link=location.search)
+    restored = Dashboard(link=board.address.value)
     assert restored.model.inputs() == board.model.inputs()
 
 
