@@ -19,6 +19,7 @@ from model.profile_io import shipped_profiles
 from .car_shape import CarShape
 from .deferred import Deferred
 from .steps import INPUT_STEPS, SPEED_STEP, round_to_step, slider_format
+from .tickbox import TickBox
 from .units import speed_from, speed_in
 
 DEFAULT_PRESET = "1980s saloon (paper)"
@@ -118,7 +119,7 @@ class BodySizes:
 
     def __init__(self, model: ImpactModel):
         self.model = model
-        self.follow = pn.widgets.Checkbox(label="Mass and body sizes follow height", value=True)
+        self.follow = TickBox("Mass and body sizes follow height", value=True)
         self.sliders = {}
         for name in BODY_SIZES:
             parameter = model.param[name]
@@ -177,7 +178,7 @@ class Controls:
         self.model = model
         self.speed = SpeedSlider(model, unit)
         self.sliders = {name: slider(model, name) for name in SLIDERS}
-        self.dive = pn.widgets.Switch.from_param(model.param.dive, label="Braking dive")
+        self.dive = TickBox.from_param(model.param.dive, "Apply the braking dive")
         self.orientation = pn.widgets.RadioButtonGroup.from_param(
             model.param.orientation, color="primary", variant="outline"
         )
@@ -259,7 +260,7 @@ class Controls:
             s["pedestrian_height"],
             pn.Row(pn.pane.HTML("Impact on the pedestrian's", margin=(8, 10)), self.orientation),
             s["braking"],
-            pn.Row(self.dive, pn.pane.HTML("apply the braking dive", margin=(4, 4))),
+            self.dive,
             advanced,
             pn.Row(pn.pane.HTML("Speed unit", margin=(8, 10)), unit_switch),
             pn.Row(pn.pane.HTML("Wrap-around", margin=(8, 10)), wrap_switch),

@@ -183,3 +183,13 @@ def test_release_stops_updates_and_drops_state(board):
     before = board.plots.curve.data
     board.model.car_mass = 1500.0  # no longer watched
     assert board.plots.curve.data is before
+
+
+def test_tick_boxes_drive_the_model_both_ways(board):
+    dive = board.controls.dive
+    dive.widget.value = []  # what a click on the box or its label sends
+    assert board.model.dive is False
+    board.model.dive = True
+    assert dive.widget.value == ["Apply the braking dive"]
+    board.controls.body.follow.widget.value = []
+    assert board.model.head_radius is not None
