@@ -7,13 +7,17 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 PORT ?= 5006
 
-.PHONY: serve test test-fast test-long snapshots bench clean
+.PHONY: serve test test-fast test-long test-latest lock snapshots bench clean
 
-$(STAMP): pyproject.toml
-	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "pedimpact needs Python 3.11 or newer (found " + sys.version.split()[0] + ")")'
+CHECK_PYTHON = @$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "pedimpact needs Python 3.11 or newer (found " + sys.version.split()[0] + ")")'
+
+# the environment is what requirements.lock pins (made by `make lock`), the project on top
+$(STAMP): pyproject.toml requirements.lock
+	$(CHECK_PYTHON)
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet -r requirements.lock
+	$(BIN)/python -m pip install --quiet --no-deps -e .
 	@touch $(STAMP)
 
 serve: $(STAMP)
@@ -33,6 +37,26 @@ test-fast: $(STAMP)
 test-long: $(STAMP)
 	PEDIMPACT_HYPOTHESIS=long $(BIN)/python -m pytest -m "not slow"
 
+# re-resolve requirements.lock from pyproject.toml's bounds (newest releases within them)
+lock:
+	$(CHECK_PYTHON)
+	$(PYTHON) -m venv .venv-lock
+	.venv-lock/bin/python -m pip install --quiet pip-tools
+	.venv-lock/bin/pip-compile --quiet --upgrade --extra test --strip-extras --no-emit-index-url \
+		--no-emit-find-links -o requirements.lock pyproject.toml
+
+# the suite against the newest releases of every dependency, past the pins, in its own
+# environment: what moving a pin would bring
+test-latest:
+	$(CHECK_PYTHON)
+	rm -rf .venv-latest && $(PYTHON) -m venv .venv-latest
+	.venv-latest/bin/python -m pip install --quiet --upgrade pip
+	.venv-latest/bin/python -m pip install --quiet --no-deps -e .
+	.venv-latest/bin/python -m pip install --quiet --upgrade numpy scipy param bokeh panel \
+		pytest hypothesis ruff playwright pillow
+	.venv-latest/bin/python -m pip list 2>/dev/null | grep -iE '^(panel|bokeh|param) '
+	.venv-latest/bin/python -m pytest
+
 # rewrite the snapshot baselines in tests/snapshots after a deliberate visual change
 snapshots: $(STAMP)
 	@$(BIN)/python -m tests.browser.chromium --ensure >/dev/null
@@ -42,4 +66,4 @@ bench: $(STAMP)
 	$(BIN)/python -m benchmarks
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis
+	rm -rf $(VENV) .venv-lock .venv-latest .pytest_cache .hypothesis
