@@ -17,7 +17,8 @@ $(STAMP): pyproject.toml
 	@touch $(STAMP)
 
 serve: $(STAMP)
-	$(BIN)/panel serve dashboard/app.py --address 127.0.0.1 --port $(PORT) --show
+	$(BIN)/panel serve dashboard/app.py --address 127.0.0.1 --port $(PORT) \
+		--auth-module dashboard/serve_guard.py --show
 
 test: $(STAMP)
 	$(BIN)/ruff check .

@@ -91,7 +91,8 @@ def served(app: str, *extra: str):
     name = Path(app).stem
     command = [
         sys.executable, "-m", "panel", "serve", app, "--address", "127.0.0.1",
-        "--port", str(port), "--allow-websocket-origin", f"127.0.0.1:{port}", *extra,
+        "--port", str(port), "--allow-websocket-origin", f"127.0.0.1:{port}",
+        "--auth-module", "dashboard/serve_guard.py", *extra,
     ]  # fmt: skip
     log = open(ROOT / ".pytest_cache" / f"bench-{name}.log", "w")  # noqa: SIM115
     started = time.monotonic()

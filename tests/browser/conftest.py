@@ -31,12 +31,14 @@ def free_port() -> int:
 
 @pytest.fixture(scope="session")
 def server():
-    """The dashboard served as a user serves it; stopped after the tests."""
+    """The dashboard served as a user serves it (with its guard, dashboard/serve_guard.py);
+    stopped after the tests."""
     port = free_port()
     command = [
         sys.executable, "-m", "panel", "serve", "dashboard/app.py",
         "--address", "127.0.0.1", "--port", str(port),
         "--allow-websocket-origin", f"127.0.0.1:{port}",
+        "--auth-module", "dashboard/serve_guard.py",
     ]  # fmt: skip
     log = (ROOT / ".pytest_cache").resolve()
     log.mkdir(exist_ok=True)
