@@ -16,9 +16,9 @@ def choose(board, shape):
 
 
 def upload(board, data: bytes, filename: str):
+    """As the browser sends a file: its name and content in one change."""
     shape = board.controls.car_shape
-    shape.upload.filename = filename
-    shape.upload.value = data
+    shape.upload.param.update(filename=filename, value=data)
     return shape.message.object
 
 
