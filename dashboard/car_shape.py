@@ -35,7 +35,7 @@ log = logging.getLogger(__name__)
 # its type declarations) is wrapped; the server keeps its own check.
 SIZE_CHECK_JS = """
 (function () {
-  const LIMIT = %(limit)d, MESSAGE_CLASS = %(css_class)s, MOST = %(most)s
+  const LIMIT = %(limit)d, MESSAGE_CLASS = %(css_class)s, TOO_BIG = %(too_big)s
   const escape = (text) => text.replace(/&/g, "&amp;").replace(/</g, "&lt;")
     .replace(/>/g, "&gt;").replace(/"/g, "&quot;")
   const one_line = (text) => text.replace(/\\s+/g, " ").slice(0, %(max_name)d)
@@ -47,8 +47,8 @@ SIZE_CHECK_JS = """
       const big = [...files].find((file) => file.size > LIMIT)
       if (big === undefined) return load_files.call(this, files)
       this.input_el.value = ""  // nothing is read or sent
-      const line = `⚠ ${one_line(big.name)}: the file is ${Math.round(big.size / 1024)} KB; ` +
-        `a profile file may be at most ${MOST}`
+      const line = `⚠ ${one_line(big.name)}: ` +
+        TOO_BIG.replace("{kb}", Math.round(big.size / 1024))
       for (const model of this.model.document.all_models)
         if ((model.css_classes || []).includes(MESSAGE_CLASS))
           model.text = escape(escape(line))  // the HTML pane's text is escaped HTML
@@ -71,11 +71,16 @@ def js_files() -> dict[str, str]:
     script = SIZE_CHECK_JS % {
         "limit": MAX_FILE_BYTES,
         "css_class": json.dumps(MESSAGE_CLASS),
-        "most": json.dumps(f"{MAX_FILE_BYTES // 1024} KB"),
+        "too_big": json.dumps(too_big("{kb}")),
         "max_name": MAX_NAME_CHARS,
     }
     encoded = base64.b64encode(script.encode()).decode()
     return {"pedimpact-upload-size-check": f"data:text/javascript;base64,{encoded}"}
+
+
+def too_big(kb: str) -> str:
+    """Why a file of `kb` kilobytes is refused (the browser fills `kb` in too)."""
+    return f"the file is {kb} KB; a profile file may be at most {MAX_FILE_BYTES // 1024} KB"
 
 
 def one_line(text: str, limit: int = MAX_NAME_CHARS) -> str:
@@ -188,10 +193,7 @@ class CarShape(param.Parameterized):
             if data is None:  # the browser sends an empty file as no value
                 data = b""
             if len(data) > MAX_FILE_BYTES:  # before any parsing
-                raise ProfileError(
-                    f"the file is {len(data) / 1024:.0f} KB; a profile file may be at most "
-                    f"{MAX_FILE_BYTES // 1024} KB"
-                )
+                raise ProfileError(too_big(f"{len(data) / 1024:.0f}"))
             if not data.strip():
                 raise ProfileError("the file is empty: give a CSV or JSON car profile")
             profile = read_profile(data, self.upload.filename or "profile")
