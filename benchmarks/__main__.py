@@ -1,4 +1,4 @@
-"""Run the benchmarks and write benchmarks/results.md: ``python -m benchmarks`` (all), or
+"""Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
 ``python -m benchmarks model|browser|load``, which rewrites only its section."""
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from model.reconstruct import reconstruct, speed_grid
 from model.solution import solve_curves, solve_point
 from model.uncertainty import BAND_SPEEDS, bands, sample_inputs, sample_outputs
 
-RESULTS = Path(__file__).with_name("results.md")
+RESULTS = Path(__file__).resolve().parent.parent / "docs" / "performance.md"
 
 
 def median_time(function, repeats: int, warmup: int = 3) -> float:
@@ -360,9 +360,12 @@ def load_benchmarks(sessions: int, changes: int) -> list[str]:
 def main() -> None:
     what = sys.argv[1] if len(sys.argv) > 1 else "all"
     lines = [
-        "# Benchmark results",
+        "# Performance",
         "",
-        f"Machine: {machine()}. Written by `make bench` on {time.strftime('%Y-%m-%d')}.",
+        "Written by `make bench` (benchmarks/): the one place for measured figures, which "
+        "other pages link to. Each figure is set against a baseline measured in the same run, "
+        "since a shared machine's speed varies from day to day. "
+        f"Machine: {machine()}. Run on {time.strftime('%Y-%m-%d')}.",
         "",
     ]
     if what in ("all", "model"):

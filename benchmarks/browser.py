@@ -20,6 +20,9 @@ from pathlib import Path
 from tests.browser.chromium import LAUNCH_ARGS, find_chromium
 
 ROOT = Path(__file__).resolve().parent.parent
+LOGS = Path(__file__).resolve().parent / "logs"
+"""The benchmark servers' logs (a folder of the benchmarks' own, made when a run starts)."""
+LOGS.mkdir(exist_ok=True)
 VIEWPORT = {"width": 1366, "height": 768}
 
 JS_SIGNATURE = """
@@ -94,7 +97,7 @@ def served(app: str, *extra: str):
         "--port", str(port), "--allow-websocket-origin", f"127.0.0.1:{port}",
         "--auth-module", "dashboard/serve_guard.py", *extra,
     ]  # fmt: skip
-    log = open(ROOT / ".pytest_cache" / f"bench-{name}.log", "w")  # noqa: SIM115
+    log = open(LOGS / f"bench-{name}.log", "w")  # noqa: SIM115
     started = time.monotonic()
     process = subprocess.Popen(command, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}/{name}"

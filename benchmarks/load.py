@@ -29,12 +29,12 @@ from pathlib import Path
 
 from panel.io.document import GC_DEBOUNCE
 
-from benchmarks.browser import JS_READY, JS_SIGNATURE, served, wait_for_http
+from benchmarks.browser import JS_READY, JS_SIGNATURE, LOGS, served, wait_for_http
 from benchmarks.protocol_client import ProtocolSession
 from tests.browser.chromium import LAUNCH_ARGS, find_chromium
 
 CLEANUP = ["--check-unused-sessions", "500", "--unused-session-lifetime", "1000"]
-LOG = Path(__file__).resolve().parent.parent / ".pytest_cache" / "bench-app.log"
+LOG = LOGS / "bench-app.log"
 SLIDER = "Car mass (kg)"
 WATCHED = ["curve", "marker", "body"]
 VIEWPORT = {"width": 1024, "height": 640}
