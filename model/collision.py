@@ -18,6 +18,10 @@ from . import equations as eq
 from .anthropometry import Pedestrian
 from .dive import dive_angle, dive_drop
 
+MAX_LINE_ANGLE = 75.0
+"""Steepest secant line after the braking dive [deg]: towards 90° the line becomes a wall and
+eqs 5–11 lose their meaning (a dive that steep is no real car's)."""
+
 IMPACT_ASSUMPTIONS = ("paper", "frictionless", "sticking")
 """paper: eqs 1–4 as printed (V_pv = b_w ω); frictionless: a horizontal impulse only
 (V_pv = 0); sticking: a consistent no-slip impulse (k² → k² + b_w² in eqs 1–3)."""
@@ -49,7 +53,7 @@ class Collision:
     h: c.g. height above P0; half_width b_w; head_arm d_c; gyration k of the body about
     its c.g.; alpha: secant angle [rad]; bonnet_height d_b; braking μ_c g [m/s²]; stature P_h;
     impact_assumption, one of IMPACT_ASSUMPTIONS; head_radius h_w (used by a car profile's
-    surface contact).
+    surface contact); pitch: the dive's Δα [rad], already in alpha.
     """
 
     pedestrian_mass: float
@@ -64,6 +68,7 @@ class Collision:
     stature: float
     impact_assumption: str = "paper"
     head_radius: float = 0.0
+    pitch: float = 0.0
 
     def take(self, rows) -> Collision:
         """The collisions of the given rows, for a batch whose fields are arrays."""
@@ -108,9 +113,25 @@ class Collision:
         return self.car_mass, self.pedestrian_mass
 
     @property
-    def in_domain(self) -> bool:
-        """The model needs the c.g. above the bonnet edge (h > 0)."""
+    def cg_above_edge(self):
+        """The c.g. is above the bonnet edge after the dive, h > 0 (per row of a batch)."""
         return self.h > 0.0
+
+    @property
+    def edge_above_ground(self):
+        """The dive leaves the bonnet edge above the ground, d_b > 0 (per row)."""
+        return self.bonnet_height > 0.0
+
+    @property
+    def line_not_steep(self):
+        """The dive leaves the secant line below MAX_LINE_ANGLE (per row)."""
+        return self.alpha < np.radians(MAX_LINE_ANGLE)
+
+    @property
+    def in_domain(self):
+        """The model needs the c.g. above the bonnet edge (h > 0), and the dived car with its
+        bonnet edge above the ground and its line below MAX_LINE_ANGLE (per row)."""
+        return self.cg_above_edge & self.edge_above_ground & self.line_not_steep
 
     @property
     def line_reachable(self) -> bool:
@@ -150,4 +171,5 @@ def build_collision(
         stature=pedestrian.stature,
         impact_assumption=impact_assumption,
         head_radius=pedestrian.head_radius,
+        pitch=d_alpha,
     )

@@ -21,7 +21,7 @@ import numpy as np
 from .collision import Collision
 from .contact import MAX_ANGLE
 from .equations import G
-from .profile import CarProfile, rotate
+from .profile import GROUND_TOLERANCE, CarProfile, rotate
 
 CONTACT_MODES = ("centre", "surface")
 """centre: the head centre meets the profile (as eqs 5–11 on the secant line); surface:
@@ -29,6 +29,9 @@ the head's surface, a circle of radius h_w about its centre, meets it."""
 SCAN_STEP = 0.02
 """θ step of the scan [rad]: a contact that dips less than about 1 mm into the profile
 within one step can be missed."""
+FRONT_STEP = 1e-9
+"""A contact this close behind the front end of the profile [m], with nothing of the car
+just ahead of it, is on the front face (found by the scan bisecting onto the front end)."""
 _REFINE_STEPS = 80
 _TOLERANCE = 1e-13
 
@@ -91,6 +94,29 @@ class ProfileSurface:
         unit = step / np.hypot(*step.T)[:, None]
         normal = np.stack([-unit[:, 1], unit[:, 0]], axis=1) * np.sign(unit[:, :1])
         return a, b, normal, step[:, 1] / step[:, 0]
+
+    def above_ground(self, c: Collision):
+        """The dived profile stays above the ground: no point lower than GROUND_TOLERANCE
+        below it, as for the profile itself (per row of a batch)."""
+        pitch = np.asarray(c.alpha - np.radians(self.profile.nominal_angle), float)[..., None]
+        x, y = self._vertices.T
+        lowest = (x * np.sin(pitch) + y * np.cos(pitch)).min(axis=-1)
+        return c.bonnet_height + lowest >= -GROUND_TOLERANCE
+
+    def in_front(self, c: Collision, theta, speeds) -> np.ndarray:
+        """Where the head (at its first contact θ [rad]) has come down in front of the car:
+        it meets the car's front face, below the profile's front end, rather than the top
+        of the profile. Element-wise; False where θ is NaN."""
+        theta = np.asarray(theta, float)
+        found = ~np.isnan(theta)
+        ahead = np.zeros(theta.shape, bool)
+        if not found.any():
+            return ahead
+        rows = {name: value[found] for name, value in self._rows(c, speeds).items()}
+        head = self.head_in_profile_frame(rows, theta[found])
+        before = self.envelope(head[:, 0] - FRONT_STEP, rows["radius"])
+        ahead[found] = np.isneginf(before)
+        return ahead
 
     def radius(self, c: Collision):
         """r of the contact: 0 (head centre) or the head radius h_w [m]."""

@@ -14,7 +14,7 @@ from dataclasses import asdict, dataclass, field, fields
 import numpy as np
 
 from . import equations as eq
-from .collision import Collision
+from .collision import MAX_LINE_ANGLE, Collision
 from .contact import MAX_ANGLE, first_contact_angle
 from .profile_contact import ProfileSurface
 
@@ -87,12 +87,16 @@ PER_SPEED = (
 SECANT_REGION, NO_REGION = "secant", "none"
 """`region` of a contact on the paper's secant line, and where there is no contact."""
 
-CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL = STATUSES = (
+CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL, IN_FRONT = STATUSES = (
     "contact",
     "no_contact",
     "car_stopped",
     "outside_model",
+    "head_in_front",
 )
+"""Status of each speed: head contact; none within one revolution; the car stopped first;
+the setting is outside the model; the head comes down in front of the car (ahead of the
+bonnet edge on the secant line, onto the front face below a profile's front end)."""
 _STATUS_NAMES = np.array(STATUSES, dtype="U16")
 
 
@@ -119,7 +123,7 @@ def evaluate(
     profile) the first contact is found numerically on it instead of on the secant line.
     Returns (outputs, status).
     """
-    inside = np.broadcast_to(c.h > 0, speeds.shape)
+    inside = np.broadcast_to(in_model(c, surface), speeds.shape)
     if not inside.any():
         nan = np.full(speeds.shape, np.nan)
         out = {name: nan for name in PER_SPEED} | {"region": np.full(speeds.shape, NO_REGION)}
@@ -137,8 +141,15 @@ def evaluate(
     return out, status
 
 
+def in_model(c: Collision, surface: ProfileSurface | None = None):
+    """Whether the collision (each row of a batch) lies inside the model: `Collision.in_domain`
+    and, with a car profile, the dived profile above the ground."""
+    inside = c.in_domain
+    return inside if surface is None else inside & surface.above_ground(c)
+
+
 def _evaluate(c: Collision, speeds, first_contact, surface):
-    """evaluate() for collisions taken as inside the model (h > 0)."""
+    """evaluate() for collisions taken as inside the model (`in_model`)."""
     k, h, b_w, b, d_c = c.impact_gyration, c.h, c.half_width, c.lift_arm, c.head_arm
     V_ph = eq.pedestrian_horizontal_velocity(speeds, k, h, *c.masses)
     omega = eq.angular_velocity(speeds, k, h, *c.masses)
@@ -164,10 +175,13 @@ def _evaluate(c: Collision, speeds, first_contact, surface):
         # no contact within one revolution is only known if the car still brakes by then
         stop_by = np.where(code == 0, t_hc, MAX_ANGLE / omega)
         code[stop_by >= stop_time] = STATUSES.index(CAR_STOPPED)
+    C_h = eq.head_contact_distance(theta, t_hc, h, b_w, d_c, c.braking)
+    in_front = C_h < 0 if surface is None else surface.in_front(c, theta, speeds)
+    code[(code == 0) & in_front] = STATUSES.index(IN_FRONT)
     code[starts_inside] = STATUSES.index(OUTSIDE_MODEL)
     lost = code != 0
     theta, t_hc = np.where(lost, np.nan, theta), np.where(lost, np.nan, t_hc)
-    C_h = eq.head_contact_distance(theta, t_hc, h, b_w, d_c, c.braking)
+    C_h = np.where(lost, np.nan, C_h)
     V_rh = eq.head_velocity_rearward(omega, theta, t_hc, h, d_c, c.braking)
     V_rv = eq.head_velocity_downward(omega, theta, t_hc, b, d_c)
     V_t = eq.head_impact_speed(V_rh, V_rv)
@@ -200,15 +214,39 @@ def _speed_span(speeds: np.ndarray, mask: np.ndarray) -> str:
     return f"at {low:.3g} m/s" if low == high else f"from {low:.3g} to {high:.3g} m/s"
 
 
+def _outside_sentences(c: Collision, surface: ProfileSurface | None) -> list[str]:
+    """Why a single collision lies outside the model, one sentence per reason."""
+    dive = f"The braking dive pitches the car {math.degrees(c.pitch):.3g}° nose-down, which"
+    sentences = []
+    if not c.cg_above_edge:
+        sentences.append(
+            f"Bonnet edge above the pedestrian's centre of gravity (h = {c.h:.3f} m): outside "
+            "this model, which needs the c.g. above the bonnet edge."
+        )
+    if not c.edge_above_ground:
+        sentences.append(
+            f"{dive} puts the bonnet edge at {c.bonnet_height:.3f} m, below the ground: outside "
+            "this model, which needs the dived car above the ground."
+        )
+    elif surface is not None and not surface.above_ground(c):
+        sentences.append(
+            f"{dive} puts the front of the car's profile ({surface.profile.name}) below the "
+            "ground: outside this model, which needs the dived car above the ground."
+        )
+    if not c.line_not_steep:
+        sentences.append(
+            f"{dive} tilts the bonnet line to {math.degrees(c.alpha):.3g}°: outside this model, "
+            f"which needs it below {MAX_LINE_ANGLE:g}°."
+        )
+    return sentences
+
+
 def explain(
     c: Collision, speeds: np.ndarray, status: np.ndarray, surface: ProfileSurface | None = None
 ) -> list[str]:
     """Plain-language sentences for every status other than contact."""
-    if not c.in_domain:
-        return [
-            f"Bonnet edge above the pedestrian's centre of gravity (h = {c.h:.3f} m): outside this "
-            "model, which needs the c.g. above the bonnet edge."
-        ]
+    if not in_model(c, surface):
+        return _outside_sentences(c, surface)
     sentences = []
     no_contact = status == NO_CONTACT
     if no_contact.any():
@@ -234,6 +272,17 @@ def explain(
         sentences.append(
             f"The car stops before the head reaches it {_speed_span(speeds, stopped)}: outside "
             "this model, which assumes the car is still braking at head contact."
+        )
+    in_front = status == IN_FRONT
+    if in_front.any():
+        car = (
+            "ahead of the bonnet edge (C_h < 0)"
+            if surface is None
+            else f"onto the front of the car's profile ({surface.profile.name}), below its front"
+        )
+        sentences.append(
+            f"The head comes down in front of the car {_speed_span(speeds, in_front)}, {car}: "
+            "it strikes no part of the car this model describes."
         )
     if np.any(status == OUTSIDE_MODEL):
         sentences.append(

@@ -37,7 +37,7 @@ def flight_trajectory(
 ) -> Trajectory:
     """`frames` poses evenly spaced in time from impact to head contact (or over
     NO_CONTACT_DURATION without contact; a single standing pose outside the model)."""
-    if not c.in_domain:
+    if np.isnan(result.omega):  # outside the model: no primary impact to follow
         time = np.zeros(1)
         rise = closing = omega = 0.0
     else:

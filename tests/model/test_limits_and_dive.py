@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 
 from model import G, ImpactModel
+from model import equations as eq
 from model.anthropometry import BODY_MASS_INDEX, pedestrian_from_stature
 from model.collision import DiveCar
+from model.contact import first_contact_angle
 from model.simulate import simulate_flight
 
 
@@ -34,15 +36,24 @@ def test_stiffer_suspension_dives_less():
 
 def test_slow_impact_the_head_falls_without_rotating():
     """V → 0: ω → 0, so the head centre falls from d_c above the c.g. straight down onto
-    the line: t_hc → (2 N(0) / g′)^½ with N(0) = h + b_w tanα + d_c."""
+    the line: t_hc → (2 N(0) / g′)^½ with N(0) = h + b_w tanα + d_c. It lands at
+    C_h → −b_w, ahead of the bonnet edge: the head comes down in front of the car."""
     model = ImpactModel(impact_speed=0.1)
     c = model.collision()
-    result = model.solve()
+    theta = first_contact_angle(c, np.array([0.1]))
+    t_hc = eq.head_contact_time(
+        eq.contact_numerator(theta, c.h, c.lift_arm, c.half_width, c.head_arm, c.tan_alpha),
+        c.braking,
+        c.tan_alpha,
+    )
     drop = c.h + c.half_width * c.tan_alpha + c.head_arm
-    assert result.t_hc == pytest.approx(math.sqrt(2 * drop / G), rel=2e-3)
-    first_order = -c.half_width + (c.h + c.head_arm) * result.omega * result.t_hc
-    assert result.C_h == pytest.approx(first_order, abs=1e-3)
-    assert result.theta < 0.05
+    assert t_hc[0] == pytest.approx(math.sqrt(2 * drop / G), rel=2e-3)
+    omega = eq.angular_velocity(0.1, c.gyration, c.h, *c.masses)
+    first_order = -c.half_width + (c.h + c.head_arm) * omega * t_hc[0]
+    assert first_order < 0 and theta[0] < 0.05
+    result = model.solve()
+    assert result.status == "head_in_front" and not result.head_contact
+    assert math.isnan(result.C_h) and "in front of the car" in result.warnings[0]
 
 
 def test_unbraked_car_has_no_braking_terms():
@@ -141,3 +152,89 @@ def test_trajectory_ends_at_the_head_contact():
     assert path.cg_x[0] == pytest.approx(-model.collision().half_width)
     above = path.head_y[:-1] - path.head_x[:-1] * math.tan(math.radians(result.bonnet_angle))
     assert np.all(above > 0), "the head stays above the line until contact"
+
+
+def _hand_dive(braking, car_cg_height, wheelbase, front_axle_share, overhang, bounce_frequency):
+    """(Δα [deg], Δd_b [m]) of the dive written out again from its two formulas."""
+    stiffness = (2 * math.pi * bounce_frequency) ** 2 * wheelbase**2
+    tan_pitch = braking * car_cg_height / (stiffness * front_axle_share * (1 - front_axle_share))
+    drop = (wheelbase * (1 - front_axle_share) + overhang) * tan_pitch
+    return math.degrees(math.atan(tan_pitch)), drop
+
+
+def _assert_outside(result, words):
+    assert result.status == "outside_model" and not result.head_contact
+    assert all(math.isnan(getattr(result, name)) for name in ("C_h", "theta", "V_t"))
+    assert any(words in sentence for sentence in result.warnings), result.warnings
+
+
+def test_a_dive_that_puts_the_bonnet_edge_below_the_ground_is_outside_the_model():
+    inputs = {"braking": 10.0, "bounce_frequency": 0.5, "car_cg_height": 0.7}
+    _, drop = _hand_dive(10.0, 0.7, 2.5, 0.58, 0.85, 0.5)
+    assert drop > 0.75, "the hand formula drops the 0.75 m edge below the ground"
+    result = ImpactModel(**inputs).solve()
+    _assert_outside(result, "below the ground")
+    assert result.bonnet_height == pytest.approx(0.75 - drop)
+    curves = ImpactModel(**inputs).curves()
+    assert set(curves.status) == {"outside_model"} and curves.warnings
+    assert ImpactModel(**inputs, dive=False).solve().head_contact, "only the dive is at fault"
+
+
+def test_a_dive_that_stands_the_bonnet_line_up_is_outside_the_model():
+    """α + Δα near 90°: the case that gave θ ≈ 1e-22 and NaN outputs under 'contact'."""
+    bad = ImpactModel(
+        bonnet_angle=40.0,
+        braking=7.85,
+        car_cg_height=1.5,
+        bounce_frequency=0.5,
+        front_axle_share=0.8,
+    ).solve()
+    _assert_outside(bad, "75°")
+    # steep but with the edge still well above the ground: only the angle is at fault
+    pitch, drop = _hand_dive(7.85, 0.7, 2.5, 0.58, 0.85, 0.5)
+    assert 60 + pitch > 75 and drop < 1.6
+    steep = ImpactModel(
+        pedestrian_height=2.2,
+        bonnet_height=1.6,
+        bonnet_angle=60.0,
+        braking=7.85,
+        car_cg_height=0.7,
+        bounce_frequency=0.5,
+    ).solve()
+    _assert_outside(steep, "tilts the bonnet line")
+    assert not any("below the ground" in sentence for sentence in steep.warnings)
+
+
+def test_a_dive_that_puts_a_profile_s_front_below_the_ground_is_outside_the_model():
+    """A bumper reaching 55 mm above the ground, 0.3 m ahead of the edge: the dive's rigid
+    pitch about P0 lowers it by 0.3 sin Δα more than the edge drops."""
+    from model.profile import CarProfile
+
+    low_nose = CarProfile(
+        [(-0.3, 0.055), (0.0, 0.7), (1.2, 0.85), (2.0, 1.3)],
+        ("bumper", "bonnet", "windscreen"),
+    )
+    inputs = {"bounce_frequency": 0.8, "car_cg_height": 0.7}
+    pitch, drop = _hand_dive(7.85, 0.7, 2.5, 0.58, 0.85, 0.8)
+    p = math.radians(pitch)
+    lowest = 0.7 - drop - 0.3 * math.sin(p) - 0.645 * math.cos(p)  # bumper point turned by Δα
+    assert lowest < 0 < 0.7 - drop, "the nose, not the edge, is underground"
+    result = ImpactModel(profile=low_nose, braking=7.85, impact_speed=6.0, **inputs).solve()
+    _assert_outside(result, "profile")
+    gentle = ImpactModel(profile=low_nose, braking=2.0, impact_speed=6.0).solve()
+    assert gentle.status != "outside_model"
+
+
+def test_a_head_that_comes_down_in_front_of_the_bonnet_edge():
+    """The integrated flight (an independent route) meets the line ahead of P0 (X < 0)."""
+    for inputs in (
+        {"impact_speed": 0.3},
+        {"pedestrian_height": 1.1, "bonnet_height": 0.6, "impact_speed": 1.5},
+    ):
+        model = ImpactModel(**inputs)
+        result = model.solve()
+        flight = simulate_flight(model.collision(), model.impact_speed)
+        assert flight.contact and flight.head_x < 0
+        assert result.status == "head_in_front" and not result.head_contact
+        assert math.isnan(result.C_h) and math.isnan(result.wrap_distance)
+        assert "in front of the car" in result.warnings[0]

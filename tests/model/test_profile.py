@@ -183,3 +183,37 @@ def test_the_origin_moves_below_the_bonnet_edge():
     profile = CarProfile([(4.9, 0.3), (5.0, 0.75), (6.0, 0.9)], ("bumper", "bonnet"))
     assert profile.bonnet_edge.tolist() == [0.0, 0.75]
     assert profile.arc_length[1] == pytest.approx(0.3 + math.hypot(0.1, 0.45))
+
+
+GRID_SPEEDS = np.array([0.1, 0.3, 0.8, 1.5, 3.0, 6.0, 12.0, 25.0, 60.0])
+
+
+@pytest.mark.parametrize(
+    ("height", "bonnet_height", "angle", "braking"),
+    list(itertools.product((0.9, 1.1, 1.67, 2.2), (0.2, 0.6, 1.0), (0.0, 10.0, 35.0), (0.0, 7.85))),
+)
+def test_the_secant_profile_route_agrees_with_the_closed_form(
+    height, bonnet_height, angle, braking
+):
+    """Status and outputs of the closed form and of CarProfile.from_secant with the profile
+    contact agree over a grid, the head coming down in front of the bonnet edge included.
+    They may differ only where the head crosses the line's extension ahead of the car and
+    then reaches the car's front only after the braked car has stopped, or never: the closed
+    form says head_in_front, the profile route car_stopped or no_contact, both without
+    outputs."""
+    inputs = {"pedestrian_height": height, "braking": braking}
+    closed = ImpactModel(bonnet_height=bonnet_height, bonnet_angle=angle, **inputs)
+    line = CarProfile.from_secant(bonnet_height, angle, length=4.0)
+    numeric = ImpactModel(profile=line, **inputs)
+    a, b = closed.curves(GRID_SPEEDS), numeric.curves(GRID_SPEEDS)
+    differ = a.status != b.status
+    pairs = set(zip(a.status[differ], b.status[differ], strict=True))
+    assert pairs <= {("head_in_front", "car_stopped"), ("head_in_front", "no_contact")}
+    for name in PER_SPEED:
+        x, y = getattr(a, name), getattr(b, name)
+        assert np.array_equal(np.isnan(x), np.isnan(y)), name
+        assert np.allclose(x, y, rtol=1e-6, atol=1e-6, equal_nan=True), name
+    in_front = a.status == "head_in_front"
+    for speed in GRID_SPEEDS[in_front & ~differ]:
+        flight = simulate_flight(closed.collision(), speed)
+        assert flight.contact and flight.head_x < 0
