@@ -13,7 +13,7 @@ import numpy as np
 from .anthropometry import pedestrian_from_stature
 from .collision import Collision, DiveCar, build_collision
 from .contact import first_contact_scan
-from .impact import ImpactModel
+from .impact import ImpactModel, check_profile, check_speeds
 from .profile_contact import ProfileSurface
 from .solution import PER_SPEED, evaluate
 
@@ -43,6 +43,7 @@ def batch_collision(inputs: dict, size: int) -> Collision:
     )
     profile = values["profile"]
     if profile is not None:  # the profile sets the bonnet edge and angle
+        check_profile(profile)
         values["bonnet_height"], values["bonnet_angle"] = (
             profile.bonnet_height,
             profile.nominal_angle,
@@ -80,12 +81,8 @@ def solve_batch(**inputs) -> dict[str, np.ndarray]:
         for k, v in inputs.items()
     }
     collision = batch_collision(flat, size)
-    speeds = np.broadcast_to(
-        np.asarray(flat.get("impact_speed", ImpactModel.param.impact_speed.default), float),
-        (size,),
-    ).copy()
-    if not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
-        raise ValueError("impact speeds must be finite and greater than 0 m/s")
+    speed = flat.get("impact_speed", ImpactModel.param.impact_speed.default)
+    speeds = np.broadcast_to(check_speeds(np.ravel(speed)), (size,)).copy()
     profile = flat.get("profile")
     surface = None if profile is None else ProfileSurface(profile, flat.get("contact", "centre"))
     out, status = evaluate(collision, speeds, first_contact_scan, surface)

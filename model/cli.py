@@ -9,13 +9,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 
 import numpy as np
 import param
 
 from .export import curves_to_csv, to_json_value
-from .impact import ImpactModel, Quantity
+from .impact import ImpactModel, Quantity, check_speeds
 from .profile import ProfileError
 from .profile_io import load_profile, shipped_profiles
 from .reconstruct import add_reconstruct_command, run_reconstruct
@@ -35,32 +36,40 @@ def _finite_float(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        raise argparse.ArgumentTypeError(f"{_shown(text)} is not a number") from None
     if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
+        raise argparse.ArgumentTypeError(f"{_shown(text)} is not a finite number")
     return value
 
 
 def parse_speeds(text: str) -> np.ndarray:
-    """'A:B:STEP' (A to B inclusive, in m/s) or a comma list '5,10,15'."""
+    """'A:B:STEP' (A to B inclusive, in m/s) or a comma list '5,10,15'; at most MAX_SPEEDS
+    speeds, each within the bounds of the `impact_speed` input (`check_speeds`)."""
+    shape = f"{_shown(text)} is not A:B:STEP (with B >= A, STEP > 0) or a comma list of speeds"
+    ranged = ":" in text
     try:
-        if ":" in text:
-            start, stop, step = (float(part) for part in text.split(":"))
-            if not step > 0 or stop < start:
-                raise ValueError
-            count = math.floor((stop - start) / step + 1e-9) + 1
-            if count > MAX_SPEEDS:
-                raise argparse.ArgumentTypeError(f"{text!r} gives more than {MAX_SPEEDS} speeds")
-            speeds = start + step * np.arange(count)
-        else:
-            speeds = np.array([float(part) for part in text.split(",")])
+        values = [float(part) for part in text.split(":" if ranged else ",")]
     except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"{text!r} is not A:B:STEP (with B >= A, STEP > 0) or a comma list of speeds in m/s"
-        ) from None
-    if not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
-        raise argparse.ArgumentTypeError(f"{text!r}: speeds must be finite and greater than 0 m/s")
-    return speeds
+        raise argparse.ArgumentTypeError(f"{shape} in m/s") from None
+    if not all(math.isfinite(value) for value in values):
+        raise argparse.ArgumentTypeError(f"{_shown(text)}: speeds must be finite numbers (m/s)")
+    if ranged:
+        if len(values) != 3 or not values[2] > 0 or values[1] < values[0]:
+            raise argparse.ArgumentTypeError(f"{shape} in m/s")
+        start, stop, step = values
+        intervals = (stop - start) / step  # inf when it overflows
+        if not intervals < MAX_SPEEDS:
+            raise argparse.ArgumentTypeError(f"{_shown(text)} gives more than {MAX_SPEEDS} speeds")
+        values = start + step * np.arange(math.floor(intervals + 1e-9) + 1)
+    try:
+        return check_speeds(values)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(f"{_shown(text)}: {error}") from None
+
+
+def _shown(text: str, limit: int = 40) -> str:
+    """`text` as quoted in an error line: repr, cut to `limit` characters."""
+    return repr(text if len(text) <= limit else text[:limit] + "…")
 
 
 def _profile(text: str):
@@ -138,8 +147,9 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _check_bounds(parser, inputs: dict) -> None:
-    """One clear line for a value outside its documented bounds."""
+def check_inputs(parser, inputs: dict) -> None:
+    """One clear line (exit 2) for a value outside its documented bounds, or for the bonnet
+    inputs given with a profile, which sets them (solve, curves and reconstruct alike)."""
     for name, value in inputs.items():
         parameter = ImpactModel.param[name]
         if isinstance(parameter, Quantity):
@@ -149,6 +159,10 @@ def _check_bounds(parser, inputs: dict) -> None:
                 parser.error(
                     f"{flag} must be from {low:g} to {high:g} {parameter.unit}, not {value:g}"
                 )
+    if "profile" in inputs and {"bonnet_height", "bonnet_angle"} & set(inputs):
+        parser.error(
+            "--bonnet-height and --bonnet-angle do not combine with --profile, which sets them"
+        )
 
 
 def _format_table(result) -> str:
@@ -164,6 +178,18 @@ def _format_table(result) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line with `argv` (default: sys.argv); returns the exit status. A
+    reader that closes the output early (``| head``) ends it quietly."""
+    try:
+        return _run(argv)
+    except BrokenPipeError:
+        # Python flushes stdout again at exit: point it at /dev/null so that stays quiet
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
+
+
+def _run(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command == "reconstruct":
@@ -173,11 +199,7 @@ def main(argv: list[str] | None = None) -> int:
         for name, value in vars(args).items()
         if name in ImpactModel.param and name != "name" and value is not None
     }
-    _check_bounds(parser, inputs)
-    if "profile" in inputs and {"bonnet_height", "bonnet_angle"} & set(inputs):
-        parser.error(
-            "--bonnet-height and --bonnet-angle do not combine with --profile, which sets them"
-        )
+    check_inputs(parser, inputs)
     model = ImpactModel(**inputs)
     if args.command == "solve":
         result = model.solve()
@@ -196,4 +218,5 @@ def main(argv: list[str] | None = None) -> int:
             print(json.dumps(to_json_value(payload)))
         else:
             sys.stdout.write(curves_to_csv(curves, model.inputs()))
+    sys.stdout.flush()  # a closed pipe shows here, inside main
     return 0

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import re
 from importlib.metadata import PackageNotFoundError, version
 
 import numpy as np
@@ -14,6 +15,16 @@ from .profile import CarProfile
 from .solution import OUTPUT_UNITS, PER_SPEED, ImpactCurves
 
 CURVE_COLUMNS = ("impact_speed", *PER_SPEED, "status", "region")
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+_FORMULA = re.compile(r"(^|[,;])(\s*)(?=[=+\-@])")
+
+
+def csv_safe(text) -> str:
+    """Text as written into a CSV cell or '#' line: control characters (line breaks, tabs,
+    carriage returns) become spaces, and a spreadsheet formula is neutralised by a single
+    quote before a leading =, +, - or @, at the start and after any comma or semicolon
+    (OWASP's CSV-injection guidance). Every CSV writer passes its text through this."""
+    return _FORMULA.sub(r"\1\2'", _CONTROL.sub(" ", str(text)))
 
 
 def package_version() -> str:
@@ -43,13 +54,13 @@ def curves_to_csv(curves: ImpactCurves, inputs: dict) -> str:
     per output named with its unit; empty cells where there is no head contact."""
     out = io.StringIO()
     out.write(f"# pedimpact {package_version()}: single-segment rigid-body pedestrian-car model\n")
-    out.write(f"# inputs: {describe_inputs(inputs)}\n")
+    out.write(f"# inputs: {csv_safe(describe_inputs(inputs))}\n")
     out.write(
         f"# after dive: bonnet_height={curves.bonnet_height:.4f} m, "
         f"bonnet_angle={curves.bonnet_angle:.3f} deg, h={curves.h:.4f} m\n"
     )
     for sentence in curves.warnings:
-        out.write(f"# warning: {sentence}\n")
+        out.write(f"# warning: {csv_safe(sentence)}\n")
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(
         [
@@ -66,7 +77,7 @@ def curves_to_csv(curves: ImpactCurves, inputs: dict) -> str:
 def _cell(value) -> str:
     if isinstance(value, float | np.floating):
         return "" if math.isnan(value) else f"{value:.10g}"
-    return str(value)
+    return csv_safe(value)
 
 
 def to_json_value(value):

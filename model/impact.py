@@ -23,7 +23,7 @@ from .anthropometry import (
     pedestrian_from_stature,
 )
 from .collision import IMPACT_ASSUMPTIONS, Collision, DiveCar, build_collision
-from .profile import CarProfile
+from .profile import CarProfile, ProfileError
 from .profile_contact import CONTACT_MODES, ProfileSurface
 from .solution import ImpactCurves, ImpactResult, solve_curves, solve_point
 from .trajectory import Trajectory, flight_trajectory
@@ -57,6 +57,34 @@ def _number(default, bounds, unit, label, doc, allow_None=False, softbounds=None
         label=f"{label} ({unit})",
         doc=f"{doc} [{unit}]",
     )
+
+
+class ProfileSelector(param.ClassSelector):
+    """The `profile` input: a CarProfile (or None) that `check_profile` accepts."""
+
+    def _validate(self, val):
+        super()._validate(val)
+        if val is not None:
+            check_profile(val)
+
+
+def check_profile(profile: CarProfile) -> CarProfile:
+    """The profile, if the model takes it: its bonnet-edge height d_b [m] and nominal angle α
+    [deg] within the bounds of the `bonnet_height` and `bonnet_angle` inputs, which it stands
+    in for. Else ProfileError naming the bound. The one rule for ImpactModel, the batch and
+    the profile readers."""
+    for name, value, what in (
+        ("bonnet_height", profile.bonnet_height, "bonnet leading-edge height"),
+        ("bonnet_angle", profile.nominal_angle, "bonnet (secant) angle"),
+    ):
+        parameter = ImpactModel.param[name]
+        low, high = parameter.bounds
+        if not low <= value <= high:
+            raise ProfileError(
+                f"the profile's {what} is {value:.3g} {parameter.unit}; the model takes "
+                f"{low:g} to {high:g} {parameter.unit}"
+            )
+    return profile
 
 
 class ImpactModel(param.Parameterized):
@@ -114,12 +142,13 @@ class ImpactModel(param.Parameterized):
         "Car speed V_ci at primary impact",
         softbounds=(1.0, 30.0),
     )
-    profile = param.ClassSelector(
+    profile = ProfileSelector(
         default=None,
         class_=CarProfile,
         allow_None=True,
         doc="The car's side profile (model.profile.CarProfile); None = the paper's secant "
-        "line from bonnet_height at bonnet_angle. A profile sets d_b and α itself.",
+        "line from bonnet_height at bonnet_angle. A profile sets d_b and α itself, within "
+        "their bounds (check_profile).",
     )
     contact = param.Selector(
         default="centre",
@@ -250,21 +279,42 @@ class ImpactModel(param.Parameterized):
         )
 
     def solve(self, speed: float | None = None) -> ImpactResult:
-        """Outputs at one impact speed [m/s] (default: the `impact_speed` input)."""
-        speed = self.impact_speed if speed is None else speed
+        """Outputs at one impact speed [m/s] (default: the `impact_speed` input); ValueError
+        for a speed outside the `impact_speed` bounds."""
+        speed = self.impact_speed if speed is None else float(check_speeds(speed)[0])
         return solve_point(self.collision(), speed, surface=self.surface())
 
     def curves(self, speeds=None) -> ImpactCurves:
-        """Outputs over many impact speeds [m/s] (default: 2–25 m/s)."""
-        speeds = DEFAULT_SPEEDS if speeds is None else speeds
+        """Outputs over many impact speeds [m/s] (default: 2–25 m/s); ValueError for any
+        speed outside the `impact_speed` bounds."""
+        speeds = DEFAULT_SPEEDS if speeds is None else check_speeds(speeds)
         return solve_curves(self.collision(), speeds, surface=self.surface())
 
     def trajectory(self, speed: float | None = None, frames: int = 90) -> Trajectory:
         """The flight sampled at `frames` times from impact to head contact [m, s, rad]."""
         collision = self.collision()
-        speed = self.impact_speed if speed is None else speed
+        speed = self.impact_speed if speed is None else float(check_speeds(speed)[0])
         result = solve_point(collision, speed, surface=self.surface())
         return flight_trajectory(collision, self.pedestrian(), result, frames)
+
+
+def check_speeds(speeds) -> np.ndarray:
+    """Impact speeds [m/s] as a one-dimensional float array; ValueError (one line) unless
+    every one is a finite number within the bounds of the `impact_speed` input."""
+    low, high = ImpactModel.param.impact_speed.bounds
+    try:
+        speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError("impact speeds must be numbers in m/s") from None
+    if speeds.ndim != 1 or speeds.size == 0:
+        raise ValueError("speeds must be a non-empty one-dimensional list of numbers (m/s)")
+    bad = ~(np.isfinite(speeds) & (speeds >= low) & (speeds <= high))
+    if bad.any():
+        raise ValueError(
+            f"impact speeds must be finite numbers from {low:g} to {high:g} m/s, "
+            f"not {speeds[bad][0]:g}"
+        )
+    return speeds
 
 
 INPUT_UNITS.update(

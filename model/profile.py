@@ -88,7 +88,7 @@ def _segments_cross(points: np.ndarray) -> tuple[int, int] | None:
 def _checked_points(points) -> np.ndarray:
     try:
         array = np.array(points, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ProfileError("profile points must be numbers (x, y in metres)") from None
     if array.ndim != 2 or array.shape[1] != 2:
         raise ProfileError("a profile needs two columns, x and y in metres")

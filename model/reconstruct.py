@@ -23,13 +23,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
 from .export import to_json_value
-from .impact import ImpactModel
+from .impact import ImpactModel, check_speeds
 from .profile import REGIONS
 from .solution import OUTPUT_UNITS, PER_SPEED
 from .uncertainty import DEFAULT_SAMPLES, InputDistributions, Uniform, sample_outputs
@@ -89,7 +90,7 @@ class Measured:
         0–1 of its width, the curve interpolated linearly; low ≥ high where there is none."""
         values = outputs[self.output]
         start, rise = values[:, :-1], np.diff(values, axis=1)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # ±inf clip to 0, 1
             a = (self.value - self.tolerance - start) / rise
             b = (self.value + self.tolerance - start) / rise
         inside = np.abs(start - self.value) <= self.tolerance  # a flat cell: all or nothing
@@ -145,13 +146,10 @@ class Reconstruction:
 
 def speed_grid(speed_range=SPEED_RANGE, step: float = SPEED_STEP) -> np.ndarray:
     """Speeds from low to high inclusive, about `step` apart [m/s]; ValueError unless
-    0 < low < high ≤ the model's largest impact speed."""
-    low, high = (float(v) for v in speed_range)
-    top = ImpactModel.param.impact_speed.bounds[1]
-    if not (math.isfinite(low) and math.isfinite(high) and 0 < low < high <= top):
-        raise ValueError(
-            f"the speed range must satisfy 0 < low < high ≤ {top:g} m/s, not {low:g} to {high:g}"
-        )
+    low < high, both within the bounds of the `impact_speed` input (`check_speeds`)."""
+    low, high = check_speeds(speed_range)
+    if not low < high:
+        raise ValueError(f"the speed range must go from low to high, not {low:g} to {high:g}")
     return np.linspace(low, high, max(2, math.ceil((high - low) / step - 1e-9) + 1))
 
 
@@ -483,7 +481,7 @@ def format_reconstruction(result: Reconstruction, seed: int) -> str:
 
 def run_reconstruct(args) -> int:
     """Run `python -m model reconstruct` with parsed `args`; print a table or JSON."""
-    from .cli import _check_bounds
+    from .cli import check_inputs
 
     parser = args.reconstruct_parser
     if args.wrap_distance is None and args.head_contact_distance is None and args.region is None:
@@ -493,7 +491,7 @@ def run_reconstruct(args) -> int:
     if args.braking_range is not None and args.braking is not None:
         parser.error("give --braking or --braking-range, not both")
     inputs = _cli_inputs(args)
-    _check_bounds(parser, inputs)
+    check_inputs(parser, inputs)
     distributions = _cli_distributions(args, inputs)
     try:
         result = reconstruct(
@@ -520,4 +518,5 @@ def run_reconstruct(args) -> int:
         print(json.dumps(to_json_value(payload)))
     else:
         print(format_reconstruction(result, args.seed))
+    sys.stdout.flush()  # a closed pipe shows here, inside the CLI's main
     return 0

@@ -100,16 +100,6 @@ bonnet edge on the secant line, onto the front face below a profile's front end)
 _STATUS_NAMES = np.array(STATUSES, dtype="U16")
 
 
-def check_speeds(speeds) -> np.ndarray:
-    """Impact speeds as a float array; ValueError unless all are finite and > 0 [m/s]."""
-    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
-    if speeds.ndim != 1 or speeds.size == 0:
-        raise ValueError("speeds must be a non-empty one-dimensional list of numbers (m/s)")
-    if not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
-        raise ValueError("impact speeds must be finite and greater than 0 m/s")
-    return speeds
-
-
 def evaluate(
     c: Collision,
     speeds: np.ndarray,
@@ -369,8 +359,9 @@ def solve_curves(
     surface: ProfileSurface | None = None,
 ) -> ImpactCurves:
     """Evaluate the collision over the given impact speeds [m/s] (on a car profile's
-    `surface` when given, else on the secant line)."""
-    speeds = check_speeds(speeds)
+    `surface` when given, else on the secant line); the callers check the speeds
+    (`model.impact.check_speeds`)."""
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
     out, status = evaluate(c, speeds, first_contact, surface)
     return ImpactCurves(
         impact_speed=speeds,

@@ -25,8 +25,7 @@ from .anthropometry import (
     scaled_length,
 )
 from .batch import solve_batch
-from .impact import ImpactModel
-from .solution import check_speeds
+from .impact import ImpactModel, check_speeds
 
 LEVELS = (0.05, 0.25, 0.5, 0.75, 0.95)
 """Quantile levels of the bands: the 5–95 % and 25–75 % bands and the median."""

@@ -66,7 +66,7 @@ def test_batch_mixes_inside_and_outside_the_model():
 
 
 def test_batch_rejects_bad_input():
-    with pytest.raises(ValueError, match="greater than 0"):
+    with pytest.raises(ValueError, match=r"from 0\.1 to 60 m/s"):
         solve_batch(impact_speed=np.array([5.0, -1.0]))
     with pytest.raises(ValueError, match="one value"):
         solve_batch(orientation=np.array(["side", "front"]))

@@ -8,6 +8,7 @@ import pytest
 from model import G, ImpactModel
 from model import equations as eq
 from model.anthropometry import BODY_MASS_INDEX, pedestrian_from_stature
+from model.batch import solve_batch
 from model.collision import DiveCar
 from model.contact import first_contact_angle
 from model.simulate import simulate_flight
@@ -135,10 +136,29 @@ def test_invalid_inputs_raise_value_error():
         ImpactModel(car_mass=-1.0)
     with pytest.raises(ValueError):
         ImpactModel(orientation="sideways")
-    with pytest.raises(ValueError, match="greater than 0"):
+    with pytest.raises(ValueError, match=r"from 0\.1 to 60 m/s, not 0"):
         ImpactModel().solve(0.0)
     with pytest.raises(ValueError, match="finite"):
         ImpactModel().curves([5.0, float("nan")])
+
+
+@pytest.mark.parametrize("speed", [1e-6, 0.05, 60.5, 1e4, float("inf"), -3.0])
+def test_every_route_refuses_a_speed_the_impact_speed_input_refuses(speed):
+    """solve, curves, trajectory and the batch apply the bounds of the `impact_speed` param."""
+    low, high = ImpactModel.param.impact_speed.bounds
+    assert not low <= speed <= high
+    with pytest.raises(ValueError):
+        ImpactModel(impact_speed=speed)
+    for route in (
+        lambda: ImpactModel().solve(speed),
+        lambda: ImpactModel().curves([5.0, speed]),
+        lambda: ImpactModel().trajectory(speed),
+        lambda: solve_batch(impact_speed=np.array([5.0, speed])),
+    ):
+        with pytest.raises(ValueError, match=f"from {low:g} to {high:g} m/s"):
+            route()
+    assert ImpactModel().solve(low).impact_speed == low
+    assert ImpactModel().curves([low, high]).impact_speed.tolist() == [low, high]
 
 
 def test_trajectory_ends_at_the_head_contact():

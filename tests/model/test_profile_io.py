@@ -1,14 +1,19 @@
 """Profile files: round trips, every malformed file gives one clear line, the CLI flag."""
 
 import json
+import re
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from model import ImpactModel
-from model.profile import ProfileError
+from model.batch import solve_batch
+from model.profile import CarProfile, ProfileError
 from model.profile_io import (
     MAX_FILE_BYTES,
     profile_to_csv,
@@ -16,6 +21,7 @@ from model.profile_io import (
     read_profile,
     shipped_profiles,
 )
+from model.solution import STATUSES
 
 
 @pytest.mark.parametrize("name", sorted(shipped_profiles()))
@@ -39,9 +45,10 @@ def test_a_plain_two_column_csv_with_a_header_is_read_and_named_by_slope():
 
 
 MALFORMED = [
-    ("wide.csv", b"x,y,segment,extra\n0,0.7,,1\n1,0.8,bonnet,2\n", "two columns"),
-    ("words.csv", b"x,y\n0,0.7\nfront,bonnet\n", "data row 2 is not two numbers"),
-    ("nan.csv", b"0,0.7\n1,nan\n", "point 2 is not a finite number"),
+    ("wide.csv", b"x,y,segment,extra\n0,0.7,,1\n1,0.8,bonnet,2\n", "data row 1 has 4 columns"),
+    ("words.csv", b"x,y\n0,0.7\nfront,bonnet\n", "data row 2, x is not a number"),
+    ("nan.csv", b"0,0.7\n1,nan\n", "data row 2, y is not a number"),
+    ("nan.json", b'{"points": [[0, 0.7], [1, NaN]]}', "point 2 is not a finite number"),
     ("one.csv", b"0,0.7\n", "2 to 500 points"),
     ("many.csv", "".join(f"{i * 1e-3},0.7\n" for i in range(600)).encode(), "2 to 500 points"),
     ("empty.csv", b"x,y\n", "no data rows"),
@@ -86,4 +93,125 @@ def test_cli_rejects_a_bad_profile_file_in_one_line(tmp_path):
     path.write_bytes(b"0,0.7\n1,nan\n")
     done = run_cli("solve", "--profile", str(path))
     assert done.returncode == 2
-    assert done.stderr.count("\n") == 1 and "not a finite number" in done.stderr
+    assert done.stderr.count("\n") == 1 and "data row 2, y is not a number" in done.stderr
+
+
+CORPUS = Path(__file__).parent / "corpus"
+CORPUS_REFUSED = {
+    "deep_nesting.json": "nests lists or objects more than 4 deep",
+    "coordinate_400_digits.json": "point 2, x is far too large",
+    "integer_5000_digits.json": "a number with far too many digits",
+    "empty.csv": "the file is empty",
+    "empty.json": "the file is empty",
+    "blank_lines.csv": "the file is empty",
+    "boolean_coordinates.json": "point 1, x is not a number",
+    "string_coordinates.json": "point 1, x is not a number",
+    "underscore_number.csv": "data row 2, x is not a number in metres: '1_0'",
+    "mixed_columns.csv": "data row 3 has no segment name",
+    "oversized.csv": r"the file is 64\.1 KB \(65,689 bytes\); .* 64 KB \(65,536 bytes\)",
+    "negative_bonnet_angle.csv": r"\(secant\) angle is -5.71 deg; the model takes 0 to 60 deg",
+    "bonnet_edge_below_0_2_m.csv": "leading-edge height is 0.1 m; the model takes 0.2 to 1.6 m",
+    "bonnet_edge_above_bounds.csv": "leading-edge height is 1.8 m; the model takes 0.2 to 1.6 m",
+    "front_70_degrees.json": "angle is 69.4 deg; the model takes 0 to 60 deg",
+    "nul_bytes.csv": "NUL bytes",
+    "unicode_digits.csv": "data row 2, y is not a number",
+    "non_finite.json": "point 2 is not a finite number",
+    "name_not_text.json": '"name" and "note" must be text',
+    "points_not_pairs.json": r"point 1 is not an \[x, y\] pair",
+    "points_not_list.json": '"points" must be a list',
+    "top_level_list.json": '"points" list',
+    "utf16.csv": "not text",
+    "lone_quote.csv": "data row 2 has 1 column:",
+    "bumper_only.csv": "no bonnet leading edge",
+}
+"""Corpus files the loader must refuse, and what its line says; the others must load."""
+
+
+def load_or_refuse(data: bytes, filename: str):
+    """The profile, usable by ImpactModel(...).solve(), or the ProfileError's one line."""
+    try:
+        profile = read_profile(data, filename)
+    except ProfileError as error:
+        assert "\n" not in str(error) and str(error), repr(error)
+        return str(error)
+    result = ImpactModel(profile=profile).solve()
+    assert result.status in STATUSES
+    return profile
+
+
+@pytest.mark.parametrize("path", sorted(CORPUS.iterdir()), ids=lambda path: path.name)
+def test_every_corpus_file_loads_usable_or_is_refused_in_one_line(path):
+    outcome = load_or_refuse(path.read_bytes(), path.name)
+    if path.name in CORPUS_REFUSED:
+        assert isinstance(outcome, str) and re.search(CORPUS_REFUSED[path.name], outcome)
+    else:
+        assert isinstance(outcome, CarProfile), outcome
+
+
+def test_cr_line_endings_read_like_lf():
+    cr = read_profile((CORPUS / "cr_line_endings.csv").read_bytes(), "a.csv")
+    lf = read_profile((CORPUS / "cr_line_endings.csv").read_bytes().replace(b"\r", b"\n"), "a.csv")
+    assert np.array_equal(cr.points, lf.points) and cr.segments == lf.segments == (
+        "bumper",
+        "bonnet",
+    )
+
+
+@pytest.mark.parametrize(
+    "filename",
+    ["negative_bonnet_angle.csv", "bonnet_edge_below_0_2_m.csv", "front_70_degrees.json"],
+)
+def test_cli_refuses_a_profile_outside_the_model_at_load(filename):
+    done = run_cli("solve", "--profile", str(CORPUS / filename))
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.count("\n") == 1 and re.search(CORPUS_REFUSED[filename], done.stderr)
+
+
+def test_load_refuses_what_the_model_refuses():
+    """One rule: a profile refused at load is the one ImpactModel and the batch refuse."""
+    for name in ("negative_bonnet_angle.csv", "bonnet_edge_below_0_2_m.csv"):
+        rows = (CORPUS / name).read_text().split()
+        profile = CarProfile([tuple(map(float, row.split(","))) for row in rows])
+        with pytest.raises(ProfileError, match=CORPUS_REFUSED[name]):
+            ImpactModel(profile=profile)
+        with pytest.raises(ProfileError, match=CORPUS_REFUSED[name]):
+            solve_batch(profile=profile)
+
+
+@settings(max_examples=150)
+@given(st.binary(max_size=400), st.sampled_from(["csv", "json"]))
+def test_random_bytes_load_or_are_refused(data, extension):
+    load_or_refuse(data, f"random.{extension}")
+
+
+JSON_VALUES = st.recursive(
+    st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=8),
+    lambda inner: st.lists(inner, max_size=5) | st.dictionaries(st.text(max_size=8), inner),
+    max_leaves=30,
+)
+
+
+@settings(max_examples=150)
+@given(
+    JSON_VALUES
+    | st.fixed_dictionaries(
+        {"points": st.lists(st.lists(st.floats(-2, 3) | JSON_VALUES, max_size=3), max_size=8)},
+        optional={"segments": JSON_VALUES, "name": JSON_VALUES},
+    )
+)
+def test_random_json_loads_or_is_refused(document):
+    load_or_refuse(json.dumps(document).encode(), "random.json")
+
+
+CSV_CELLS = st.sampled_from(["0", "0.7", "-0.05", "1e-3", "nan", "inf", "1_0", "", "x", "bonnet",
+                             "bumper", "roof", "1" * 400, "²", "#", '"', "\r", "\t"])  # fmt: skip
+
+
+@settings(max_examples=150)
+@given(
+    st.lists(st.lists(CSV_CELLS | st.floats(-1, 3).map(repr), max_size=4), max_size=10),
+    st.sampled_from(["\n", "\r\n", "\r"]),
+)
+def test_random_csv_loads_or_is_refused(rows, ending):
+    text = ending.join(",".join(row) for row in rows)
+    load_or_refuse(text.encode(), "random.csv")
