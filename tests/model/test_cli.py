@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from model import ImpactModel
+from model.export import CURVE_COLUMNS
 
 
 def run(*args):
@@ -68,7 +69,19 @@ def test_curves_json():
         (["solve", "--impact-speed", "fast"], "'fast' is not a number"),
         (["solve", "--impact-speed", "nan"], "not a finite number"),
         (["curves", "--speeds", "9:2:1"], "is not A:B:STEP"),
-        (["curves", "--speeds", "0:5:1"], "greater than 0"),
+        (["curves", "--speeds", "0:5:1"], "from 0.1 to 60 m/s, not 0"),
+        (["curves", "--speeds", "1:inf:1"], "must be finite numbers"),
+        (["curves", "--speeds", "1:1e308:1e-300"], "more than 100000 speeds"),
+        (["curves", "--speeds", "1:1e308:1"], "more than 100000 speeds"),
+        (["curves", "--speeds", "5e-324:1:0.5"], "from 0.1 to 60 m/s, not 4.94066e-324"),
+        (["curves", "--speeds", "5,1e4"], "from 0.1 to 60 m/s, not 10000"),
+        (["solve", "--impact-speed", "0.05"], "--impact-speed must be from 0.1 to 60 m/s"),
+        (["solve", "--profile", "x" * 5000], "is neither a shipped profile"),
+        (["solve", "--impact-speed", "1" * 5000], "is not a finite number"),
+        (
+            ["reconstruct", "--wrap-distance", "2", "--profile", "suv", "--bonnet-height", "0.5"],
+            "do not combine with --profile",
+        ),
         (["solve", "--no-such-flag"], "unrecognized arguments"),
     ],
 )
@@ -78,6 +91,41 @@ def test_bad_values_exit_2_with_one_clear_line(args, says):
     assert done.stdout == ""
     assert len(done.stderr.strip().splitlines()) == 1
     assert says in done.stderr
+    assert len(done.stderr) < 300, "a long value is cut in the message"
+
+
+def test_an_absurd_measurement_is_answered_without_runtime_warnings():
+    done = run("reconstruct", "--wrap-distance", "1e308", "--samples", "50")
+    assert done.returncode == 0 and done.stderr == ""
+    assert "No sampled pedestrian and car fits the evidence" in done.stdout
+
+
+def test_a_reader_that_closes_the_pipe_early_gets_no_traceback():
+    """`python -m model curves ... | head -1`: far more output than a pipe buffer holds."""
+    with subprocess.Popen(
+        [sys.executable, "-m", "model", "curves", "--speeds", "0.1:60:0.001"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    ) as process:
+        assert process.stdout.readline().startswith(b"# pedimpact")
+        process.stdout.close()
+        errors = process.stderr.read()
+        assert process.wait(timeout=120) == 0
+    assert errors == b""
+
+
+def test_a_profile_name_cannot_inject_rows_into_the_curves_csv(tmp_path):
+    name = 'car\n9,9\n=HYPERLINK("http://evil.example")'
+    path = tmp_path / "car.json"
+    path.write_text(json.dumps({"name": name, "points": [[0, 0.7], [1.2, 0.85], [2, 1.3]]}))
+    done = run("curves", "--profile", str(path), "--speeds", "5,10", "--csv")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    comments = [line for line in lines if line.startswith("#")]
+    table = list(csv.reader(line for line in lines if not line.startswith("#")))
+    assert len(table) == 3 and {len(row) for row in table} == {len(CURVE_COLUMNS)}
+    for cell in (cell for line in comments for cell in next(csv.reader([line]))):
+        assert cell.lstrip()[:1] not in ("=", "+", "-", "@"), cell
 
 
 def test_help_lists_every_input_with_unit_and_default():

@@ -1,5 +1,6 @@
 """Profile files: round trips, every malformed file gives one clear line, the CLI flag."""
 
+import csv
 import json
 import re
 import subprocess
@@ -13,6 +14,7 @@ from hypothesis import strategies as st
 
 from model import ImpactModel
 from model.batch import solve_batch
+from model.export import CURVE_COLUMNS, curves_to_csv
 from model.profile import CarProfile, ProfileError
 from model.profile_io import (
     MAX_FILE_BYTES,
@@ -215,3 +217,29 @@ CSV_CELLS = st.sampled_from(["0", "0.7", "-0.05", "1e-3", "nan", "inf", "1_0", "
 def test_random_csv_loads_or_is_refused(rows, ending):
     text = ending.join(",".join(row) for row in rows)
     load_or_refuse(text.encode(), "random.csv")
+
+
+NAMES = st.text(max_size=60) | st.sampled_from(
+    ['car\n9,9\n=HYPERLINK("http://evil.example")', "=1+2", "\t@x", "\r-3", "a,+b;-c", "\x00"]
+)
+
+
+@settings(max_examples=80)
+@given(NAMES, st.sampled_from(sorted(shipped_profiles())))
+def test_every_csv_written_reads_back_whatever_the_name(name, shipped):
+    """Profile CSV → read_profile gives the same points and segments; the curves CSV parses
+    with the csv module into the header and one row per speed, each of every column, and no
+    cell of its '#' lines starts a spreadsheet formula."""
+    original = shipped_profiles()[shipped]
+    profile = CarProfile(original.points, original.segments, name=name, note=name)
+    copy = read_profile(profile_to_csv(profile).encode(), "copy.csv")
+    assert np.array_equal(copy.points, profile.points) and copy.segments == profile.segments
+    model = ImpactModel(profile=profile)
+    text = curves_to_csv(model.curves([5.0, 10.0, 20.0]), model.inputs())
+    lines = text.split("\n")[:-1]
+    table = list(csv.reader(line for line in lines if not line.startswith("#")))
+    assert len(table) == 4 and {len(row) for row in table} == {len(CURVE_COLUMNS)}
+    assert all(line.startswith("#") for line in lines[: len(lines) - 4])
+    for line in lines[: len(lines) - 4]:
+        for cell in next(csv.reader([line])):
+            assert cell.lstrip()[:1] not in ("=", "+", "-", "@"), cell
