@@ -18,7 +18,7 @@ import param
 from .export import curves_to_csv, to_json_value
 from .impact import ImpactModel, Quantity, check_speeds
 from .profile import ProfileError
-from .profile_io import load_profile, shipped_profiles
+from .profile_io import load_profile, shipped_profiles, shown
 from .reconstruct import add_reconstruct_command, run_reconstruct
 from .solution import OUTPUT_DESCRIPTIONS, OUTPUT_UNITS, PER_SPEED
 
@@ -36,40 +36,35 @@ def _finite_float(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{_shown(text)} is not a number") from None
+        raise argparse.ArgumentTypeError(f"{shown(text)} is not a number") from None
     if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"{_shown(text)} is not a finite number")
+        raise argparse.ArgumentTypeError(f"{shown(text)} is not a finite number")
     return value
 
 
 def parse_speeds(text: str) -> np.ndarray:
     """'A:B:STEP' (A to B inclusive, in m/s) or a comma list '5,10,15'; at most MAX_SPEEDS
     speeds, each within the bounds of the `impact_speed` input (`check_speeds`)."""
-    shape = f"{_shown(text)} is not A:B:STEP (with B >= A, STEP > 0) or a comma list of speeds"
+    shape = f"{shown(text)} is not A:B:STEP (with B >= A, STEP > 0) or a comma list of speeds"
     ranged = ":" in text
     try:
         values = [float(part) for part in text.split(":" if ranged else ",")]
     except ValueError:
         raise argparse.ArgumentTypeError(f"{shape} in m/s") from None
     if not all(math.isfinite(value) for value in values):
-        raise argparse.ArgumentTypeError(f"{_shown(text)}: speeds must be finite numbers (m/s)")
+        raise argparse.ArgumentTypeError(f"{shown(text)}: speeds must be finite numbers (m/s)")
     if ranged:
         if len(values) != 3 or not values[2] > 0 or values[1] < values[0]:
             raise argparse.ArgumentTypeError(f"{shape} in m/s")
         start, stop, step = values
         intervals = (stop - start) / step  # inf when it overflows
         if not intervals < MAX_SPEEDS:
-            raise argparse.ArgumentTypeError(f"{_shown(text)} gives more than {MAX_SPEEDS} speeds")
+            raise argparse.ArgumentTypeError(f"{shown(text)} gives more than {MAX_SPEEDS} speeds")
         values = start + step * np.arange(math.floor(intervals + 1e-9) + 1)
     try:
         return check_speeds(values)
     except ValueError as error:
-        raise argparse.ArgumentTypeError(f"{_shown(text)}: {error}") from None
-
-
-def _shown(text: str, limit: int = 40) -> str:
-    """`text` as quoted in an error line: repr, cut to `limit` characters."""
-    return repr(text if len(text) <= limit else text[:limit] + "…")
+        raise argparse.ArgumentTypeError(f"{shown(text)}: {error}") from None
 
 
 def _profile(text: str):

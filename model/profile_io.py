@@ -53,12 +53,12 @@ def _coordinate(text: str, where: str) -> float:
     """A CSV cell as a coordinate [m]; ProfileError saying `where` it is unless it is a plain
     decimal number."""
     if len(text) > MAX_DIGITS or not _NUMBER.fullmatch(text):
-        raise ProfileError(f"{where} is not a number in metres: {_shown(text)}")
+        raise ProfileError(f"{where} is not a number in metres: {shown(text)}")
     return float(text)
 
 
-def _shown(text: str, limit: int = 30) -> str:
-    """`text` quoted for an error line, cut to `limit` characters."""
+def shown(text: str, limit: int = 40) -> str:
+    """`text` quoted for a one-line error message (repr), cut to `limit` characters."""
     return repr(text if len(text) <= limit else text[:limit] + "…")
 
 
@@ -100,7 +100,7 @@ def profile_from_csv(data: bytes | str, name: str = "Uploaded profile") -> CarPr
             )
         if named and segment not in REGIONS:
             raise ProfileError(
-                f"{where}: {_shown(row[2])} is not a segment name ({', '.join(REGIONS)})"
+                f"{where}: {shown(row[2])} is not a segment name ({', '.join(REGIONS)})"
             )
         segments.append(segment)
     return _profile(points, tuple(segments) if named else None, name=name)
@@ -185,7 +185,7 @@ def read_profile(data: bytes | str, filename: str) -> CarProfile:
         return profile_from_csv(data, name)
     if extension.lower() == "json":
         return profile_from_json(data, name)
-    raise ProfileError(f"{_shown(filename)}: give a .csv or .json file")
+    raise ProfileError(f"{shown(filename)}: give a .csv or .json file")
 
 
 def profile_to_json(profile: CarProfile) -> str:
@@ -229,15 +229,15 @@ def load_profile(name_or_path: str) -> CarProfile:
         is_file, size = False, 0
     if not is_file:
         raise ProfileError(
-            f"{_shown(name_or_path)} is neither a shipped profile ({', '.join(shipped)}) nor a file"
+            f"{shown(name_or_path)} is neither a shipped profile ({', '.join(shipped)}) nor a file"
         )
     if size > MAX_FILE_BYTES:
         raise ProfileError(
-            f"{_shown(path.name)} is {size:,} bytes; a profile file may be at most "
+            f"{shown(path.name)} is {size:,} bytes; a profile file may be at most "
             f"{MAX_FILE_BYTES:,} bytes"
         )
     try:
         data = path.read_bytes()
     except OSError as error:
-        raise ProfileError(f"{_shown(path.name)} cannot be read ({error.strerror})") from None
+        raise ProfileError(f"{shown(path.name)} cannot be read ({error.strerror})") from None
     return read_profile(data, path.name)

@@ -233,7 +233,7 @@ def test_cli_table_and_impossible_evidence(capsys):
         (["--wrap-distance", "1.5", "--samples", "0"], "must be from 1 to 100000"),
         (["--wrap-distance", "1.5", "--seed", "-1"], "must be 0 or more"),
         (["--wrap-distance", "1.5", "--speed-range", "30:1"], "LOW <= HIGH"),
-        (["--wrap-distance", "1.5", "--speed-range", "0:30"], "0 < low < high"),
+        (["--wrap-distance", "1.5", "--speed-range", "0:30"], "from 0.1 to 60 m/s, not 0"),
         (["--wrap-distance", "1.5", "--impact-speed", "10"], "--impact-speed is what"),
         (["--wrap-distance", "1.5", "--braking", "3", "--braking-range", "0:5"], "not both"),
         (["--wrap-distance", "1.5", "--braking-range", "0:20"], "outside the model's bounds"),

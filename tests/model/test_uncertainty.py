@@ -126,7 +126,7 @@ def test_fixing_keeps_the_nominal_value():
             lambda: sample_inputs(distributions=InputDistributions(braking=Uniform(0, 20)), n=9),
             "braking: range 0 to 20 goes outside the model's bounds 0 to 12",
         ),
-        (lambda: bands(speeds=[5.0, -1.0], n=10), "greater than 0"),
+        (lambda: bands(speeds=[5.0, -1.0], n=10), r"from 0\.1 to 60 m/s, not -1"),
     ],
 )
 def test_bad_distributions_and_inputs_raise_a_clear_value_error(make, says):
