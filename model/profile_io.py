@@ -52,6 +52,8 @@ def _text(data: bytes | str) -> str:
 def _coordinate(text: str, where: str) -> float:
     """A CSV cell as a coordinate [m]; ProfileError saying `where` it is unless it is a plain
     decimal number."""
+    if text.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+        raise ProfileError(f"{where} is not a finite number: {shown(text)}")
     if len(text) > MAX_DIGITS or not _NUMBER.fullmatch(text):
         raise ProfileError(f"{where} is not a number in metres: {shown(text)}")
     return float(text)

@@ -49,7 +49,7 @@ def test_a_plain_two_column_csv_with_a_header_is_read_and_named_by_slope():
 MALFORMED = [
     ("wide.csv", b"x,y,segment,extra\n0,0.7,,1\n1,0.8,bonnet,2\n", "data row 1 has 4 columns"),
     ("words.csv", b"x,y\n0,0.7\nfront,bonnet\n", "data row 2, x is not a number"),
-    ("nan.csv", b"0,0.7\n1,nan\n", "data row 2, y is not a number"),
+    ("nan.csv", b"0,0.7\n1,nan\n", "data row 2, y is not a finite number"),
     ("nan.json", b'{"points": [[0, 0.7], [1, NaN]]}', "point 2 is not a finite number"),
     ("one.csv", b"0,0.7\n", "2 to 500 points"),
     ("many.csv", "".join(f"{i * 1e-3},0.7\n" for i in range(600)).encode(), "2 to 500 points"),
@@ -95,7 +95,7 @@ def test_cli_rejects_a_bad_profile_file_in_one_line(tmp_path):
     path.write_bytes(b"0,0.7\n1,nan\n")
     done = run_cli("solve", "--profile", str(path))
     assert done.returncode == 2
-    assert done.stderr.count("\n") == 1 and "data row 2, y is not a number" in done.stderr
+    assert done.stderr.count("\n") == 1 and "data row 2, y is not a finite number" in done.stderr
 
 
 CORPUS = Path(__file__).parent / "corpus"
