@@ -104,7 +104,10 @@ def test_first_contact_matches_the_integrated_flight(inputs):
     flight = simulate_flight(model.collision(), model.impact_speed, surface=model.surface())
     if result.status == "head_in_front":
         assert flight.contact
-        front = 0.0 if model.profile is None else model.profile.points[:, 0].min()
+        front = 0.0  # P0, the front of the secant line; a profile's, pitched by the dive:
+        if model.profile is not None:
+            pitch = model.collision().alpha - math.radians(model.profile.nominal_angle)
+            front = model.profile.placed(pitch)[:, 0].min()
         assert flight.head_x < front + 1e-6, "the head comes down ahead of the car's front"
     elif result.head_contact:
         assert flight.contact and not flight.car_stopped
