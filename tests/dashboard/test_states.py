@@ -4,8 +4,9 @@ every step against the library's own outputs for the model's inputs.
 
 Run: ``python -m pytest tests/dashboard/test_states.py -q``. PEDIMPACT_STATE_STEPS sets the
 number of steps (default a few hundred; ten times more with PEDIMPACT_HYPOTHESIS=long);
-PEDIMPACT_STATES_SKIP=name1,name2 skips the named invariants (see INVARIANTS), to look past
-a known failure for others.
+PEDIMPACT_STATES_SKIP=name1,name2 skips the named invariants (see INVARIANTS) and user
+actions (see USES), to look past a known failure for others; PEDIMPACT_STATES_SHRINK=0
+reports a failure unshrunk.
 """
 
 from __future__ import annotations
@@ -29,7 +30,6 @@ from hypothesis import strategies as st
 from hypothesis.stateful import (
     RuleBasedStateMachine,
     invariant,
-    precondition,
     rule,
     run_state_machine_as_test,
 )
@@ -137,7 +137,7 @@ def nan_equal(actual, expected) -> bool:
 
 
 # --- run-wide counts and captured log records ------------------------------------------------
-STATS = {"steps": 0, "sessions": 0, "states": set(), "errors": set()}
+STATS = {"steps": 0, "actions": 0, "sessions": 0, "states": set(), "errors": set()}
 
 
 class Captured(logging.Handler):
@@ -177,7 +177,6 @@ INVARIANTS = {
     "reset": "after Reset all every input and switch is at its default",
     "reset_options": "... and so is every band option",
 }
-assert set(INVARIANTS) >= SKIP, f"unknown invariants to skip: {SKIP - set(INVARIANTS)}"
 
 
 def state_key(board: Dashboard) -> str:
@@ -299,7 +298,7 @@ class DashboardStates(RuleBasedStateMachine):
     def act(self, what: str, action, *args) -> None:
         """Do one user action; an exception is recorded, as the server would log it."""
         self.actions.append(what)
-        STATS["steps"] += 1
+        STATS["actions"] += 1
         try:
             action(*args)
         except Exception as error:  # the "errors" invariant reports it
@@ -318,8 +317,14 @@ class DashboardStates(RuleBasedStateMachine):
     def secant(self) -> bool:
         return self.board.model.profile is None
 
-    # --- rules --------------------------------------------------------------------------------
+    # --- what a user does: one rule draws which (hypothesis's swarm testing, which turns
+    # rules off per run, made a few runs of one rule repeated), a slider move most often ------
     @rule(data=st.data())
+    def step(self, data):
+        use = data.draw(st.sampled_from([u for u in USES if u not in SKIP]), label="use")
+        STATS["steps"] += 1
+        getattr(self, use)(data)
+
     def move_slider(self, data):
         sliders = {**self.page.sliders, "impact_speed": self.page.speed}
         if not self.page.follow.value:
@@ -338,101 +343,91 @@ class DashboardStates(RuleBasedStateMachine):
         )
         self.set(name, widget, value)
 
-    @rule(unit=st.sampled_from(sorted(TO_UNIT)))
-    def switch_unit(self, unit):
-        self.set("speed unit", self.page.unit, unit)
+    def switch_unit(self, data):
+        self.set("speed unit", self.page.unit, data.draw(st.sampled_from(sorted(TO_UNIT))))
 
-    @rule(mode=st.sampled_from(["distance", "ratio"]))
-    def switch_wrap(self, mode):
-        self.set("wrap-around", self.page.wrap, mode)
+    def switch_wrap(self, data):
+        self.set("wrap-around", self.page.wrap, data.draw(st.sampled_from(["distance", "ratio"])))
 
-    @rule(data=st.data())
     def choose(self, data):
         name = data.draw(st.sampled_from(sorted(self.page.choices)), label="choice")
         widget = self.page.choices[name]
         options = [True, False] if name == "dive" else list(widget.values)
         self.set(name, widget, data.draw(st.sampled_from(options), label="option"))
 
-    @precondition(lambda self: not self.board.variability.show)  # bands on a profile: slow
-    @rule(data=st.data())
     def choose_car_shape(self, data):
+        if self.board.variability.show:  # bands on a profile take seconds
+            return
         options = list(self.page.shape.options)
         self.set("car shape", self.page.shape, data.draw(st.sampled_from(options), label="shape"))
 
-    @rule(data=st.data())
     def choose_preset(self, data):
-        options = list(self.page.preset.options)
         if self.board.variability.show and not self.secant:
             return
+        options = list(self.page.preset.options)
         self.set("preset", self.page.preset, data.draw(st.sampled_from(options), label="preset"))
 
-    @rule(follow=st.booleans())
-    def tick_follow_height(self, follow):
-        self.set("body sizes follow height", self.page.follow, follow)
+    def tick_follow_height(self, data):
+        self.set("body sizes follow height", self.page.follow, data.draw(st.booleans()))
 
-    @rule(index=st.integers(0, 10), collapsed=st.booleans(), tab=st.integers(0, 1))
-    def open_card_or_tab(self, index, collapsed, tab):
-        card = self.page.cards[index % len(self.page.cards)]
+    def open_card_or_tab(self, data):
+        card = data.draw(st.sampled_from(self.page.cards), label="card")
+        collapsed = data.draw(st.booleans(), label="collapsed")
         self.act(
             f"card {card.title!r} collapsed={collapsed}", setattr, card, "collapsed", collapsed
         )
-        self.set("tab", self.page.tabs, tab)
+        self.set("tab", self.page.tabs, data.draw(st.integers(0, 1), label="tab"))
 
-    @rule()
-    def pin(self):
-        if len(self.pins) == MAX_PINS:
-            self.pins.pop(0)
-        self.pins.append(expected_of(self.board)[1])
-        self.act("Pin curves", click, self.board.buttons["pin"])
-
-    @rule()
-    def clear_pins(self):
-        self.pins.clear()
-        self.act("Clear pins", click, self.board.buttons["clear"])
-
-    @rule()
-    def reset_all(self):
-        self.act("Reset all", click, self.board.buttons["reset"])
-        self.check("reset", self.reset_defaults)
-        self.check("reset_options", self.reset_band_options)
-        self.bound_sampling()
-
-    @precondition(lambda self: self.board.model.profile is None)
-    @rule(show=st.booleans())
-    def bands_on_off(self, show):
-        self.set("bands", self.page.bands, show)
-
-    @rule(who=st.sampled_from(["any", "height"]), seed=st.sampled_from([0, 1, 3]))
-    def band_options(self, who, seed):
+    def band_options(self, data):
         if self.board.variability.show and not self.secant:
             return
-        self.set("band sample", self.page.who, who)
-        self.set("band seed", self.page.band_seed, seed)
+        self.set("band sample", self.page.who, data.draw(st.sampled_from(["any", "height"])))
+        self.set("band seed", self.page.band_seed, data.draw(st.sampled_from([0, 1, 3])))
 
-    @rule(data=st.data())
     def type_evidence(self, data):
         box = data.draw(st.sampled_from(sorted(EVIDENCE_VALUES)), label="box")
         value = data.draw(st.sampled_from(EVIDENCE_VALUES[box]), label="typed")
         self.typed[box] = value
         self.type_into(box, self.page.evidence[box], value)
 
-    @rule(data=st.data())
     def choose_what_is_known(self, data):
         widget = data.draw(st.sampled_from(self.page.recon_choices), label="known")
         self.set("reconstruction knows", widget, data.draw(st.sampled_from(list(widget.values))))
 
-    @precondition(lambda self: self.board.model.profile is None)  # a profile: seconds
-    @rule()
-    def reconstruct(self):
-        self.act("Reconstruct impact speed", click, self.board.reconstruction.button)
-
-    @rule(share=st.sampled_from([0.0, 0.5, 1.0]) | st.floats(0, 1))
-    def scrub_frames(self, share):
+    def scrub_frames(self, data):
+        share = data.draw(st.sampled_from([0.0, 0.5, 1.0]) | st.floats(0, 1), label="share")
         slider = self.page.frame  # the browser plays and scrubs; the server sees the value
         self.set("frame", slider, round(slider.start + share * (slider.end - slider.start)))
 
-    @rule()
-    def open_link(self):
+    # --- buttons, switches and links ----------------------------------------------------------
+    def pin(self, _data):
+        if len(self.pins) == MAX_PINS:
+            self.pins.pop(0)
+        self.pins.append(expected_of(self.board)[1])
+        self.act("Pin curves", click, self.board.buttons["pin"])
+
+    def clear_pins(self, _data):
+        self.pins.clear()
+        self.act("Clear pins", click, self.board.buttons["clear"])
+
+    def reset_all(self, _data):
+        self.act("Reset all", click, self.board.buttons["reset"])
+        self.check("reset", self.reset_defaults)
+        self.check("reset_options", self.reset_band_options)
+        self.bound_sampling()
+
+    def bands_on_off(self, data):
+        if not self.secant:  # bands on a profile take seconds
+            return
+        show = data.draw(st.booleans(), label="show")
+        self.set("bands", self.page.bands, show)
+
+    def reconstruct(self, _data):
+        if not self.secant:  # a reconstruction on a profile takes seconds
+            return
+        self.act("Reconstruct impact speed", click, self.board.reconstruction.button)
+
+    def open_link(self, _data):
         """Open the page's link in a new session, compare, and go on there."""
         query = query_of(self.board)
         restored = []
@@ -767,9 +762,33 @@ def click(button) -> None:
 
 
 NO_SHRINK = (Phase.explicit, Phase.reuse, Phase.generate)
+USES = (
+    *["move_slider"] * 8,
+    "switch_unit",
+    "switch_wrap",
+    "choose",
+    "choose",
+    "choose_car_shape",
+    "choose_preset",
+    "tick_follow_height",
+    "open_card_or_tab",
+    "band_options",
+    "type_evidence",
+    "choose_what_is_known",
+    "scrub_frames",
+    "pin",
+    "clear_pins",
+    "reset_all",
+    "bands_on_off",
+    "reconstruct",
+    "open_link",
+)
+"""What the step rule picks from: a slider move eight times as often as each other. An
+action named in PEDIMPACT_STATES_SKIP is never taken (to look past its known defect)."""
+assert set(INVARIANTS) | set(USES) >= SKIP, f"unknown names to skip: {SKIP - set(INVARIANTS)}"
 LONG = os.environ.get("PEDIMPACT_HYPOTHESIS") == "long"
 STEPS_PER_SESSION = 25
-TOTAL_STEPS = int(os.environ.get("PEDIMPACT_STATE_STEPS", 3000 if LONG else 300))
+TOTAL_STEPS = int(os.environ.get("PEDIMPACT_STATE_STEPS", 4000 if LONG else 400))
 PHASES = tuple(Phase) if os.environ.get("PEDIMPACT_STATES_SHRINK", "1") != "0" else NO_SHRINK
 """PEDIMPACT_STATES_SHRINK=0 reports a failure as found, unshrunk (quicker to look past)."""
 
@@ -794,8 +813,8 @@ def test_dashboard_states(capsys, record_property):
             logging.getLogger(name).removeHandler(CAPTURED)
         seconds = time.perf_counter() - started
         summary = (
-            f"dashboard states: {STATS['steps']} steps, {len(STATS['states'])} distinct states, "
-            f"{STATS['sessions']} sessions, {seconds:.0f} s"
+            f"dashboard states: {STATS['steps']} steps ({STATS['actions']} widget actions), "
+            f"{len(STATS['states'])} distinct states, {STATS['sessions']} sessions, {seconds:.0f} s"
         )
         record_property("dashboard_states", summary)
         with capsys.disabled():
