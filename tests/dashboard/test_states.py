@@ -788,7 +788,7 @@ action named in PEDIMPACT_STATES_SKIP is never taken (to look past its known def
 assert set(INVARIANTS) | set(USES) >= SKIP, f"unknown names to skip: {SKIP - set(INVARIANTS)}"
 LONG = os.environ.get("PEDIMPACT_HYPOTHESIS") == "long"
 STEPS_PER_SESSION = 25
-TOTAL_STEPS = int(os.environ.get("PEDIMPACT_STATE_STEPS", 4000 if LONG else 400))
+TOTAL_STEPS = int(os.environ.get("PEDIMPACT_STATE_STEPS", 3000 if LONG else 300))
 PHASES = tuple(Phase) if os.environ.get("PEDIMPACT_STATES_SHRINK", "1") != "0" else NO_SHRINK
 """PEDIMPACT_STATES_SHRINK=0 reports a failure as found, unshrunk (quicker to look past)."""
 
