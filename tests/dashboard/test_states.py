@@ -18,7 +18,6 @@ import math
 import os
 import re
 import time
-import weakref
 from decimal import Decimal
 from urllib.parse import parse_qsl
 
@@ -33,7 +32,6 @@ from hypothesis.stateful import (
     rule,
     run_state_machine_as_test,
 )
-from panel.io.location import Location
 
 from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
@@ -41,26 +39,21 @@ from dashboard.session import MAX_PINS, Dashboard
 from model import ImpactModel
 from model.presets import CAR_INPUTS
 
+
 # --- the page's URL: all of its knowledge is in these two adapters ---------------------------
-LOCATIONS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-"""The Location object each session of the test mirrors its state into."""
-
-
 def board_from(query: str) -> Dashboard:
     """A new session opened with this URL query string, its deferred parts filled (in the
-    server's order: page, URL, then the parts sent after the first view)."""
-    board = Dashboard()
+    server's order: the dashboard from its link, the page, then the parts sent after the
+    first view)."""
+    board = Dashboard(link=query)
     board.page()
-    location = Location(search=query)
-    board.sync_url(location)
     board.deferred.fill_all()
-    LOCATIONS[board] = location
     return board
 
 
 def query_of(board: Dashboard) -> str:
     """The URL query string the session shows now."""
-    return LOCATIONS[board].search
+    return board.address.value
 
 
 # --- the test's own reference values ---------------------------------------------------------
