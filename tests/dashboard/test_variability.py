@@ -7,11 +7,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from dashboard.jobs import Job
 from model import ImpactModel
 from model.reconstruct import reconstruct
 from model.uncertainty import BAND_SPEEDS, InputDistributions, Uniform, bands
-from model.uncertainty import sample_output_steps as steps_of
 
 
 def spread(board, column):
@@ -68,22 +66,6 @@ def test_switching_bands_off_clears_them_and_reset_turns_them_off(board):
     board.variability.show = True
     board.reset()
     assert not board.variability.show and len(board.plots.spread.data["speed"]) == 0
-
-
-def test_a_job_reports_progress_and_a_bad_input_as_one_line():
-    job, shares, done, failed = Job("test"), [], [], []
-
-    def steps():
-        result = yield from steps_of(None, [5.0, 10.0], n=40, seed=0, rows=20)
-        shares.append(job.progress.value)
-        return result
-
-    job.start(steps(), done.append, failed.append)
-    assert len(done) == 1 and done[0]["C_h"].shape == (40, 2) and shares == [100]
-    assert not job.running
-    bounds = InputDistributions(braking=Uniform(-5.0, 1.0))  # outside the model's bounds
-    job.start(steps_of(None, [5.0], n=10, distributions=bounds), done.append, failed.append)
-    assert len(failed) == 1 and "braking" in failed[0] and "\n" not in failed[0]
 
 
 def test_reconstruction_tab_matches_the_python_api(board):

@@ -1,0 +1,196 @@
+"""Background jobs (dashboard/jobs.py): progress, bad input, and a page that goes away.
+
+The page tests run a real Bokeh server session (of an empty application) on an event loop
+in a thread of its own, as `panel serve` does, and act on it as the server does when a
+browser's websocket closes (the session loses its connection) or when the unused-session
+timeout ends (the session is destroyed)."""
+
+import asyncio
+import logging
+import threading
+import time
+
+import pytest
+from bokeh.application import Application
+from bokeh.server.contexts import ApplicationContext
+from panel.io.state import set_curdoc
+from tornado.ioloop import IOLoop
+
+from dashboard import jobs
+from dashboard.jobs import Job
+from model.uncertainty import InputDistributions, Uniform
+from model.uncertainty import sample_output_steps as steps_of
+
+STEP_SECONDS = 0.01
+"""A step of the test jobs: as long as a band step on the secant line."""
+
+
+class ServedSession:
+    """One server session and the loop it lives on."""
+
+    def __init__(self):
+        self.loop = asyncio.new_event_loop()
+        self.thread = threading.Thread(target=self.loop.run_forever, daemon=True)
+        self.thread.start()
+        self.connection = object()  # what Bokeh subscribes: one per open websocket
+
+        async def create():
+            # kept: the document holds its session context only by a weak reference
+            self.application = ApplicationContext(Application(), io_loop=IOLoop.current())
+            return await self.application.create_session_if_needed("test-session")
+
+        self.session = asyncio.run_coroutine_threadsafe(create(), self.loop).result(10)
+        self.doc = self.session.document
+
+    def locked(self, function):
+        """`function()` on the loop, the document locked and current, as in a callback."""
+
+        async def call():
+            with set_curdoc(self.doc):
+                return await self.session.with_document_locked(function)
+
+        return asyncio.run_coroutine_threadsafe(call(), self.loop).result(10)
+
+    def connect(self) -> None:
+        self.locked(lambda: self.session.subscribe(self.connection))
+
+    def disconnect(self) -> None:
+        """The browser's websocket closes (the page is closed or reloaded)."""
+        self.locked(lambda: self.session.unsubscribe(self.connection))
+
+    def destroy(self) -> None:
+        """The server destroys the session, as at the end of its unused-session timeout."""
+        self.locked(self.session.destroy)
+
+    def stop(self) -> None:
+        self.loop.call_soon_threadsafe(self.loop.stop)
+        self.thread.join(10)
+        self.loop.close()
+
+
+@pytest.fixture
+def served():
+    session = ServedSession()
+    yield session
+    session.stop()
+
+
+@pytest.fixture
+def worker_runs(monkeypatch):
+    """The futures of what the jobs submit to the shared workers: done = worker free again;
+    their result re-raises anything a job let escape."""
+    futures = []
+    submit = jobs.WORKERS.submit
+
+    def recording(*args):
+        futures.append(submit(*args))
+        return futures[-1]
+
+    monkeypatch.setattr(jobs.WORKERS, "submit", recording)
+    return futures
+
+
+@pytest.fixture
+def errors(caplog):
+    """Records logged at error level, the dashboard's own logger included (it does not
+    propagate to the root logger once dashboard/page.py is imported)."""
+    logger = logging.getLogger("pedimpact")
+    logger.addHandler(caplog.handler)
+    with caplog.at_level(logging.ERROR):
+        yield lambda: [r for r in caplog.records if r.levelno >= logging.ERROR]
+    logger.removeHandler(caplog.handler)
+
+
+def wait_until(condition, timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert time.monotonic() < deadline, "condition not met in time"
+        time.sleep(0.005)
+
+
+def counted_steps(done: list, count: int = 500):
+    """`count` steps of STEP_SECONDS, each appended to `done` once run."""
+    for i in range(count):
+        time.sleep(STEP_SECONDS)
+        done.append(i)
+        yield (i + 1) / count
+    return count
+
+
+def test_a_job_reports_progress_and_a_bad_input_as_one_line():
+    job, shares, done, failed = Job("test"), [], [], []
+
+    def steps():
+        result = yield from steps_of(None, [5.0, 10.0], n=40, seed=0, rows=20)
+        shares.append(job.progress.value)
+        return result
+
+    job.start(steps(), done.append, failed.append)
+    assert len(done) == 1 and done[0]["C_h"].shape == (40, 2) and shares == [100]
+    assert not job.running
+    bounds = InputDistributions(braking=Uniform(-5.0, 1.0))  # outside the model's bounds
+    job.start(steps_of(None, [5.0], n=10, distributions=bounds), done.append, failed.append)
+    assert len(failed) == 1 and "braking" in failed[0] and "\n" not in failed[0]
+
+
+def test_a_served_job_hands_its_progress_and_result_to_a_page_not_yet_connected(served):
+    """A job started while the page loads (bands asked for in the URL) is not dropped."""
+    job, done, shares = Job("test"), [], []
+
+    def steps():
+        result = yield from counted_steps([], count=5)
+        shares.append(job.progress.value)  # run on the worker: what the page had been given
+        return result
+
+    served.locked(lambda: job.start(steps(), done.append, print))
+    wait_until(lambda: done)
+    assert done == [5] and shares and shares[0] > 0 and not job.running
+
+
+@pytest.mark.parametrize("going", ["disconnect", "destroy"])
+def test_a_gone_page_stops_its_jobs_within_a_step_and_frees_the_workers(
+    served, worker_runs, errors, going
+):
+    served.connect()
+    pair = [Job("bands"), Job("reconstruct")]  # one page's two jobs: both workers busy
+    runs, results = [[], []], []
+    for job, done in zip(pair, runs, strict=True):
+        steps = counted_steps(done)
+        served.locked(lambda job=job, steps=steps: job.start(steps, results.append, results.append))
+    wait_until(lambda: len(worker_runs) == 2 and all(len(done) >= 3 for done in runs))
+    wait_until(lambda: all(job.progress.value > 0 for job in pair))  # handed over while live
+    getattr(served, going)()
+    ran = [len(done) for done in runs]
+    gone_at = time.monotonic()
+    for future in worker_runs:
+        future.result(timeout=2.0)  # the worker is free (and the job raised nothing)
+    freed_in = time.monotonic() - gone_at
+    assert all(len(done) - before <= 1 for done, before in zip(runs, ran, strict=True))
+    assert freed_in < 1.0, f"the workers were freed {freed_in:.2f} s after the page went"
+    time.sleep(10 * STEP_SECONDS)  # time for any stray hand-over to reach the loop
+    assert results == [] and errors() == []
+
+
+def test_a_result_ready_as_its_session_is_destroyed_never_touches_the_document(
+    served, worker_runs, errors
+):
+    """The hand-over of a result races the session's destruction; before, the worker asked
+    the destroyed document for a callback and logged an AttributeError."""
+    reached, release, results = threading.Event(), threading.Event(), []
+
+    def steps():
+        yield 0.5
+        reached.set()
+        release.wait(10)
+        return "result"
+
+    served.connect()
+    job = Job("bands")
+    served.locked(lambda: job.start(steps(), results.append, results.append))
+    assert reached.wait(10)
+    served.disconnect()
+    served.destroy()
+    release.set()
+    worker_runs[0].result(timeout=2.0)
+    time.sleep(10 * STEP_SECONDS)
+    assert results == [] and errors() == []
