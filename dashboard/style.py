@@ -37,8 +37,9 @@ def label_glyph(x="x", y="y", **style) -> Text:
     return Text(x=x, y=y, text="text", text_font=value(FONT), **style)
 
 
-def add_legend(fig, items: list[tuple[str | dict, object]]):
-    """A compact, half-transparent legend in the top right corner of the frame."""
+def add_legend(fig, items: list[tuple[str | dict, object]], place: str = "center"):
+    """A compact, half-transparent legend: in the top right corner of the frame ("center"),
+    or beside it ("below", "right", …), where it covers no data."""
     legend = Legend(
         items=[LegendItem(label=label, renderers=[renderer]) for label, renderer in items],
         location="top_right",
@@ -48,7 +49,7 @@ def add_legend(fig, items: list[tuple[str | dict, object]]):
         spacing=0,
         glyph_height=14,
     )
-    fig.add_layout(legend)
+    fig.add_layout(legend, place)
     return legend
 
 

@@ -12,6 +12,7 @@ from model import ImpactModel
 from model.uncertainty import BAND_OUTPUTS, BAND_SPEEDS, Bands, InputDistributions, band_steps
 
 from .deferred import Deferred
+from .fields import SEED, NumberField
 from .jobs import Job
 
 OUTPUTS = (*BAND_OUTPUTS, "wrap_ratio")
@@ -69,6 +70,9 @@ class Variability(param.Parameterized):
         super().__init__(**params)
         self.model, self.draw = model, draw
         self.job = Job("bands")
+        self.seed_field = NumberField(
+            SEED, "Seed (same seed, same bands)", str(self.seed), self._seed_typed
+        )
         self.status = pn.pane.HTML("", css_classes=["note"], margin=(0, 10), name="bands-status")
         self.bands: Bands | None = None
         self._key = None  # what the bands shown were computed for
@@ -104,6 +108,11 @@ class Variability(param.Parameterized):
             delay_ms,
         )
 
+    def _seed_typed(self) -> None:
+        """A valid seed typed: bands for it; otherwise the box's note says it is ignored."""
+        if self.seed_field.valid:
+            self.seed = self.seed_field.value
+
     def _set(self, bands: Bands | None, key, status: str) -> None:
         self.bands, self._key = bands, key
         self.status.object = status
@@ -116,7 +125,7 @@ class Variability(param.Parameterized):
         return [
             pn.Row(pn.pane.HTML("Sample", margin=(8, 10)), who),
             pn.widgets.Select.from_param(self.param.samples, label="Samples"),
-            pn.widgets.IntInput.from_param(self.param.seed, label="Seed (same seed, same bands)"),
+            self.seed_field.panel(),
         ]
 
     def panel(self, deferred: Deferred) -> pn.Column:

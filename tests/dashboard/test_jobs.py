@@ -1,20 +1,13 @@
-"""Background jobs (dashboard/jobs.py): progress, bad input, and a page that goes away.
+"""Background jobs (dashboard/jobs.py): progress, bad input, and a page that goes away: on
+a real Bokeh server session (conftest.py), acted on as the server does when a browser's
+websocket closes (the session loses its connection) or when the unused-session timeout ends
+(the session is destroyed)."""
 
-The page tests run a real Bokeh server session (of an empty application) on an event loop
-in a thread of its own, as `panel serve` does, and act on it as the server does when a
-browser's websocket closes (the session loses its connection) or when the unused-session
-timeout ends (the session is destroyed)."""
-
-import asyncio
 import logging
 import threading
 import time
 
 import pytest
-from bokeh.application import Application
-from bokeh.server.contexts import ApplicationContext
-from panel.io.state import set_curdoc
-from tornado.ioloop import IOLoop
 
 from dashboard import jobs
 from dashboard.jobs import Job
@@ -23,56 +16,6 @@ from model.uncertainty import sample_output_steps as steps_of
 
 STEP_SECONDS = 0.01
 """A step of the test jobs: as long as a band step on the secant line."""
-
-
-class ServedSession:
-    """One server session and the loop it lives on."""
-
-    def __init__(self):
-        self.loop = asyncio.new_event_loop()
-        self.thread = threading.Thread(target=self.loop.run_forever, daemon=True)
-        self.thread.start()
-        self.connection = object()  # what Bokeh subscribes: one per open websocket
-
-        async def create():
-            # kept: the document holds its session context only by a weak reference
-            self.application = ApplicationContext(Application(), io_loop=IOLoop.current())
-            return await self.application.create_session_if_needed("test-session")
-
-        self.session = asyncio.run_coroutine_threadsafe(create(), self.loop).result(10)
-        self.doc = self.session.document
-
-    def locked(self, function):
-        """`function()` on the loop, the document locked and current, as in a callback."""
-
-        async def call():
-            with set_curdoc(self.doc):
-                return await self.session.with_document_locked(function)
-
-        return asyncio.run_coroutine_threadsafe(call(), self.loop).result(10)
-
-    def connect(self) -> None:
-        self.locked(lambda: self.session.subscribe(self.connection))
-
-    def disconnect(self) -> None:
-        """The browser's websocket closes (the page is closed or reloaded)."""
-        self.locked(lambda: self.session.unsubscribe(self.connection))
-
-    def destroy(self) -> None:
-        """The server destroys the session, as at the end of its unused-session timeout."""
-        self.locked(self.session.destroy)
-
-    def stop(self) -> None:
-        self.loop.call_soon_threadsafe(self.loop.stop)
-        self.thread.join(10)
-        self.loop.close()
-
-
-@pytest.fixture
-def served():
-    session = ServedSession()
-    yield session
-    session.stop()
 
 
 @pytest.fixture
@@ -101,13 +44,6 @@ def errors(caplog):
     logger.removeHandler(caplog.handler)
 
 
-def wait_until(condition, timeout: float = 10.0) -> None:
-    deadline = time.monotonic() + timeout
-    while not condition():
-        assert time.monotonic() < deadline, "condition not met in time"
-        time.sleep(0.005)
-
-
 def counted_steps(done: list, count: int = 500):
     """`count` steps of STEP_SECONDS, each appended to `done` once run."""
     for i in range(count):
@@ -133,7 +69,9 @@ def test_a_job_reports_progress_and_a_bad_input_as_one_line():
     assert len(failed) == 1 and "braking" in failed[0] and "\n" not in failed[0]
 
 
-def test_a_served_job_hands_its_progress_and_result_to_a_page_not_yet_connected(served):
+def test_a_served_job_hands_its_progress_and_result_to_a_page_not_yet_connected(
+    session, wait_until
+):
     """A job started while the page loads (bands asked for in the URL) is not dropped."""
     job, done, shares = Job("test"), [], []
 
@@ -142,24 +80,25 @@ def test_a_served_job_hands_its_progress_and_result_to_a_page_not_yet_connected(
         shares.append(job.progress.value)  # run on the worker: what the page had been given
         return result
 
-    served.locked(lambda: job.start(steps(), done.append, print))
+    session.locked(lambda: job.start(steps(), done.append, print))
     wait_until(lambda: done)
     assert done == [5] and shares and shares[0] > 0 and not job.running
 
 
 @pytest.mark.parametrize("going", ["disconnect", "destroy"])
 def test_a_gone_page_stops_its_jobs_within_a_step_and_frees_the_workers(
-    served, worker_runs, errors, going
+    session, worker_runs, errors, wait_until, going
 ):
-    served.connect()
+    session.connect()
     pair = [Job("bands"), Job("reconstruct")]  # one page's two jobs: both workers busy
     runs, results = [[], []], []
+    keep = results.append
     for job, done in zip(pair, runs, strict=True):
         steps = counted_steps(done)
-        served.locked(lambda job=job, steps=steps: job.start(steps, results.append, results.append))
+        session.locked(lambda job=job, steps=steps: job.start(steps, keep, keep))
     wait_until(lambda: len(worker_runs) == 2 and all(len(done) >= 3 for done in runs))
     wait_until(lambda: all(job.progress.value > 0 for job in pair))  # handed over while live
-    getattr(served, going)()
+    getattr(session, going)()
     ran = [len(done) for done in runs]
     gone_at = time.monotonic()
     for future in worker_runs:
@@ -172,7 +111,7 @@ def test_a_gone_page_stops_its_jobs_within_a_step_and_frees_the_workers(
 
 
 def test_a_result_ready_as_its_session_is_destroyed_never_touches_the_document(
-    served, worker_runs, errors
+    session, worker_runs, errors
 ):
     """The hand-over of a result races the session's destruction; before, the worker asked
     the destroyed document for a callback and logged an AttributeError."""
@@ -184,12 +123,12 @@ def test_a_result_ready_as_its_session_is_destroyed_never_touches_the_document(
         release.wait(10)
         return "result"
 
-    served.connect()
+    session.connect()
     job = Job("bands")
-    served.locked(lambda: job.start(steps(), results.append, results.append))
+    session.locked(lambda: job.start(steps(), results.append, results.append))
     assert reached.wait(10)
-    served.disconnect()
-    served.destroy()
+    session.disconnect()
+    session.destroy()
     release.set()
     worker_runs[0].result(timeout=2.0)
     time.sleep(10 * STEP_SECONDS)

@@ -29,7 +29,8 @@ def test_the_whole_page_passes_bokeh_validation():
     dashboard = Dashboard()
     doc = served(dashboard)
     dashboard.deferred.fill_all()
-    dashboard.reconstruction.param.update(wrap_distance=1.45, samples=500)
+    dashboard.reconstruction.fields["wrap_distance"].box.value = "1.45"
+    dashboard.reconstruction.samples = 500
     dashboard.reconstruction.run()  # its plots join the page with the first answer
     assert {"reconstruct-plots", "reconstruct-density", "reconstruct-evidence"} <= names(doc)
     issues = check_integrity(doc.models)
