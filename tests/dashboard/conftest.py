@@ -8,6 +8,7 @@ import pytest
 from bokeh.application import Application
 from bokeh.server.contexts import ApplicationContext
 from panel.io.state import set_curdoc
+from tornado.httputil import HTTPHeaders, HTTPServerRequest, RequestStartLine
 from tornado.ioloop import IOLoop
 
 from dashboard.session import Dashboard
@@ -34,7 +35,10 @@ class ServedSession:
         async def create():
             # kept: the document holds its session context only by a weak reference
             self.application = ApplicationContext(Application(), io_loop=IOLoop.current())
-            return await self.application.create_session_if_needed("test-session")
+            line = RequestStartLine("GET", "/app", "HTTP/1.1")
+            headers = HTTPHeaders({"Host": "127.0.0.1"})
+            request = HTTPServerRequest(start_line=line, headers=headers)  # Panel reads it
+            return await self.application.create_session_if_needed("test-session", request)
 
         self.session = asyncio.run_coroutine_threadsafe(create(), self.loop).result(10)
         self.doc = self.session.document

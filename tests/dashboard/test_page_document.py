@@ -63,7 +63,7 @@ def test_reconstruction_tab_and_collapsed_cards_are_sent_after_the_first_view():
     assert [type(w).__name__ for w in bands.select(pn.widgets.Widget)] == [
         "RadioButtonGroup",
         "Select",
-        "IntInput",
+        "TextInput",
     ]
     assert card(dashboard, "Car profile: head contact, your own car").objects
     assert len(doc.models) > 1.1 * first_view
