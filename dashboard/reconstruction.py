@@ -472,7 +472,7 @@ class ReconstructionTab(param.Parameterized):
         return fig
 
     def _density_figure(self):
-        fig = self._figure("Likely impact speeds", "reconstruct-density", y_range=Range1d(0, 1))
+        fig = self._figure("Likely speeds", "reconstruct-density", y_range=Range1d(0, 1))
         items = self._interval_layers(fig)
         bars = fig.add_glyph(
             self.density,

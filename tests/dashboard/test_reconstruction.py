@@ -248,7 +248,10 @@ def test_while_a_new_run_computes_the_old_answer_is_marked(tab, session, wait_un
     assert "Sampling 500 pedestrians and cars…" in status and "previous" in status
     assert DIMMED in styles and all(title.endswith("(computing…)") for title in titles)
     wait_until(lambda: tab.outcome is not first and not tab.job.running)
-    assert tab.status.object == "" and not tab.plots.styles
-    assert [t.text for t in tab_titles(tab)] == ["Sampled WAD", "Likely impact speeds"]
+    # read once the callback showing the answer has ended (it holds the document's lock)
+    status, styles, titles = session.locked(
+        lambda: (tab.status.object, tab.plots.styles, [t.text for t in tab_titles(tab)])
+    )
+    assert status == "" and not styles and titles == ["Sampled WAD", "Likely speeds"]
     expected = reconstruct(1.6, nominal_inputs=ImpactModel().inputs(), n=500)
     assert tab.outcome.result.speed_median == pytest.approx(expected.speed_median, rel=1e-12)
