@@ -63,12 +63,29 @@ class LiveSlider(pn.widgets.FloatSlider):
     _debounce = 0
 
 
+def on_step(model: ImpactModel, name: str, value: float) -> float:
+    """A slider's value as the model takes it: to the slider's step, within the input's
+    bounds (a browser may send 0.30000000000000004 for the end of a slider at 0.3)."""
+    low, high = model.param[name].bounds
+    return min(max(round_to_step(value, INPUT_STEPS[name]), low), high)
+
+
 def slider(model: ImpactModel, name: str) -> pn.widgets.FloatSlider:
-    """A slider bound to one model param, with the param's label, bounds and doc."""
-    step = INPUT_STEPS[name]
-    return LiveSlider.from_param(
-        model.param[name], step=step, format=slider_format(step), sizing_mode="stretch_width"
+    """A slider bound both ways to one model param, with the param's label and range."""
+    parameter, step = model.param[name], INPUT_STEPS[name]
+    start, end = parameter.get_soft_bounds()
+    widget = LiveSlider(
+        label=parameter.label,
+        start=start,
+        end=end,
+        step=step,
+        format=slider_format(step),
+        value=getattr(model, name),
+        sizing_mode="stretch_width",
     )
+    widget.param.watch(lambda event: setattr(model, name, on_step(model, name, event.new)), "value")
+    model.param.watch(lambda event: setattr(widget, "value", event.new), name)
+    return widget
 
 
 class SpeedSlider:
@@ -160,7 +177,7 @@ class BodySizes:
         else:  # the sizes as shown, to the sliders' steps
             self.model.param.update(
                 {
-                    name: round_to_step(widget.value, INPUT_STEPS[name])
+                    name: on_step(self.model, name, widget.value)
                     for name, widget in self.sliders.items()
                 }
             )
@@ -168,7 +185,7 @@ class BodySizes:
     def _from_slider(self, event) -> None:
         if not self._syncing and not self.follow.value:
             name = next(n for n, w in self.sliders.items() if w is event.obj)
-            setattr(self.model, name, event.new)
+            setattr(self.model, name, on_step(self.model, name, event.new))
 
 
 class Controls:

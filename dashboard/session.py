@@ -173,6 +173,7 @@ class Dashboard(param.Parameterized):
             self.variability.param.update(
                 {name: self.variability.param[name].default for name in BAND_OPTIONS}
             )
+            self.variability.show_seed()
             self.param.update(speed_unit=DEFAULT_UNIT, wrap_mode=DEFAULT_WRAP)
             self.link_note.visible = False
 

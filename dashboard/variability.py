@@ -77,6 +77,7 @@ class Variability(param.Parameterized):
         self.bands: Bands | None = None
         self._key = None  # what the bands shown were computed for
         self.param.watch(lambda *_: self.update(), ["show", "who", "samples", "seed"])
+        self.param.watch(self.show_seed, "seed")
 
     def update(self, delay_ms: int = 0) -> None:
         """Bands for the model's current inputs: kept if they are for these already, else
@@ -107,6 +108,12 @@ class Variability(param.Parameterized):
             lambda message: self._set(None, None, f"⚠ No bands: {message}"),
             delay_ms,
         )
+
+    def show_seed(self, *_events) -> None:
+        """The seed box shows the seed in use (after a link or a reset), unless it already
+        holds that seed as typed."""
+        if not (self.seed_field.valid and self.seed_field.value == self.seed):
+            self.seed_field.box.value = str(self.seed)
 
     def _seed_typed(self) -> None:
         """A valid seed typed: bands for it; otherwise the box's note says it is ignored."""

@@ -85,11 +85,11 @@ ROW = re.compile(
     r'<tr[^>]*><th scope="row">(.*?)</th><td class="num">(.*?)</td><td>(.*?)</td></tr>'
 )
 TITLE = re.compile(r"At impact speed (\S+) (.+?)</div>")
-EVIDENCE_VALUES = {  # box: what a user may type there (as the browser sends it)
-    "wrap_distance": [None, 1.8, 2.3, 0.0, -1.0, 100.0, 1e20],
-    "C_h": [None, 0.8, 1.2, -10.0, 100.0, 1e20],
-    "tolerance": [0.05, 0.2, 0.0, -0.1, 1e20],
-    "seed": [0, 7, 3.5, -1],
+EVIDENCE_VALUES = {  # box: what a user may type there
+    "wrap_distance": ["", "1.8", "2.3", "0", "-1", "100", "1e20", "abc"],
+    "C_h": ["", "0.8", "1.2", "-10", "100", "1e20", "1,2"],
+    "tolerance": ["0.05", "0.2", "0", "-0.1", "1e20", ""],
+    "seed": ["0", "7", "3.5", "-1", "1e20", "x"],
 }
 
 
@@ -210,16 +210,10 @@ class Page:
         self.band_samples = next(
             w for part in sidebar for w in part.select(pn.widgets.Select) if w.label == "Samples"
         )
-        self.band_seed = next(w for part in sidebar for w in part.select(pn.widgets.IntInput))
+        self.band_seed = board.variability.seed_field.box
         self.cards = [card for part in sidebar for card in part.select(pn.Card)]
         tab = board.tabs[1]
-        inputs = {w.label: w for w in tab.select(pn.widgets.FloatInput)}
-        self.evidence = {
-            "wrap_distance": next(w for k, w in inputs.items() if k.startswith("Wrap")),
-            "C_h": next(w for k, w in inputs.items() if k.startswith("Head contact")),
-            "tolerance": next(w for k, w in inputs.items() if k.startswith("Measurement")),
-            "seed": next(iter(tab.select(pn.widgets.IntInput))),
-        }
+        self.evidence = {name: field.box for name, field in board.reconstruction.fields.items()}
         self.recon_samples = next(w for w in tab.select(pn.widgets.Select) if w.label == "Samples")
         self.recon_choices = [
             w for w in tab.select(pn.widgets.RadioButtonGroup) if w is not self.who
@@ -303,8 +297,8 @@ class DashboardStates(RuleBasedStateMachine):
         self.act(f"{what} = {value!r}", setattr, widget, "value", value)
 
     def type_into(self, what: str, widget, value) -> None:
-        """Type into a number box: the browser sends the value it parsed."""
-        self.act(f"type {value!r} into {what}", widget._process_events, {"value": value})
+        """Type into a text box: the browser sends the text as typed."""
+        self.set(f"type into {what}", widget, value)
 
     @property
     def secant(self) -> bool:
@@ -375,7 +369,7 @@ class DashboardStates(RuleBasedStateMachine):
         if self.board.variability.show and not self.secant:
             return
         self.set("band sample", self.page.who, data.draw(st.sampled_from(["any", "height"])))
-        self.set("band seed", self.page.band_seed, data.draw(st.sampled_from([0, 1, 3])))
+        self.set("band seed", self.page.band_seed, data.draw(st.sampled_from(["0", "1", "3"])))
 
     def type_evidence(self, data):
         box = data.draw(st.sampled_from(sorted(EVIDENCE_VALUES)), label="box")
@@ -502,7 +496,9 @@ class DashboardStates(RuleBasedStateMachine):
         assert page.bands.value == variability.show, where
         assert page.who.value == variability.who, where
         assert page.band_samples.value == variability.samples, where
-        assert page.band_seed.value == variability.seed, where
+        seed = variability.seed_field
+        assert not seed.valid or seed.value == variability.seed, where
+        assert seed.valid or seed.error, where
 
     def body_sizes_match(self):
         page, model, where = self.page, self.board.model, self.where()
@@ -638,11 +634,13 @@ class DashboardStates(RuleBasedStateMachine):
     def evidence_matches(self):
         tab = self.board.reconstruction
         for box, typed in self.typed.items():
-            used = getattr(tab, box)
-            refused = tab.message.visible and tab.message.object.startswith("⚠")
-            assert used == typed or refused, (
-                f"{typed!r} typed into {box}, {used!r} used, and nothing says so, {self.where()}"
-            )
+            field = tab.fields[box]
+            if field.valid:
+                expected = None if not typed.strip() else float(typed)
+                assert field.value == expected, (box, typed, field.value, self.where())
+            else:  # refused: one line beside the box says why, and nothing uses the text
+                assert field.error and field.error in field.note.object, (box, typed)
+                assert "\n" not in field.error, field.error
         answer = tab.answer.object
         if "Impact speed" in answer:
             units = re.findall(r"\d (m/s|km/h|mph)", answer)
