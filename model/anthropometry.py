@@ -1,4 +1,4 @@
-"""A pedestrian's body dimensions from stature (MODEL.md defaults, each overridable).
+"""A pedestrian's body dimensions from stature (the model's defaults, each overridable).
 
 Lengths the paper gives for its 1.67 m adult (head radius, half width, half depth) scale in
 proportion to stature; the mass follows a fixed body-mass index that gives exactly 65 kg at

@@ -3,7 +3,7 @@
 Its numeric fields may also be equal-length arrays: a batch of collisions, one per row.
 
 `Collision` holds every quantity the equations use, in SI units, after the braking dive
-(MODEL.md: d_b → d_b + Δd_b, h → h − Δd_b, α → α + Δα) and after the impact assumption
+(docs/model.md: d_b → d_b + Δd_b, h → h − Δd_b, α → α + Δα) and after the impact assumption
 has chosen the radius of gyration and the lift arm b of eq 4.
 """
 

@@ -57,7 +57,7 @@ def car_speed_after_impact(impact_speed, pedestrian_horizontal_speed, car_mass, 
 
 
 def flight_cg(time, closing, rise, h, half_width, braking):
-    """C.g. position after impact in the car frame [m] (MODEL.md, free flight):
+    """C.g. position after impact in the car frame [m] (docs/model.md, free flight):
     X_G = −b_w + V_r t − ½ μ_c g t², Y_G = h + V_pv t − ½ g t².
 
     closing V_r and rise V_pv [m/s] from eqs 2 and 4; time t [s]; braking μ_c g [m/s²].

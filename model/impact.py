@@ -88,7 +88,7 @@ def check_profile(profile: CarProfile) -> CarProfile:
 
 
 class ImpactModel(param.Parameterized):
-    """The single-segment rigid-body pedestrian-car impact model (MODEL.md).
+    """The single-segment rigid-body pedestrian-car impact model (docs/model.md).
 
     Example: ``ImpactModel(impact_speed=10, orientation="front").solve().C_h``.
     """

@@ -1,4 +1,5 @@
-"""A car's side profile: a polyline with named segments (MODEL.md, "Beyond the secant line").
+"""A car's side profile: a polyline with named segments (the paper: a real profile needs
+a numerical solution).
 
 Car frame of a profile: metres, origin on the ground below the bonnet leading edge P0,
 X rearward, Y up. The polyline runs from the front (bumper) up over the bonnet, windscreen

@@ -1,5 +1,5 @@
-"""The first head contact with a real car profile, found numerically (MODEL.md, "Beyond the
-secant line"; the paper: "the actual profile ... requires numerical solution").
+"""The first head contact with a real car profile, found numerically (the paper: "the
+actual profile ... requires numerical solution").
 
 The flight is that of the closed form, written in the body angle θ = ωt (car frame, origin
 at P0):  X_H = −b_w + hθ − ½ μ_c g (θ/ω)² + d_c sinθ,  Y_H = h + bθ − ½ g (θ/ω)² + d_c cosθ.

@@ -1,4 +1,4 @@
-"""Impact speed from where the head struck the car, with the spread of unknown inputs (issue 7).
+"""Impact speed from where the head struck the car, with the spread of unknown inputs.
 
 Method (a Monte Carlo posterior with a uniform prior in speed):
 

@@ -1,4 +1,4 @@
-"""Monte Carlo over the inputs a reconstructionist cannot know exactly (issue 7).
+"""Monte Carlo over the inputs a reconstructionist cannot know exactly.
 
 Pedestrians vary, and a car is measured only to a tolerance. `InputDistributions` says how
 each uncertain input is drawn (adult defaults below, each overridable or fixable);
@@ -140,7 +140,7 @@ class InputDistributions:
       the mixture's mean and standard deviation.
     - body_mass_index ~ N(25, 4) kg/m² (adult means of 24–27 kg/m², sd 4–5, NCD-RisC 2016),
       within BODY_MASS_INDEX_BOUNDS; mass = BMI · P_h² (it enters only as M_p / M_c).
-    - cg_ratio ~ N(0.57, 0.01): MODEL.md's literature range 0.55–0.58 as ± 2 sd.
+    - cg_ratio ~ N(0.57, 0.01): the literature range 0.55–0.58 as ± 2 sd.
     - gyration_ratio ~ N(0.227, 0.01): the paper's value, ≈ ± 4 %.
     - half_width, half_depth × N(1, 0.08): spread of hip breadth and body depth at a given
       stature, a coefficient of variation typical of adult anthropometric surveys.

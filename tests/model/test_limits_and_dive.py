@@ -118,7 +118,8 @@ def test_bonnet_edge_above_cg_is_outside_the_model():
 
 def test_braking_that_outpulls_gravity_along_the_line():
     """μ_c tanα ≥ 1: gravity cannot bring the head onto the line, but the body's rotation
-    still can, if fast enough (MODEL.md says "none" here; the integrated flight disagrees)."""
+    still can, if fast enough (the equation set this project started from said "none" here;
+    the integrated flight disagrees)."""
     model = ImpactModel(braking=12.0, bonnet_angle=45.0)
     c = model.collision()
     assert not c.line_reachable

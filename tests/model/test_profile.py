@@ -102,7 +102,8 @@ def test_wrap_distance_along_a_hand_made_profile():
 
 
 def test_the_head_passes_over_a_low_shallow_car():
-    """The α = 6°, d_b = 0.65 m case of MODEL.md: no contact above about 17.4 m/s."""
+    """The α = 6°, d_b = 0.65 m case of the model's limits (docs/model.md): no contact above
+    about 17.4 m/s."""
     line = CarProfile.from_secant(0.65, 6.0)
     result = ImpactModel(profile=line, impact_speed=20.0).solve()
     assert result.status == "no_contact" and result.region == "none"

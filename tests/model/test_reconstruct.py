@@ -107,7 +107,7 @@ def test_contradictory_evidence_is_impossible_too():
 
 
 def test_a_plateau_warns_that_the_range_sets_the_interval():
-    """Above ~7 m/s the wrap distance hardly changes with speed (MODEL.md): the evidence
+    """Above ~7 m/s the wrap distance hardly changes with speed (the paper's finding): the evidence
     does not bound the speed from above, and the result says so."""
     result = reconstruct(1.5, n=500, seed=0)
     assert result.speed_high > 25
