@@ -14,6 +14,7 @@ from model.uncertainty import BAND_OUTPUTS, BAND_SPEEDS, Bands, InputDistributio
 from .deferred import Deferred
 from .fields import SEED, NumberField
 from .jobs import Job
+from .tickbox import TickBox
 
 OUTPUTS = (*BAND_OUTPUTS, "wrap_ratio")
 """Outputs banded: the four plots' (the wrap plot in both of its modes)."""
@@ -21,6 +22,8 @@ STEP_ROWS = 10_000
 """Rows (sample × speed) per step: a step takes ~10 ms on the secant line, ~0.3 s on a profile."""
 SETTLE_MS = 250
 """After an input change, wait this long for the next one before sampling (slider drags)."""
+BANDS_LABEL = "Bands: spread of real pedestrians"
+"""The tick box that shows the bands."""
 WHO = {"Any adult": "any", "This height": "height"}
 
 
@@ -73,6 +76,7 @@ class Variability(param.Parameterized):
         self.seed_field = NumberField(
             SEED, "Seed (same seed, same bands)", str(self.seed), self._seed_typed
         )
+        self.switch = TickBox.from_param(self.param.show, BANDS_LABEL)
         self.status = pn.pane.HTML("", css_classes=["note"], margin=(0, 10), name="bands-status")
         self.bands: Bands | None = None
         self._key = None  # what the bands shown were computed for
@@ -137,10 +141,9 @@ class Variability(param.Parameterized):
 
     def panel(self, deferred: Deferred) -> pn.Column:
         """The switch, progress, what the shading shows, and the sampling options."""
-        switch = pn.widgets.Switch.from_param(self.param.show, label="", margin=(8, 10))
         options = deferred.card(self._options, title="Band options", sizing_mode="stretch_width")
         return pn.Column(
-            pn.Row(switch, pn.pane.HTML("Bands: spread of real pedestrians", margin=(8, 4))),
+            self.switch,
             self.job.progress,
             self.status,
             options,

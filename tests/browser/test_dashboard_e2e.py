@@ -222,8 +222,7 @@ def test_csv_download_matches_the_model(dashboard):
 
 def test_bands_switch_draws_the_sampled_bands_and_a_slider_move_redraws_them(dashboard):
     page = dashboard.open()
-    row = page.page.locator(".bk-Row", has_text="Bands: spread of real pedestrians").first
-    row.locator(".bk-Switch .bk-bar").first.click()
+    page.page.get_by_text("Bands: spread of real pedestrians").click()
     page.wait_for_rows("spread", "speed")
     expected = bands(ImpactModel().inputs(), n=2000, seed=0, outputs=["C_h"])
     spread = page.source("spread")
@@ -261,8 +260,7 @@ def test_slow_bands_show_progress_and_the_page_keeps_answering(dashboard):
     """On a car profile 2,000 samples take seconds: a progress bar shows while a worker
     thread samples, and a slider moved meanwhile still redraws at once."""
     page = dashboard.open("?car=Small+hatchback&contact=surface")
-    row = page.page.locator(".bk-Row", has_text="Bands: spread of real pedestrians").first
-    row.locator(".bk-Switch .bk-bar").first.click()
+    page.page.get_by_text("Bands: spread of real pedestrians").click()
     progress = page.page.locator("progress.bands-progress")
     progress.wait_for(state="visible", timeout=10_000)
     marker = page.source("marker")["C_h"]

@@ -13,8 +13,7 @@ def start_bands(page: Page, samples: str | None = None) -> None:
     if samples is not None:
         page.page.get_by_text("Band options").click()
         page.page.locator("#sidebar").get_by_label("Samples").select_option(label=samples)
-    row = page.page.locator(".bk-Row", has_text=BANDS_ROW).first
-    row.locator(".bk-Switch .bk-bar").first.click()
+    page.page.get_by_text(BANDS_ROW).click()
 
 
 def test_closed_pages_computing_bands_leave_the_workers_to_another_page(browser, server):

@@ -130,7 +130,10 @@ def nan_equal(actual, expected) -> bool:
 
 
 # --- run-wide counts and captured log records ------------------------------------------------
-STATS = {"steps": 0, "actions": 0, "sessions": 0, "states": set(), "errors": set()}
+STATS = {"steps": 0, "actions": 0, "sessions": 0, "states": set(), "errors": set(), "links": {}}
+SAVE_LINKS = os.environ.get("PEDIMPACT_STATES_SAVE")
+"""A file to write the links of the states reached to, one per line, in the order first
+reached (tests/browser/state_links.txt is such a file, replayed in the browser)."""
 
 
 class Captured(logging.Handler):
@@ -205,8 +208,7 @@ class Page:
         }
         self.shape = controls.car_shape.select
         self.preset = controls.preset
-        switches = [w for part in sidebar for w in part.select(pn.widgets.Switch)]
-        self.bands = next(w for w in switches if w is not controls.dive)
+        self.bands = board.variability.switch
         self.band_samples = next(
             w for part in sidebar for w in part.select(pn.widgets.Select) if w.label == "Samples"
         )
@@ -292,6 +294,7 @@ class DashboardStates(RuleBasedStateMachine):
             self.errors.append(f"{what}: {type(error).__name__}: {error}")
             STATS["errors"].add(f"{type(error).__name__}: {error}"[:120])
         STATS["states"].add(state_key(self.board))
+        STATS["links"].setdefault(query_of(self.board), None)
 
     def set(self, what: str, widget, value) -> None:
         self.act(f"{what} = {value!r}", setattr, widget, "value", value)
@@ -808,6 +811,9 @@ def test_dashboard_states(capsys, record_property):
             f"{len(STATS['states'])} distinct states, {STATS['sessions']} sessions, {seconds:.0f} s"
         )
         record_property("dashboard_states", summary)
+        if SAVE_LINKS:
+            with open(SAVE_LINKS, "w", encoding="utf-8") as links:
+                links.writelines(f"?{link}\n" for link in STATS["links"])
         with capsys.disabled():
             print(f"\n{summary}")
             for error in sorted(STATS["errors"]):
