@@ -9,8 +9,10 @@ from bokeh.models import (
     ColumnDataSource,
     HoverTool,
     HSpan,
+    Label,
     Line,
     MultiLine,
+    Node,
     Range1d,
     Scatter,
     Span,
@@ -19,11 +21,22 @@ from bokeh.models import (
 )
 from bokeh.plotting import figure
 
-from model import ImpactCurves, ImpactResult
+from model import ImpactCurves, ImpactModel, ImpactResult
+from model.solution import CAR_STOPPED, CONTACT, NO_CONTACT, OUTSIDE_MODEL
 from model.uncertainty import Bands
 
 from .sources import replace_data
-from .style import CURRENT, MARKER, REGION_COLOURS, SHADE, add_legend, label_glyph, style_figure
+from .style import (
+    CURRENT,
+    FONT,
+    MARKER,
+    REGION_COLOURS,
+    SHADE,
+    add_legend,
+    label_glyph,
+    show_drawn_items,
+    style_figure,
+)
 from .units import speed_in
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
@@ -129,6 +142,38 @@ def region_bands(curves: ImpactCurves, unit: str) -> dict:
     }
 
 
+NO_CONTACT_NOTE = "No head contact for these inputs"
+EMPTY_NOTES = {
+    NO_CONTACT: NO_CONTACT_NOTE,
+    CAR_STOPPED: "The car stops before the head reaches it",
+    OUTSIDE_MODEL: "Outside the model for these inputs",
+}
+"""Why a plot is empty, in short, when every speed has that status."""
+
+
+def empty_note(curves: ImpactCurves) -> str:
+    """Why the curves have no head contact at any speed, in a few words for the plots: the
+    status all speeds share (bonnet edge above the c.g. named as such), else no contact."""
+    if curves.h <= 0:
+        return "Bonnet edge above the c.g.: outside the model"
+    statuses = set(curves.status.tolist()) - {CONTACT}
+    if len(statuses) != 1:
+        return NO_CONTACT_NOTE
+    return EMPTY_NOTES.get(statuses.pop(), NO_CONTACT_NOTE)
+
+
+def extent_columns(curves: ImpactCurves, reference: ImpactCurves, unit: str, mode: str) -> dict:
+    """Two points spanning the speeds of `curves` and, per plot, the lowest and highest value
+    of `reference` (curves with head contact): the plots' y ranges fit them when the curves
+    themselves hold no number, so that an empty plot keeps its axes."""
+    low, high = speed_in(curves.impact_speed[[0, -1]], unit)
+    values = curve_columns(reference, unit, mode)
+    return {
+        "speed": [float(low), float(high)],
+        **{key: [float(np.nanmin(values[key])), float(np.nanmax(values[key]))] for key in KEYS},
+    }
+
+
 def zone_lines(mode: str, stature: float, left: float) -> dict:
     """The head-test zone boundaries on the wrap-around plot, in its mode, labelled at the
     `left` end of the speed axis."""
@@ -143,7 +188,8 @@ def zone_lines(mode: str, stature: float, left: float) -> dict:
 class CurvePlots:
     """Four figures sharing one speed axis: the current curve (solid), pinned curves
     (dashed), the current speed (marker and vertical line), and grey bands where there is no
-    head contact or the setting is outside the model."""
+    head contact or the setting is outside the model. A plot without any value keeps its
+    axes (on the ranges of the last curves with head contact) and says why in its centre."""
 
     def __init__(self, height: int = 160):
         empty = {name: [] for name in ("speed", *KEYS)}
@@ -158,12 +204,16 @@ class CurvePlots:
             data={"xs": [], "label": [], "colour": [], **{k: [] for k in KEYS}}, name="pins"
         )
         self.spread = ColumnDataSource(data=spread_columns(None, "m/s", "distance"), name="spread")
+        self.extent = ColumnDataSource(data=dict(empty), name="extent")
         self.min_height = height
         self.x_range = Range1d(2.0, 25.0)
         self.figures = {}
         self.hovers = {}
         self.spans = []
+        self.notes = {}
+        self.legends = []
         self._region_strips = {}
+        self._reference = None  # the last curves with head contact
         for spec in PLOTS:
             self.figures[spec.key] = self._figure(spec, height)
 
@@ -191,8 +241,12 @@ class CurvePlots:
             fig.add_glyph(self.zones, HSpan(y="y", line_color="#4D4D4D", line_dash="dotdash"))
             fig.add_glyph(
                 self.zones,
-                label_glyph(
-                    text_font_size="11px", text_color="#4D4D4D", x_offset=4, text_baseline="bottom"
+                label_glyph(  # on their lines, which the padding keeps inside the frame
+                    text_font_size="11px",
+                    text_color="#4D4D4D",
+                    x_offset=4,
+                    text_baseline="middle",
+                    background_fill_color="white",
                 ),
             )
         spreads = [
@@ -221,9 +275,27 @@ class CurvePlots:
             self.marker,
             Scatter(x="speed", y=spec.key, size=13, fill_color=MARKER, line_color="white"),
         )
+        # never drawn; its two points hold the y range up when nothing else has a number
+        fig.add_glyph(self.extent, Scatter(x="speed", y=spec.key), visible=False)
         span = Span(dimension="height", line_color=MARKER, line_dash="dotted", line_width=2)
         fig.add_layout(span)
         self.spans.append(span)
+        centre = Node(target="frame", symbol="center")
+        note = self.notes[spec.key] = Label(
+            name=f"note-{spec.key}",
+            x=centre,
+            y=centre,
+            anchor="center",
+            text="",
+            visible=False,
+            text_font=FONT,
+            text_font_size="13px",
+            text_color="#333333",
+            background_fill_color="white",
+            background_fill_alpha=0.85,
+            padding=4,
+        )
+        fig.add_layout(note)
         hover = HoverTool(renderers=[line], mode="vline")
         fig.add_tools(hover)
         self.hovers[spec.key] = (hover, spec)
@@ -241,11 +313,13 @@ class CurvePlots:
             ],
         )
         legend.visible = spec.key == LEGEND_PLOT
+        self.legends.append(legend)
         if spec.key == SPREAD_LEGEND_PLOT:
             self.spread_legend = add_legend(
                 fig, [(label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)]
             )
             self.spread_legend.visible = False
+            self.legends.append(self.spread_legend)
         return fig
 
     def show(
@@ -253,16 +327,28 @@ class CurvePlots:
     ) -> None:
         """Put a new curve, bands and marker on every plot (call inside pn.io.hold);
         `stature` [m] places the head-test zones in ratio mode."""
-        replace_data(self.curve, curve_columns(curves, unit, mode))
+        columns = curve_columns(curves, unit, mode)
+        replace_data(self.curve, columns)
         replace_data(self.bands, no_contact_bands(curves, unit))
         replace_data(self.regions, region_bands(curves, unit))
+        if curves.head_contact.any():
+            self._reference = curves
+        elif self._reference is None:  # opened outside the model: the default inputs' ranges
+            self._reference = ImpactModel().curves()
+        replace_data(self.extent, extent_columns(curves, self._reference, unit, mode))
+        note = empty_note(curves)
+        for key, label in self.notes.items():
+            label.update(text=note, visible=not np.isfinite(columns[key]).any())
         self.show_marker(result, unit, mode)
         low, high = speed_in(curves.impact_speed[[0, -1]], unit)
         replace_data(self.zones, zone_lines(mode, stature, float(low)))
         self.x_range.update(start=float(low), end=float(high))
         self._label(unit, mode)
+        self._show_legend_items()
 
     def show_marker(self, result: ImpactResult, unit: str, mode: str) -> None:
+        """Mark the current speed on every plot that has a value there (none without head
+        contact)."""
         speed = float(speed_in(result.impact_speed, unit))
         data = {
             "speed": [speed],
@@ -272,8 +358,8 @@ class CurvePlots:
             "wrap": [wrap_values(result, mode)],
         }
         replace_data(self.marker, data)
-        for span in self.spans:
-            span.location = speed
+        for key, span in zip(KEYS, self.spans, strict=True):
+            span.update(location=speed, visible=bool(np.isfinite(data[key][0])))
 
     def show_spread(self, bands: Bands | None, unit: str, mode: str) -> None:
         """Draw the Monte Carlo bands (model.uncertainty.bands, with wrap_distance and
@@ -282,6 +368,7 @@ class CurvePlots:
         self.spread_legend.visible = bands is not None
         for strips in self._region_strips.values():  # paler under the bands, to read them
             strips.glyph.fill_alpha = 0.3 if bands is None else 0.15
+        self._show_legend_items()
 
     def show_pins(self, pins: list, unit: str, mode: str) -> None:
         """pins: (label, colour, ImpactCurves) triples, drawn dashed."""
@@ -293,6 +380,11 @@ class CurvePlots:
             **{key: [c[key] for c in columns] for key in KEYS},
         }
         replace_data(self.pins, data)
+        self._show_legend_items()
+
+    def _show_legend_items(self) -> None:
+        for legend in self.legends:
+            show_drawn_items(legend)
 
     def _label(self, unit: str, mode: str) -> None:
         for key, fig in self.figures.items():

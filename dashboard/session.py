@@ -31,6 +31,16 @@ from .variability import SETTLE_MS, Variability
 
 TAB_CSS = ".bk-header .bk-tab { padding: 1px 10px; font-size: 14px; line-height: 1.3; }"
 """Compact tab headers: they take height from the plots at 1366 × 768."""
+ALERT_OVER_READOUT = {
+    "position": "absolute",
+    "left": "0",
+    "right": "0",
+    "bottom": "0",
+    "z-index": "1",
+    "max-height": "60%",
+    "overflow-y": "auto",
+}
+"""CSS of the warning box: at the bottom of the readout's column, over it (Dashboard.main)."""
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
 MAX_PINS = len(PIN_COLOURS)
 
@@ -216,6 +226,10 @@ class Dashboard(param.Parameterized):
             sizing_mode="stretch_both",
             min_height=2 * self.plots.min_height,
         )
+        # The warning lies over the foot of the readout, never below it: shown only without
+        # head contact at the current speed, it hides the head-contact rows, empty then, and
+        # leaves the plots where they are.
+        self.alert.styles = ALERT_OVER_READOUT
         top = pn.Row(
             pn.pane.Bokeh(self.side_view.figure, sizing_mode="fixed"),
             pn.Column(
@@ -223,6 +237,7 @@ class Dashboard(param.Parameterized):
                 self.readout,
                 self.alert,
                 sizing_mode="stretch_width",
+                styles={"position": "relative"},
             ),
             sizing_mode="stretch_width",
         )

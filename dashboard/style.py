@@ -1,8 +1,9 @@
 """Colours and text sizes shared by every figure: Okabe-Ito (colour-blind safe), large type
 for projection in a lecture hall."""
 
+import numpy as np
 from bokeh.core.properties import value
-from bokeh.models import DataRange1d, Legend, LegendItem, Text
+from bokeh.models import DataRange1d, Legend, LegendItem, Line, Patch, Text, VArea
 
 OKABE_ITO = {
     "black": "#000000",
@@ -50,6 +51,41 @@ def add_legend(fig, items: list[tuple[str | dict, object]]):
     )
     fig.add_layout(legend)
     return legend
+
+
+COORDINATES = ("x", "y", "xs", "ys", "x0", "x1", "y0", "y1", "y2")
+"""Names of the glyph properties that place a glyph (its data columns, when fields)."""
+JOINED = (Line, Patch, VArea)
+"""Glyphs drawn between rows: they need two rows to show anything."""
+
+
+def _finite(value) -> bool:
+    """A coordinate that can be drawn: a finite number, or a list holding one."""
+    values = np.asarray(value, dtype=float).ravel()
+    return bool(np.isfinite(values).any()) if values.size != 1 else bool(np.isfinite(values[0]))
+
+
+def drawn_rows(renderer) -> int:
+    """How many rows of a glyph renderer's source it draws: 0 when hidden, else the rows
+    whose coordinates (the fields of its glyph) are all finite."""
+    if not renderer.visible:
+        return 0
+    glyph, data = renderer.glyph, renderer.data_source.data
+    columns = [
+        data[spec]
+        for name in COORDINATES
+        if name in glyph.properties() and isinstance(spec := getattr(glyph, name), str)
+    ]
+    return sum(all(_finite(v) for v in row) for row in zip(*columns, strict=True))
+
+
+def show_drawn_items(legend) -> None:
+    """Show a legend's entries only for what the plot draws (each its swatch): an entry whose
+    renderers are hidden or have nothing to draw is hidden."""
+    for item in legend.items:
+        item.visible = all(
+            drawn_rows(r) >= (2 if isinstance(r.glyph, JOINED) else 1) for r in item.renderers
+        )
 
 
 def style_figure(fig) -> None:
