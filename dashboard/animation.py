@@ -2,8 +2,9 @@
 
 The server computes every frame (body segments, head, c.g., clock) when an input changes
 and sends them as compact binary arrays (`frames`, `poses`). The browser copies frame i into
-the display sources in place and emits their change signal: nothing is sent back to the
-server while the animation plays.
+the display sources in place and emits their change signal, and moves the frame slider,
+which is not synced to the server: nothing is sent back to the server while the animation
+plays, or when it is paused or scrubbed.
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ from .style import (
     REGION_COLOURS,
     add_legend,
     label_glyph,
+    show_drawn_items,
     style_figure,
 )
 
@@ -55,6 +57,11 @@ _HIP, _SHOULDER, _HAND, _NECK = 0.53, 0.81, 0.46, 0.86
 _LIMB_SPREAD = 0.045
 WHEEL_RADIUS = 0.30
 
+CONTACT_LABEL_SIZE = "14px"
+CHARACTER_WIDTH = 0.08
+"""Width of a character of the contact label [m of the frame], at CONTACT_LABEL_SIZE (about
+8 px in the frame's 104 px a metre), a little more than the font's average."""
+
 SEGMENT_POINTS = 10
 """Body segment end points per pose: legs, torso and arms, 5 segments of 2 points."""
 
@@ -69,6 +76,7 @@ function segments(values, i) {
 }
 function show(i) {
   i = Math.max(0, Math.min(n - 1, Math.round(i)))
+  state.index = i
   const d = frames.data
   body.data.xs = segments(poses.data.x, i)
   body.data.ys = segments(poses.data.y, i)
@@ -80,16 +88,22 @@ function show(i) {
   trace.data.y = Array.from(d.head_y.slice(0, i + 1))
   clock.data.text = [d.time_text[i]]
   for (const source of [body, head, cg, trace, clock]) source.change.emit()
-  state.index = i
+  slider.value = i  // the slider is not synced to the server: this sends nothing
 }
 state.show = show
+if (mode === 'frames') {  // new frames from the server, which shows their last one
+  if (!state.playing) {
+    state.index = n - 1
+    slider.value = n - 1
+  }
+  return
+}
 if (mode === 'pause') {
   state.playing = false
-  if (state.index !== null) slider.value = state.index
   return
 }
 if (mode === 'scrub') {
-  if (!state.playing) show(slider.value)
+  if (!state.playing && Math.round(slider.value) !== state.index) show(slider.value)
   return
 }
 if (state.playing) return
@@ -104,7 +118,6 @@ function tick(now) {
   if (i !== state.index) show(i)
   if (i >= n - 1) {
     state.playing = false
-    slider.value = i
     return
   }
   requestAnimationFrame(tick)
@@ -170,7 +183,7 @@ def clock_text(time: float, total: float, path: Trajectory) -> str:
     if path.time.size == 1:
         return "standing: outside the model"
     slow = PLAY_SECONDS / total
-    suffix = "" if path.result.head_contact else "  (no head contact)"
+    suffix = "" if path.result.head_contact else "\nno head contact"  # clear of the legend
     return f"t = {time * 1e3:.0f} of {total * 1e3:.0f} ms, {slow:.0f}× slower{suffix}"
 
 
@@ -242,7 +255,9 @@ class SideView:
         self.wheels = ColumnDataSource(data={"x": [], "y": []}, name="wheels")
         self.secant = ColumnDataSource(data={"x": [], "y": []}, name="secant")
         self.wrap = ColumnDataSource(data={"x": [], "y": []}, name="wrap")
-        self.contact = ColumnDataSource(data={"x": [], "y": [], "text": []}, name="contact")
+        self.contact = ColumnDataSource(
+            data={name: [] for name in NO_CONTACT_SCENE["contact"]}, name="contact"
+        )
         self.regions = ColumnDataSource(
             data={"xs": [], "ys": [], "colour": [], "width": []}, name="regions"
         )
@@ -258,12 +273,14 @@ class SideView:
             title="Frame",
             sizing_mode="stretch_width",
             name="frame-slider",
+            syncable=False,  # moved by the playback in the browser; the server never reads it
         )
         self.play = Button(label="▶ Play", button_type="primary", width=90, name="play")
         self.pause = Button(label="❚❚ Pause", width=90, name="pause")
         for widget, mode in ((self.play, "play"), (self.pause, "pause")):
             widget.js_on_event("button_click", self._callback(mode))
         self.slider.js_on_change("value", self._callback("scrub"))
+        self.frames.js_on_change("data", self._callback("frames"))
         self.controls = column(row(self.play, self.pause), self.slider, sizing_mode="stretch_width")
 
     def _callback(self, mode: str) -> CustomJS:
@@ -344,7 +361,13 @@ class SideView:
         )  # fmt: skip
         fig.add_glyph(
             self.contact,
-            label_glyph(text_font_size="14px", y_offset=18, text_baseline="top", text_color=MARKER),
+            label_glyph(
+                x="label_x",
+                text_font_size=CONTACT_LABEL_SIZE,
+                y_offset=18,
+                text_baseline="top",
+                text_color=MARKER,
+            ),
         )
         fig.add_glyph(
             self.clock,
@@ -355,7 +378,7 @@ class SideView:
                 text_baseline="top",
             ),
         )
-        add_legend(
+        self.legend = add_legend(
             fig,
             [
                 ("secant line (bonnet, straightened)", secant),
@@ -387,9 +410,20 @@ class SideView:
         for name, data in everything.items():
             replace_data(getattr(self, name), data)
         self.slider.update(end=last if last > 0 else 1, value=last)
+        show_drawn_items(self.legend)
 
 
-NO_CONTACT_SCENE = {"wrap": {"x": [], "y": []}, "contact": {"x": [], "y": [], "text": []}}
+NO_CONTACT_SCENE = {
+    "wrap": {"x": [], "y": []},
+    "contact": {"x": [], "y": [], "text": [], "label_x": []},
+}
+
+
+def contact_label(x: float, y: float, text: str) -> dict:
+    """The `contact` source: the contact point and its label, which starts under it but
+    moves left as far as it takes to end inside the frame [m]."""
+    label_x = max(X_RANGE[0], min(x, X_RANGE[1] - len(text) * CHARACTER_WIDTH))
+    return {"x": [x], "y": [y], "text": [text], "label_x": [label_x]}
 
 
 def secant_scene(result, d_b: float, tan_a: float) -> dict[str, dict]:
@@ -406,7 +440,7 @@ def secant_scene(result, d_b: float, tan_a: float) -> dict[str, dict]:
     label = f"head contact: C_h {result.C_h:.2f} m, WAD {result.wrap_distance:.2f} m"
     return scene | {
         "wrap": {"x": [0.0, 0.0, result.C_h], "y": [0.0, d_b, contact_y]},
-        "contact": {"x": [result.C_h], "y": [contact_y], "text": [label]},
+        "contact": contact_label(result.C_h, contact_y, label),
     }
 
 
@@ -426,5 +460,5 @@ def profile_scene(result, c: Collision, surface: ProfileSurface) -> dict[str, di
     return scene | {
         "secant": {"x": [0.0, x], "y": [c.bonnet_height, y]},
         "wrap": {"x": path[:, 0].tolist(), "y": path[:, 1].tolist()},
-        "contact": {"x": [x], "y": [y], "text": [label]},
+        "contact": contact_label(x, y, label),
     }
