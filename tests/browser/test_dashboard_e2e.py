@@ -174,7 +174,7 @@ def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
     URL once they rest instead of adding a history entry each."""
     page = dashboard.open()
     assert page.page.evaluate(JS_FIXES_INSTALLED) == [True] * 4
-    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", False], ["no head contact", False]]
+    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", False]]  # no grey band
     history = page.page.evaluate("() => history.length")
     for _ in range(3):
         marker = page.source("marker")["C_h"]
@@ -183,11 +183,11 @@ def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
     page.page.wait_for_timeout(800)
     assert page.page.evaluate("() => history.length") == history
     assert "car_mass=1130" in page.page.url
-    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", True], ["no head contact", True]]
+    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", True]]
     page.page.get_by_role("button", name="Pin curves").click()
-    page.page.wait_for_function(f"() => ({JS_LEGEND_ITEMS})().length === 3")
+    page.page.wait_for_function(f"() => ({JS_LEGEND_ITEMS})().length === 2")
     labels = [label for label, _ in page.page.evaluate(JS_LEGEND_ITEMS)]
-    assert labels == ["current", "car mass 1130 kg", "no head contact"]
+    assert labels == ["current", "car mass 1130 kg"]
     assert dashboard.console_errors == []
 
 
