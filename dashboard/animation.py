@@ -9,6 +9,8 @@ plays, or when it is paused or scrubbed.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 from bokeh.layouts import column, row
 from bokeh.models import (
@@ -65,66 +67,8 @@ CHARACTER_WIDTH = 0.08
 SEGMENT_POINTS = 10
 """Body segment end points per pose: legs, torso and arms, 5 segments of 2 points."""
 
-PLAY_JS = """
-const state = frames.__pedimpact || (frames.__pedimpact = {playing: false, index: null, painted: 0})
-const n = frames.data.time_text.length
-const k = poses.data.x.length / n
-function segments(values, i) {
-  const out = []
-  for (let s = i * k; s < (i + 1) * k; s += 2) out.push([values[s], values[s + 1]])
-  return out
-}
-function show(i) {
-  i = Math.max(0, Math.min(n - 1, Math.round(i)))
-  state.index = i
-  const d = frames.data
-  body.data.xs = segments(poses.data.x, i)
-  body.data.ys = segments(poses.data.y, i)
-  head.data.x = [d.head_x[i]]
-  head.data.y = [d.head_y[i]]
-  cg.data.x = [d.cg_x[i]]
-  cg.data.y = [d.cg_y[i]]
-  trace.data.x = Array.from(d.head_x.slice(0, i + 1))
-  trace.data.y = Array.from(d.head_y.slice(0, i + 1))
-  clock.data.text = [d.time_text[i]]
-  for (const source of [body, head, cg, trace, clock]) source.change.emit()
-  slider.value = i  // the slider is not synced to the server: this sends nothing
-}
-state.show = show
-if (mode === 'frames') {  // new frames from the server, which shows their last one
-  if (!state.playing) {
-    state.index = n - 1
-    slider.value = n - 1
-  }
-  return
-}
-if (mode === 'pause') {
-  state.playing = false
-  return
-}
-if (mode === 'scrub') {
-  if (!state.playing && Math.round(slider.value) !== state.index) show(slider.value)
-  return
-}
-if (state.playing) return
-state.playing = true
-let first = (state.index === null || state.index >= n - 1) ? 0 : state.index
-const start = performance.now() - first / (n - 1) * duration_ms
-function tick(now) {
-  if (!state.playing) return
-  state.painted += 1
-  // rAF time stamps can precede performance.now() at the start: clamp to frame 0
-  const i = Math.max(0, Math.min(n - 1, Math.floor((now - start) / duration_ms * (n - 1))))
-  if (i !== state.index) show(i)
-  if (i >= n - 1) {
-    state.playing = false
-    return
-  }
-  requestAnimationFrame(tick)
-}
-show(first)
-requestAnimationFrame(tick)
-"""
+PLAY_JS = Path(__file__).with_name("playback.js").read_text(encoding="utf-8")
+"""The playback code of the Play, Pause and frame slider callbacks (dashboard/playback.js)."""
 
 
 def body_points(path: Trajectory, bonnet_height: float) -> tuple[dict, dict]:
