@@ -173,7 +173,7 @@ def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
     URL once they rest (dashboard/address_bar.js) instead of adding a history entry each."""
     page = dashboard.open()
     assert page.page.evaluate(JS_FIXES_INSTALLED) == [True] * 3
-    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", False], ["no head contact", False]]
+    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", False]]  # no grey band
     history = page.page.evaluate("() => history.length")
     for _ in range(3):
         marker = page.source("marker")["C_h"]
@@ -181,11 +181,11 @@ def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
         page.wait_for_change("marker", "C_h", marker)
     page.page.wait_for_function("() => location.search.includes('car_mass=1130')")
     assert page.page.evaluate("() => history.length") == history
-    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", True], ["no head contact", True]]
+    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", True]]
     page.page.get_by_role("button", name="Pin curves").click()
-    page.page.wait_for_function(f"() => ({JS_LEGEND_ITEMS})().length === 3")
+    page.page.wait_for_function(f"() => ({JS_LEGEND_ITEMS})().length === 2")
     labels = [label for label, _ in page.page.evaluate(JS_LEGEND_ITEMS)]
-    assert labels == ["current", "car mass 1130 kg", "no head contact"]
+    assert labels == ["current", "car mass 1130 kg"]
     assert dashboard.console_errors == []
 
 
