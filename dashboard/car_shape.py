@@ -98,20 +98,6 @@ def profile_inputs(profile: CarProfile) -> dict[str, float]:
     }
 
 
-def out_of_bounds(profile: CarProfile) -> str | None:
-    """Why the model cannot take this profile (a bonnet input outside its bounds), or None."""
-    for name, value in profile_inputs(profile).items():
-        parameter = ImpactModel.param[name]
-        low, high = parameter.bounds
-        if not low <= value <= high:
-            unit = "°" if parameter.unit == "deg" else f" {parameter.unit}"
-            label = parameter.label.removesuffix(f" ({parameter.unit})").lower()
-            return (
-                f"its {label} is {value:g}{unit}; the model takes {low:g}{unit} to {high:g}{unit}"
-            )
-    return None
-
-
 class CarShape(param.Parameterized):
     """Chooses model.profile; `shape` is the choice's name (kept in the URL)."""
 
@@ -198,9 +184,6 @@ class CarShape(param.Parameterized):
                 raise ProfileError("the file is empty: give a CSV or JSON car profile")
             profile = read_profile(data, self.upload.filename or "profile")
             profile = dataclasses.replace(profile, name=one_line(profile.name) or "profile")
-            reason = out_of_bounds(profile)
-            if reason:
-                raise ProfileError(reason)
         except ProfileError as error:
             self._say(f"⚠ {html.escape(filename)}: {html.escape(one_line(str(error), 300))}")
             return

@@ -3,12 +3,13 @@ model's inputs and the chosen car as they were."""
 
 import math
 
+import numpy as np
 import pytest
 
 from dashboard import car_shape
 from dashboard.car_shape import MAX_NAME_CHARS
 from model import ImpactModel
-from model.profile_io import profile_from_csv
+from model.profile import CarProfile
 
 from .test_car_shape import upload
 
@@ -39,11 +40,23 @@ ALTERNATIVES = {
 
 OUT_OF_BOUNDS = {
     # bonnet sloping down: α = atan(-0.1 / 1.0) = -5.7°, below the model's 0°
-    "downhill.csv": (b"0,0.8,\n1.0,0.7,bonnet\n1.6,1.3,windscreen\n", "bonnet angle", "0°"),
+    "downhill.csv": (
+        b"0,0.8,\n1.0,0.7,bonnet\n1.6,1.3,windscreen\n",
+        "bonnet (secant) angle",
+        "0 to 60 deg",
+    ),
     # a truck: bonnet edge at 1.8 m, above the model's 1.6 m
-    "truck.csv": (b"0,1.8,\n1.0,1.9,bonnet\n1.6,2.5,windscreen\n", "bonnet edge height", "1.6 m"),
+    "truck.csv": (
+        b"0,1.8,\n1.0,1.9,bonnet\n1.6,2.5,windscreen\n",
+        "bonnet leading-edge height",
+        "0.2 to 1.6 m",
+    ),
     # a 70° front: atan(0.55 / 0.2), above the model's 60°
-    "steep.csv": (b"0,0.7,\n0.2,1.25,bonnet\n1.0,1.6,windscreen\n", "bonnet angle", "60°"),
+    "steep.csv": (
+        b"0,0.7,\n0.2,1.25,bonnet\n1.0,1.6,windscreen\n",
+        "bonnet (secant) angle",
+        "0 to 60 deg",
+    ),
 }
 
 
@@ -90,7 +103,7 @@ def test_a_doubtful_file_is_either_read_whole_or_refused(uploaded, filename):
 @pytest.mark.parametrize("filename", sorted(OUT_OF_BOUNDS))
 def test_a_profile_outside_the_model_is_refused_naming_the_bound(uploaded, filename):
     data, what, bound = OUT_OF_BOUNDS[filename]
-    profile = profile_from_csv(data)  # a readable profile: only the model refuses it
+    profile = unchecked(data)  # a readable profile: only the model's bounds refuse it
     low, high = (ImpactModel.param[n].bounds for n in ("bonnet_height", "bonnet_angle"))
     angle = math.degrees(math.atan2(*(profile.points[1] - profile.points[0])[::-1]))
     assert not (low[0] <= profile.bonnet_height <= low[1] and high[0] <= angle <= high[1])
@@ -103,8 +116,16 @@ def test_a_profile_outside_the_model_is_refused_naming_the_bound(uploaded, filen
     assert uploaded.model.profile.name == "good"
 
 
+def unchecked(data: bytes) -> CarProfile:
+    """The profile of a CSV of x,y[,segment] rows, without the model's bounds check."""
+    rows = [line.split(",") for line in data.decode().splitlines()]
+    points = np.array([[float(x), float(y)] for x, y, *_ in rows])
+    return CarProfile(points, tuple(row[2] for row in rows[1:]), name="unchecked")
+
+
 def test_a_profile_the_model_refuses_after_all_is_rolled_back(uploaded, monkeypatch):
-    monkeypatch.setattr(car_shape, "out_of_bounds", lambda profile: None)  # check skipped
+    # the reader's bounds check skipped: the model's own check refuses it when it is chosen
+    monkeypatch.setattr(car_shape, "read_profile", lambda data, name: unchecked(data))
     before = snapshot(uploaded)
     message = upload(uploaded, OUT_OF_BOUNDS["downhill.csv"][0], "downhill.csv")
     assert message.startswith("⚠") and one_line(message) and "cannot use" in message
@@ -125,4 +146,4 @@ def test_names_with_line_breaks_and_formulas_stay_one_plain_line(board):
     csv_text = board.controls.car_shape.download.callback().getvalue()
     # the name is only in the comment line, so no cell of the file starts with a formula
     lines = csv_text.splitlines()
-    assert lines[0].startswith("# =HYPERLINK") and "HYPERLINK" not in "".join(lines[1:])
+    assert lines[0].startswith("# '=HYPERLINK") and "HYPERLINK" not in "".join(lines[1:])
