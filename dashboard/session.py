@@ -88,7 +88,7 @@ class Dashboard(param.Parameterized):
         self.side_view = SideView()
         self.controls = Controls(self.model, self.speed_unit)
         self.variability = Variability(
-            self.model, lambda bands: self.plots.show_spread(bands, self.speed_unit, self.wrap_mode)
+            self.model, self._draw_bands
         )
         self.reconstruction = ReconstructionTab(self.model)
         self.readout = pn.pane.HTML(sizing_mode="stretch_width", name="readout")
@@ -132,6 +132,11 @@ class Dashboard(param.Parameterized):
             self._show_unit()
         self._curve_inputs = None  # redraw the curves in the new unit or mode
         self.refresh()
+
+    def _draw_bands(self, bands) -> None:
+        """The bands, their legend and the paler regions under them, in one message."""
+        with pn.io.hold():
+            self.plots.show_spread(bands, self.speed_unit, self.wrap_mode)
 
     def _show_unit(self) -> None:
         self.controls.speed.set_unit(self.speed_unit)
