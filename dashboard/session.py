@@ -87,9 +87,7 @@ class Dashboard(param.Parameterized):
         self.plots = CurvePlots()
         self.side_view = SideView()
         self.controls = Controls(self.model, self.speed_unit)
-        self.variability = Variability(
-            self.model, self._draw_bands
-        )
+        self.variability = Variability(self.model, self._draw_bands)
         self.reconstruction = ReconstructionTab(self.model)
         self.readout = pn.pane.HTML(sizing_mode="stretch_width", name="readout")
         self.alert = pn.pane.Alert(
