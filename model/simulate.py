@@ -87,9 +87,14 @@ class Flight:
 
 def profile_gap(points, x: float, y: float, radius: float) -> float:
     """Signed distance of (x, y) from the solid below the polyline `points` (m), less
-    `radius` [m]: the nearest point of every segment, and below the surface when a ray
-    straight up crosses the polyline an odd number of times."""
+    `radius` [m]: the nearest point of every segment and of the rays straight down from the
+    first and last points (the solid reaches down without end, as the envelope of
+    ProfileSurface does), and below the surface when a ray straight up crosses the polyline
+    an odd number of times."""
     nearest, crossings = math.inf, 0
+    for end_x, end_y in (points[0], points[-1]):
+        below = min(y, end_y)  # nearest point of the ray x = end_x, y ≤ end_y
+        nearest = min(nearest, math.hypot(x - end_x, y - below))
     for (ax, ay), (bx, by) in itertools.pairwise(points):
         dx, dy = bx - ax, by - ay
         u = min(1.0, max(0.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
@@ -126,12 +131,14 @@ def simulate_flight(
         return y_head - x * tan_a
 
     if surface is not None:
+        # in the undived profile's own frame, as ProfileSurface: the head turned by −Δα
         pitch = c.alpha - math.radians(surface.profile.nominal_angle)
-        points = surface.profile.placed(pitch).tolist()
-        radius = surface.radius(c)
+        points = surface.profile.relative_points().tolist()
+        radius, cos, sin = surface.radius(c), math.cos(pitch), math.sin(pitch)
 
         def above_line(t, y):
-            return profile_gap(points, *head(t, y), radius)
+            x, y_head = head(t, y)
+            return profile_gap(points, x * cos + y_head * sin, y_head * cos - x * sin, radius)
 
     above_line.terminal, above_line.direction = True, -1
     end = max_angle / omega

@@ -73,6 +73,56 @@ def test_surface_contact_is_a_head_radius_from_the_profile_and_earlier():
         assert b.wrap_distance < a.wrap_distance + radius
 
 
+def test_a_head_coming_down_just_ahead_of_the_bumper_lands_on_it():
+    """The property test's failing example. The c.g. is 2 mm above the bonnet edge and the
+    speed 0.5 m/s: the body barely turns and the head falls almost straight down, its centre
+    80 mm ahead of the bumper face (x = −0.08 m), less than a head radius (95 mm). Its
+    surface lands on the bumper's sloping top, 0.48–0.62 m high; its centre comes down in
+    front of the car. The integrated flight agrees only if its gap, like the envelope, counts
+    the car as solid below the bumper: it used to cross the 15 mm overlap with the bumper
+    within one step and fall on to t = 21 s, 2 km below the ground."""
+    inputs = dict(
+        profile=shipped_profiles()["large_saloon"],
+        pedestrian_height=1.59375,
+        car_mass=300.0,
+        braking=0.0,
+        dive=False,
+        impact_speed=0.5,
+        contact="surface",
+        cg_ratio=0.453125,
+        gyration_ratio=0.25,
+    )
+    model = ImpactModel(**inputs)
+    c, surface = model.collision(), model.surface()
+    radius, face = c.head_radius, -0.08
+    assert c.h == pytest.approx(0.453125 * 1.59375 - 0.72)  # 2.2 mm
+    result = model.solve()
+    assert result.status == "contact" and result.region == "bumper"
+    assert face - radius < result.C_h < face  # ahead of the face by less than a head radius
+    segment, point = surface.contact_point(c, result.theta, 0.5)
+    assert segment == 1  # the bumper's top, (−0.08, 0.48) to (−0.03, 0.62) above the ground
+    assert 0.48 < point[1] + 0.72 < 0.62 and face < point[0] < -0.03
+    trajectory = model.trajectory(frames=2)
+    head = trajectory.head_x[-1], trajectory.head_y[-1]
+    assert math.dist(head, point) == pytest.approx(radius, abs=1e-9)
+    flight = simulate_flight(c, 0.5, surface=surface)
+    assert flight.contact and flight.theta == pytest.approx(result.theta, rel=1e-8)
+    assert flight.head_x == pytest.approx(result.C_h, rel=1e-7)
+    # the head centre alone has nothing to land on: it comes down in front of the car
+    centre = ImpactModel(**{**inputs, "contact": "centre"})
+    assert centre.solve().status == "head_in_front"
+    flight = simulate_flight(centre.collision(), 0.5, surface=centre.surface())
+    assert flight.contact and flight.head_x < face + 1e-6
+
+
+def test_the_solid_reaches_down_from_the_front_of_the_profile():
+    """profile_gap, as the envelope: beside the bumper face and below its foot the gap is
+    the distance from the face, not from the foot."""
+    points = shipped_profiles()["large_saloon"].relative_points()  # face x = −0.08, foot −0.5
+    assert profile_gap(points, -0.16, -0.8, 0.0) == pytest.approx(0.08)
+    assert profile_gap(points, -0.16, -0.8, 0.1) == pytest.approx(-0.02)
+
+
 STEP = CarProfile(
     [(0.0, 0.75), (0.6, 0.75), (1.6, 1.75), (2.6, 1.75)], ("bonnet", "windscreen", "roof")
 )
