@@ -145,7 +145,9 @@ class Job:
         # via the server's loop, never at once: a job started while the session is being
         # created (bands asked for in the URL) would otherwise hand its result to a document
         # whose session does not listen yet, and the result could be lost
+        # add_next_tick_callback is the one Document method safe from another thread (a page
+        # with bands in its link starts them on the thread that builds its dashboard)
         if delay_ms:
-            doc.add_timeout_callback(submit, delay_ms)
+            doc.add_next_tick_callback(lambda: doc.add_timeout_callback(submit, delay_ms))
         else:
             doc.add_next_tick_callback(submit)

@@ -132,9 +132,7 @@ class Dashboard(param.Parameterized):
         self.refresh()
 
     def _draw_bands(self, bands) -> None:
-        """The bands, their legend and the paler regions under them, in one message."""
-        with pn.io.hold():
-            self.plots.show_spread(bands, self.speed_unit, self.wrap_mode)
+        self.plots.show_spread(bands, self.speed_unit, self.wrap_mode)
 
     def _show_unit(self) -> None:
         self.controls.speed.set_unit(self.speed_unit)

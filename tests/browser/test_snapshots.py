@@ -29,6 +29,16 @@ STATES = {
 PLOTS = ("plot-C_h", "plot-t_hc", "plot-V_t_ratio", "plot-wrap")
 ANIMATION_FRAMES = (0, 60, 120)
 
+JS_BANDS_LEGEND_SHOWN = """
+() => {
+  for (const doc of Bokeh.documents)
+    for (const model of doc._all_models.values())
+      if (model.type === 'Legend' && model.visible &&
+          model.items.some((item) => item.visible && String(item.label?.value).startsWith('5–95')))
+        return true
+  return false
+}
+"""
 JS_PREPARE = """
 () => {
   for (const doc of Bokeh.documents)
@@ -109,7 +119,10 @@ def test_snapshots(dashboard, request, state):
     update = request.config.getoption("--update-snapshots")
     page = dashboard.open(STATES[state])
     if "bands=true" in STATES[state]:
-        page.wait_for_rows("spread", "speed")
+        # sampled on the server's two shared workers, which a page closed by an earlier test
+        # may still hold for one more step (seconds on a profile on a loaded machine)
+        page.wait_for_rows("spread", "speed", timeout=120_000)
+        page.page.wait_for_function(JS_BANDS_LEGEND_SHOWN)
     page.page.mouse.move(1, 1)
     page.page.evaluate(JS_PREPARE)
     page.page.wait_for_timeout(800)
