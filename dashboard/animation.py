@@ -35,6 +35,7 @@ from model.collision import Collision, DiveCar
 from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
+from .car_drawing import profile_car, secant_car
 from .sources import replace_data
 from .style import (
     CAR_FILL,
@@ -68,7 +69,6 @@ BORDERS = {"left": 70, "right": 10, "top": 8, "bottom": 50}
 # Stick figure, fractions of stature measured from the ground when standing.
 _HIP, _SHOULDER, _HAND, _NECK = 0.53, 0.81, 0.46, 0.86
 _LIMB_SPREAD = 0.045
-WHEEL_RADIUS = 0.30
 
 PIN_NUMBER_GAP = 14
 """Pixels between the numbers over the pinned heads, which often meet at one place."""
@@ -155,26 +155,18 @@ def clock_text(time: float, total: float, path: Trajectory) -> str:
     return f"t = {time * 1e3:.0f} of {total * 1e3:.0f} ms, {slow:.0f}× slower{suffix}"
 
 
-def car_outline(c: Collision, dive_car: DiveCar, surface: ProfileSurface | None) -> dict:
-    """The car in display coordinates [m]: a schematic car whose bonnet top is the secant
-    line, or the dived profile closed down to sill height."""
-    d_b, tan_a = c.bonnet_height, c.tan_alpha
-    wheels = {"x": [dive_car.overhang, dive_car.overhang + dive_car.wheelbase]}
-    wheels["y"] = [WHEEL_RADIUS] * 2
+def car_outline(
+    c: Collision, dive_car: DiveCar, surface: ProfileSurface | None, contact_x: float = 0.0
+) -> dict:
+    """The car in display coordinates [m] (dashboard/car_drawing.py): a schematic car whose
+    bonnet top is the secant line back to `contact_x` [m] at least, its wheels placed by
+    `dive_car`; or the dived profile with its own wheels. The `car`, `wheels` and `car_note`
+    columns."""
     if surface is not None:
-        points = profile_points(c, surface)
-        x, y = points[:, 0].tolist(), points[:, 1].tolist()
-        x += [x[-1], x[0]]
-        y += [0.30, min(y[0], 0.22)]
-        return {"car": {"x": x, "y": y}, "wheels": wheels}
-    bonnet_end = 1.3
-    screen_y = d_b + bonnet_end * tan_a
-    roof_y = max(1.42, screen_y + 0.25)
-    x = [0.06, -0.03, 0.0, bonnet_end, bonnet_end + 0.8, bonnet_end + 2.0, bonnet_end + 2.6]
-    y = [0.22, 0.42, d_b, screen_y, roof_y, roof_y, 0.95]
-    x += [bonnet_end + 2.7, 0.06]
-    y += [0.22, 0.22]
-    return {"car": {"x": x, "y": y}, "wheels": wheels}
+        return profile_car(profile_points(c, surface), surface.profile.wheels).sources()
+    return secant_car(
+        c.bonnet_height, c.tan_alpha, contact_x, dive_car.wheelbase, dive_car.overhang
+    ).sources()
 
 
 def profile_points(c: Collision, surface: ProfileSurface) -> np.ndarray:
@@ -219,7 +211,8 @@ class SideView:
         self.trace = ColumnDataSource(data={"x": [], "y": []}, name="trace")
         self.clock = ColumnDataSource(data={"text": []}, name="clock")
         self.car = ColumnDataSource(data={"x": [], "y": []}, name="car")
-        self.wheels = ColumnDataSource(data={"x": [], "y": []}, name="wheels")
+        self.wheels = ColumnDataSource(data={"x": [], "y": [], "radius": []}, name="wheels")
+        self.car_note = ColumnDataSource(data={"text": []}, name="car-note")
         self.secant = ColumnDataSource(data={"x": [], "y": []}, name="secant")
         self.wrap = ColumnDataSource(data={"x": [], "y": []}, name="wrap")
         self.contact = ColumnDataSource(
@@ -328,8 +321,15 @@ class SideView:
         )
         fig.add_glyph(
             self.wheels,
-            Circle(x="x", y="y", radius=WHEEL_RADIUS, fill_color="#4D4D4D", line_alpha=0),
+            Circle(x="x", y="y", radius="radius", fill_color="#4D4D4D", line_alpha=0),
         )
+        fig.add_glyph(  # which wheels are drawn smaller or left out, right of the contact label
+            self.car_note,
+            label_glyph(
+                x=X_RANGE[1] - 0.08, y=LABEL_STRIP[1], text_baseline="top", text_align="right",
+                text_color="#4D4D4D", text_font_style="italic",
+            ),
+        )  # fmt: skip
         fig.add_glyph(
             self.regions, MultiLine(xs="xs", ys="ys", line_color="colour", line_width="width")
         )
@@ -418,7 +418,7 @@ class SideView:
             if surface is None
             else profile_scene(result, collision, surface)
         )
-        outline = car_outline(collision, dive_car, surface)
+        outline = car_outline(collision, dive_car, surface, secant_reach(result))
         everything = {"frames": frames, "poses": poses, **shown, **outline, **scene}
         for name, data in everything.items():
             replace_data(getattr(self, name), data)
@@ -462,6 +462,11 @@ def contact_label(x: float, y: float, text: str) -> dict:
     """The `contact` source: the contact point [m], marked where it is, and its label, drawn
     in the strip below the ground (LABEL_STRIP)."""
     return {"x": [x], "y": [y], "text": [text]}
+
+
+def secant_reach(result) -> float:
+    """How far back the secant line is the car's bonnet at least: to the head contact [m]."""
+    return float(result.C_h) if result.head_contact else 0.0
 
 
 def secant_scene(result, d_b: float, tan_a: float) -> dict[str, dict]:

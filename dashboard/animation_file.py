@@ -18,11 +18,11 @@ from .animation import (
     FRAMES,
     PLAY_SECONDS,
     SEGMENT_POINTS,
-    WHEEL_RADIUS,
     X_RANGE,
     Y_RANGE,
     body_points,
     car_outline,
+    secant_reach,
     slowness,
 )
 from .style import CAR_FILL, CURRENT, OKABE_ITO
@@ -67,15 +67,19 @@ def animation_gif(
     canvas = Canvas()
     collision = path.collision
     frames, poses = body_points(path, collision.bonnet_height)
-    scene = car_outline(collision, dive_car, surface)
+    scene = car_outline(collision, dive_car, surface, secant_reach(path.result))
     font = text_font(15 * SCALE)
     background = Image.new("RGB", (canvas.width, canvas.height), "white")
     draw = ImageDraw.Draw(background)
     draw.line(canvas.xy([X_RANGE[0], X_RANGE[1]], [0.0, 0.0]), fill="#555555", width=2 * SCALE)
     car = scene["car"]
     draw.polygon(canvas.xy(car["x"], car["y"]), fill=CAR_FILL, outline="#4D4D4D", width=SCALE)
-    radius = WHEEL_RADIUS * canvas.per_metre
-    for x, y in canvas.xy(scene["wheels"]["x"], scene["wheels"]["y"]):
+    wheels = scene["wheels"]
+    for (x, y), radius in zip(
+        canvas.xy(wheels["x"], wheels["y"]),
+        np.multiply(wheels["radius"], canvas.per_metre),
+        strict=True,
+    ):
         draw.ellipse([x - radius, y - radius, x + radius, y + radius], fill="#4D4D4D")
     images = [caption_frame(background, caption, font)]
     head_radius = path.pedestrian.head_radius * canvas.per_metre

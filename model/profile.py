@@ -23,6 +23,8 @@ from functools import cached_property
 
 import numpy as np
 
+from .wheels import Wheels, wheel_problem
+
 REGIONS = ("bumper", "bonnet", "windscreen", "roof")
 """Names of profile segments, front to rear."""
 SECANT_REGION, NO_REGION = "secant", "none"
@@ -138,14 +140,17 @@ class CarProfile:
     """A car's side profile (see the module text for the frame and the rules).
 
     points: (n, 2) x, y [m]; segments: n − 1 names from REGIONS, or None to infer them from
-    the slopes (`infer_segments`). The x origin is moved to lie below P0. Raises
-    ProfileError for a profile that cannot be used.
+    the slopes (`infer_segments`); wheels: model.wheels.Wheels in the same frame as the
+    points, or None for a profile that gives none (then none are drawn). The x origin is
+    moved to lie below P0 (the wheels move with it). Raises ProfileError for a profile that
+    cannot be used.
     """
 
     points: np.ndarray
     segments: tuple[str, ...] | None = None
     name: str = "Custom profile"
     note: str = ""
+    wheels: Wheels | None = None
     p0_index: int = field(init=False)
 
     def __post_init__(self):
@@ -169,9 +174,19 @@ class CarProfile:
             i, j = crossing
             raise ProfileError(f"the profile crosses itself (segments {i + 1} and {j + 1})")
         _check_runs_rearwards(points, front[0])
-        points = points - [points[front[0], 0], 0.0]
+        shift = float(points[front[0], 0])
+        points = points - [shift, 0.0]
         points.setflags(write=False)
         object.__setattr__(self, "points", points)
+        if self.wheels is not None:
+            wheels = Wheels(
+                tuple((float(x) - shift, float(y)) for x, y in self.wheels.centres),
+                float(self.wheels.radius),
+            )
+            problem = wheel_problem(points, wheels, GROUND_TOLERANCE)
+            if problem is not None:
+                raise ProfileError(problem)
+            object.__setattr__(self, "wheels", wheels)
         object.__setattr__(self, "segments", names)
         object.__setattr__(self, "p0_index", front[0])
 
@@ -189,13 +204,18 @@ class CarProfile:
         )
 
     def to_dict(self) -> dict:
-        """name, note, points [[x, y], ...] [m] and segment names, for JSON."""
-        return {
+        """name, note, points [[x, y], ...] [m] and segment names, and the wheel centres
+        [[x, y], ...] and radius [m] if it gives them, for JSON."""
+        document = {
             "name": self.name,
             "note": self.note,
             "points": self.points.tolist(),
             "segments": list(self.segments),
         }
+        if self.wheels is not None:
+            document["wheel_centres"] = [list(centre) for centre in self.wheels.centres]
+            document["wheel_radius"] = self.wheels.radius
+        return document
 
     @property
     def bonnet_edge(self) -> np.ndarray:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 import re
 from functools import cache
 from pathlib import Path
@@ -17,6 +18,7 @@ from .export import csv_safe
 from .impact import check_profile
 from .profile import REGIONS, CarProfile, ProfileError
 from .shipped import PROFILES
+from .wheels import Wheels
 
 MAX_FILE_BYTES = 64 * 1024
 """Largest profile file accepted [bytes]."""
@@ -121,13 +123,50 @@ def _json_points(points) -> list[tuple[float, float]]:
     for number, point in enumerate(points, start=1):
         if not (isinstance(point, list) and len(point) == 2):
             raise ProfileError(f"point {number} is not an [x, y] pair of numbers in metres")
-        for value, axis in zip(point, "xy", strict=True):
-            if isinstance(value, bool) or not isinstance(value, int | float):
-                raise ProfileError(f"point {number}, {axis} is not a number in metres")
-            if isinstance(value, int) and abs(value) > 10**MAX_DIGITS:
-                raise ProfileError(f"point {number}, {axis} is far too large for metres")
-        pairs.append((float(point[0]), float(point[1])))
+        pairs.append(
+            tuple(_json_number(v, f"point {number}, {axis}") for v, axis in
+                  zip(point, "xy", strict=True))
+        )  # fmt: skip
     return pairs
+
+
+def _json_number(value, what: str) -> float:
+    """A JSON number [m]; ProfileError saying `what` it is otherwise."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ProfileError(f"{what} is not a number in metres")
+    if isinstance(value, int) and abs(value) > 10**MAX_DIGITS:
+        raise ProfileError(f"{what} is far too large for metres")
+    return float(value)
+
+
+def _wheel_number(value, what: str) -> float:
+    """A finite JSON number [m] of the wheels (CarProfile checks the points' finiteness)."""
+    number = _json_number(value, what)
+    if not math.isfinite(number):
+        raise ProfileError(f"{what} is not a finite number")
+    return number
+
+
+def _json_wheels(document: dict) -> Wheels | None:
+    """The optional "wheel_centres" [[x, y], ...] and "wheel_radius" [m] of a JSON profile
+    (both or neither), checked as numbers; CarProfile checks where they are."""
+    given = [key in document for key in ("wheel_centres", "wheel_radius")]
+    if not any(given):
+        return None
+    if not all(given):
+        raise ProfileError('give both "wheel_centres" and "wheel_radius" (metres), or neither')
+    centres = document["wheel_centres"]
+    if not isinstance(centres, list):
+        raise ProfileError('"wheel_centres" must be a list of [x, y] pairs in metres')
+    pairs = []
+    for number, centre in enumerate(centres, start=1):
+        if not (isinstance(centre, list) and len(centre) == 2):
+            raise ProfileError(f"wheel centre {number} is not an [x, y] pair of numbers in metres")
+        pairs.append(
+            tuple(_wheel_number(v, f"wheel centre {number}, {axis}") for v, axis in
+                  zip(centre, "xy", strict=True))
+        )  # fmt: skip
+    return Wheels(tuple(pairs), _wheel_number(document["wheel_radius"], '"wheel_radius"'))
 
 
 def _nesting(text: str) -> int:
@@ -144,8 +183,9 @@ def _nesting(text: str) -> int:
 
 
 def profile_from_json(data: bytes | str, name: str = "Uploaded profile") -> CarProfile:
-    """A profile from JSON: {"name", "note", "points": [[x, y], ...], "segments": [...]}
-    (segments optional, one name per segment)."""
+    """A profile from JSON: {"name", "note", "points": [[x, y], ...], "segments": [...],
+    "wheel_centres": [[x, y], ...], "wheel_radius": r} (segments optional, one name per
+    segment; the wheels optional, both fields or neither, in metres)."""
     text = _text(data)
     if _nesting(text) > MAX_NESTING:
         raise ProfileError(
@@ -175,6 +215,7 @@ def profile_from_json(data: bytes | str, name: str = "Uploaded profile") -> CarP
         None if segments is None else tuple(segments),
         name=labels["name"][:80],
         note=labels["note"][:2000],
+        wheels=_json_wheels(document),
     )
 
 
