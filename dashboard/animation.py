@@ -212,7 +212,7 @@ class SideView:
         self.clock = ColumnDataSource(data={"text": []}, name="clock")
         self.car = ColumnDataSource(data={"x": [], "y": []}, name="car")
         self.wheels = ColumnDataSource(data={"x": [], "y": [], "radius": []}, name="wheels")
-        self.car_note = ColumnDataSource(data={"text": []}, name="car-note")
+        self.car_note = ColumnDataSource(data={"x": [], "y": [], "text": []}, name="car-note")
         self.secant = ColumnDataSource(data={"x": [], "y": []}, name="secant")
         self.wrap = ColumnDataSource(data={"x": [], "y": []}, name="wrap")
         self.contact = ColumnDataSource(
@@ -323,12 +323,11 @@ class SideView:
             self.wheels,
             Circle(x="x", y="y", radius="radius", fill_color="#4D4D4D", line_alpha=0),
         )
-        fig.add_glyph(  # which wheels are drawn smaller or left out, right of the contact label
+        # a wheel drawn smaller or left out: marked at its axle, its note in the legend
+        car_note = fig.add_glyph(
             self.car_note,
-            label_glyph(
-                x=X_RANGE[1] - 0.08, y=LABEL_STRIP[1], text_baseline="top", text_align="right",
-                text_color="#4D4D4D", text_font_style="italic",
-            ),
+            Scatter(x="x", y="y", marker="triangle", size=13, fill_color="#4D4D4D",
+                    line_color="white"),
         )  # fmt: skip
         fig.add_glyph(
             self.regions, MultiLine(xs="xs", ys="ys", line_color="colour", line_width="width")
@@ -397,6 +396,7 @@ class SideView:
                 ("secant line (bonnet, straightened)", secant),
                 ("wrap-around distance", wrap),
                 ("head centre path", trace),
+                ({"field": "text"}, car_note),
             ],
         )
         return fig

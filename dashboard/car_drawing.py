@@ -6,7 +6,7 @@ to the head contact point at least, with wheels where the dive car's front overh
 wheelbase put them. On a car profile it is the profile, with the wheels the profile gives (a
 profile that gives none has none). A wheel is drawn only where it fits under the car's outline
 (model/wheels.py): smaller if it must, down to MIN_WHEEL_SHARE of its radius, else not at all;
-`DrawnCar.note` says so.
+`DrawnCar.notes` say so, for the side view's legend.
 """
 
 from __future__ import annotations
@@ -38,22 +38,27 @@ TAIL_ROOM = 0.35
 class DrawnCar:
     """outline: the closed polygon of the car's body (n, 2); top: its surface from the front
     to the rear (m, 2), which the wheels stay under; wheels: (x, y, radius) of each drawn
-    wheel; note: one line saying which wheels are drawn smaller or not at all, or ''. [m]"""
+    wheel; notes: (axle x, one line) for each wheel drawn smaller or left out. [m]"""
 
     outline: np.ndarray
     top: np.ndarray
     wheels: tuple[tuple[float, float, float], ...]
-    note: str
+    notes: tuple[tuple[float, str], ...] = ()
 
     def sources(self) -> dict[str, dict]:
-        """The side view's `car`, `wheels` and `car_note` columns."""
+        """The side view's `car`, `wheels` and `car_note` columns (a note is marked at its
+        axle, on the ground)."""
         return {
             "car": {"x": self.outline[:, 0].tolist(), "y": self.outline[:, 1].tolist()},
             "wheels": {
                 name: [wheel[k] for wheel in self.wheels]
                 for k, name in enumerate(("x", "y", "radius"))
             },
-            "car_note": {"text": [self.note] if self.note else []},
+            "car_note": {
+                "x": [x for x, _ in self.notes],
+                "y": [0.0] * len(self.notes),
+                "text": [text for _, text in self.notes],
+            },
         }
 
 
@@ -85,36 +90,32 @@ def secant_car(
     top = secant_top(bonnet_height, tan_alpha, contact_x, overhang + wheelbase)
     outline = np.vstack([top, top[:1]])
     wanted = Wheels(((overhang, WHEEL_RADIUS), (overhang + wheelbase, WHEEL_RADIUS)), WHEEL_RADIUS)
-    wheels, note = fitted_wheels(top, wanted)
-    return DrawnCar(outline, top, wheels, note)
+    return DrawnCar(outline, top, *fitted_wheels(top, wanted))
 
 
 def profile_car(points: np.ndarray, wheels: Wheels | None) -> DrawnCar:
     """A car profile whose (dived) `points` (n, 2) [m] are in display coordinates, closed down
-    to sill height, with the profile's `wheels` (None: none, and the note says so)."""
+    to sill height, with the profile's `wheels` (None: none)."""
     x, y = points[:, 0], points[:, 1]
     closing = [(x[-1], 0.30), (x[0], min(y[0], 0.22))]
     outline = np.vstack([points, closing])
     if wheels is None:
-        return DrawnCar(outline, points, (), "no wheels drawn: the profile gives none")
-    drawn, note = fitted_wheels(points, wheels)
-    return DrawnCar(outline, points, drawn, note)
+        return DrawnCar(outline, points, ())
+    return DrawnCar(outline, points, *fitted_wheels(points, wheels))
 
 
-def fitted_wheels(top: np.ndarray, wanted: Wheels) -> tuple[tuple, str]:
+def fitted_wheels(top: np.ndarray, wanted: Wheels) -> tuple[tuple, tuple]:
     """The `wanted` wheels that fit under `top` (each at its own x and lowest point, as
     large as `room` allows up to its radius, at least MIN_WHEEL_SHARE of it), as
-    (x, y, radius) [m], and the note on those drawn smaller or left out."""
+    (x, y, radius) [m], and the notes (x, line) on those drawn smaller or left out."""
     names = ("front wheel", "rear wheel") if len(wanted.centres) == 2 else ("wheel",)
     drawn, notes = [], []
     for name, (x, bottom) in zip(names, wanted.bottoms, strict=True):
         radius = room(top, x, bottom, wanted.radius, WHEEL_CLEARANCE)
         if radius < MIN_WHEEL_SHARE * wanted.radius:
-            notes.append(f"{name} left out: no room under the car")
+            notes.append((float(x), f"{name} left out: no room"))
             continue
         drawn.append((float(x), float(bottom + radius), float(radius)))
         if radius < wanted.radius:
-            notes.append(
-                f"{name} drawn at {radius:.2f} m radius, not {wanted.radius:.2f} m, to fit"
-            )
-    return tuple(drawn), "; ".join(notes)
+            notes.append((float(x), f"{name} smaller (r {radius:.2f} m), to fit"))
+    return tuple(drawn), tuple(notes)

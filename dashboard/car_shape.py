@@ -236,10 +236,16 @@ class CarShape(param.Parameterized):
             self.model.param.update(before)
             self._say(f"⚠ {html.escape(filename)}: the model cannot use this car profile")
             return
+        wheels = profile.wheels
         self._say(
             f"✔ {html.escape(filename)}: {len(profile.points)} points, bonnet edge "
             f"{profile.bonnet_height:.2f} m; regions named "
-            f"{html.escape(', '.join(dict.fromkeys(profile.segments)))}"
+            f"{html.escape(', '.join(dict.fromkeys(profile.segments)))}; "
+            + (
+                "no wheel centres given, so no wheels drawn"
+                if wheels is None
+                else f"{len(wheels.centres)} wheel(s) of {wheels.radius:.2f} m radius"
+            )
         )
 
     def reset(self) -> None:
