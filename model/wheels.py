@@ -24,8 +24,8 @@ _BISECTIONS = 60
 
 @dataclass(frozen=True)
 class Wheels:
-    """Wheel centres (n, 2) x, y [m] in the frame of the outline they belong to, front to rear,
-    and their common radius [m]."""
+    """The (x, y) centres [m] of a car's wheels, front to rear, in the frame of the outline
+    they belong to, and their common radius [m]."""
 
     centres: tuple[tuple[float, float], ...]
     radius: float

@@ -1,6 +1,8 @@
 """Wheels under a car's outline (model/wheels.py) and a profile's own wheels in its JSON."""
 
 import json
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -125,3 +127,16 @@ def test_good_wheel_fields_are_taken():
     fields = {"wheel_centres": [[0.8, 0.3], [2.9, 0.3]], "wheel_radius": 0.3}
     profile = read_profile(json.dumps(CAR | fields).encode(), "car.json")
     assert profile.wheels == Wheels(((0.8, 0.3), (2.9, 0.3)), 0.3)
+
+
+def test_the_cli_refuses_a_profile_with_bad_wheels_in_one_line(tmp_path):
+    path = tmp_path / "car.json"
+    path.write_text(json.dumps(CAR | {"wheel_centres": [[0.8, 0.6]], "wheel_radius": 0.3}))
+    done = subprocess.run(
+        [sys.executable, "-m", "model", "solve", "--profile", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 2
+    assert done.stderr.count("\n") == 1 and "wheel 1 (centre x = 0.8 m) sticks" in done.stderr
