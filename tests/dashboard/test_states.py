@@ -164,6 +164,7 @@ INVARIANTS = {
     "plots": "the four plots show the library's curves, marker and pins",
     "bands": "the Monte Carlo bands are drawn in the display unit and mode, or not at all",
     "animation": "the animation frames are the library's trajectory",
+    "wheels": "the drawn wheels are the modelled car's, under its surface and on the ground",
     "evidence": "the evidence boxes hold what the reconstruction uses, or it says why not",
     "url_rounding": "URL values are written at their widget's step",
     "url": "the URL opened in a new session gives the same inputs, unit, mode and car shape",
@@ -468,6 +469,7 @@ class DashboardStates(RuleBasedStateMachine):
         self.check("plots", self.plots_match)
         self.check("bands", self.bands_match)
         self.check("animation", self.animation_matches)
+        self.check("wheels", self.wheels_fit)
         self.check("evidence", self.evidence_matches)
         self.check("url_rounding", self.url_rounded)
 
@@ -648,6 +650,24 @@ class DashboardStates(RuleBasedStateMachine):
             assert nan_equal(frames[column], values), (column, self.where())
         assert slider.start == 0 and slider.end == max(path.time.size - 1, 1), self.where()
         assert slider.start <= slider.value <= slider.end, (slider.value, self.where())
+
+    def wheels_fit(self):
+        view, model = self.board.side_view, self.board.model
+        car = np.stack([view.car.data["x"], view.car.data["y"]], axis=1)
+        profile = model.profile
+        if profile is None:  # the schematic car: its surface from the bonnet edge to the tail
+            top, axles = car[2:-1], {model.overhang, model.overhang + model.wheelbase}
+        else:
+            top = car[profile.p0_index : len(profile.points)]
+            axles = {x for x, _ in profile.wheels.centres} if profile.wheels else set()
+        wheels = view.wheels.data
+        assert set(wheels["x"]) <= axles, (wheels["x"], axles, self.where())
+        angle = np.linspace(0, 2 * np.pi, 720, endpoint=False)
+        for x, y, radius in zip(wheels["x"], wheels["y"], wheels["radius"], strict=True):
+            px, py = x + radius * np.cos(angle), y + radius * np.sin(angle)
+            assert py.min() >= -1e-9, (x, y, radius, self.where())
+            surface = np.interp(px, top[:, 0], top[:, 1], left=np.nan, right=np.nan)
+            assert np.all(py <= surface), (x, y, radius, self.where())
 
     def evidence_matches(self):
         tab = self.board.reconstruction
