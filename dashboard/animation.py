@@ -156,7 +156,7 @@ def clock_text(time: float, total: float, path: Trajectory) -> str:
 
 
 def car_outline(
-    c: Collision, dive_car: DiveCar, surface: ProfileSurface | None, contact_x: float = 0.0
+    c: Collision, dive_car: DiveCar, surface: ProfileSurface | None, contact_x: float
 ) -> dict:
     """The car in display coordinates [m] (dashboard/car_drawing.py): a schematic car whose
     bonnet top is the secant line back to `contact_x` [m] at least, its wheels placed by
