@@ -18,18 +18,24 @@ from .profile_contact import ProfileSurface
 from .solution import CONTACT, PER_SPEED, evaluate
 
 SCALAR_INPUTS = ("orientation", "impact_assumption", "dive", "profile", "contact")
+DEFAULT_INPUTS = ImpactModel().inputs()
+"""Every input of a default ImpactModel: those a batch is not given (built once, not at each
+batch, since building a model costs more than a small batch)."""
 
 
-def batch_collision(inputs: dict, size: int) -> Collision:
-    """A Collision whose fields are arrays of `size` rows, from ImpactModel inputs."""
-    values = {**ImpactModel().inputs(), **inputs}
+def batch_collision(inputs: dict, size: int | None) -> Collision:
+    """A Collision whose fields are arrays of `size` rows, from ImpactModel inputs; with
+    `size` None, one collision of scalars, as `ImpactModel.collision()` gives it."""
+    values = {**DEFAULT_INPUTS, **inputs}
     for name in SCALAR_INPUTS:
         if np.ndim(values[name]) != 0:
             raise ValueError(f"{name} must be one value for the whole batch")
 
     def column(name):
         value = values[name]
-        return None if value is None else np.broadcast_to(np.asarray(value, float), (size,))
+        if value is None or size is None:
+            return value if value is None else float(value)
+        return np.broadcast_to(np.asarray(value, float), (size,))
 
     pedestrian = pedestrian_from_stature(
         column("pedestrian_height"),

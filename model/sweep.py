@@ -12,9 +12,10 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from .batch import solve_batch
+from .batch import batch_collision, solve_batch
 from .impact import INPUT_UNITS, ImpactModel
-from .solution import CONTACT, PER_SPEED, ImpactCurves
+from .profile_contact import ProfileSurface
+from .solution import CONTACT, PER_SPEED, ImpactCurves, explain
 
 SWEEPABLE = tuple(INPUT_UNITS)
 """The inputs a sweep can run over: every numeric input of ImpactModel."""
@@ -91,15 +92,19 @@ def sweep(inputs: dict, name: str, values) -> Sweep:
 
 def _warnings(inputs: dict, name: str, values: np.ndarray, status: np.ndarray) -> list[str]:
     """One sentence per status other than head contact: at how many values, over which
-    span, and why (the words of `solve()` at the first such value)."""
+    span, and why (the words of `solve()` at the first such value: `explain` of that one
+    collision, without building a model)."""
     sentences = []
     unit = INPUT_UNITS[name]
+    profile, speed = inputs.get("profile"), np.array([inputs["impact_speed"]], float)
+    surface = None if profile is None else ProfileSurface(profile, inputs.get("contact", "centre"))
     for kind in dict.fromkeys(status[status != CONTACT]):  # in order of first appearance
         where = status == kind
         first = float(values[where][0])
         low, high = values[where].min(), values[where].max()
         span = f"{low:.4g} {unit}" if low == high else f"{low:.4g} to {high:.4g} {unit}"
-        why = ImpactModel(**{**inputs, name: first}).solve().warnings
+        collision = batch_collision({**inputs, name: first}, None)
+        why = explain(collision, speed, np.array([kind]), surface)
         reason = f" At {name} = {first:.4g} {unit}: {why[0]}" if why else ""
         sentences.append(
             f"No head-contact outputs at {int(where.sum())} of {values.size} values of "

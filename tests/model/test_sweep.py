@@ -93,3 +93,18 @@ def test_no_sweep_over_what_a_profile_sets():
     model = ImpactModel(profile=load_profile("suv"))
     with pytest.raises(ValueError, match="cannot sweep bonnet_height with a car profile"):
         model.sweep("bonnet_height", [0.7, 0.8])
+
+
+@settings(max_examples=60)
+@given(sweeps())
+def test_each_warning_gives_solves_reason_at_the_first_value_of_its_status(case):
+    """The reasons are found without building a model at each value (the sweep's speed-up):
+    they are still solve()'s words at the first value of each status."""
+    inputs, name, values = case
+    swept = ImpactModel(**inputs).sweep(name, values)
+    kinds = list(dict.fromkeys(s for s in swept.status if s != "contact"))
+    assert len(swept.warnings) == len(kinds)
+    for kind, sentence in zip(kinds, swept.warnings, strict=True):
+        first = values[list(swept.status).index(kind)]
+        why = ImpactModel(**{**inputs, name: first}).solve().warnings
+        assert sentence.endswith(f": {why[0]}" if why else ")."), (kind, sentence, why)
