@@ -247,7 +247,12 @@ class Controls:
         self.car_shape.reset()
         self.preset.value = DEFAULT_PRESET
 
-    def panel(self, unit_switch, wrap_switch, bands, buttons, deferred: Deferred) -> pn.Column:
+    def panel(
+        self, unit_switch, wrap_switch, x_axis, bands, buttons, deferred: Deferred
+    ) -> pn.Column:
+        """The side bar's inputs, then the display switches, the plots' x-axis (a widget
+        and its note), the bands and the `buttons`."""
+
         def help_of(name: str) -> pn.Row:
             return with_help(self.sliders[name], name)
 
@@ -294,6 +299,7 @@ class Controls:
             advanced,
             pn.Row(pn.pane.HTML("Speed unit", margin=(8, 10)), unit_switch),
             pn.Row(pn.pane.HTML("Wrap-around", margin=(8, 10)), wrap_switch),
+            *x_axis,
             bands,
             *buttons,
             sizing_mode="stretch_width",

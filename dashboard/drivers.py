@@ -30,17 +30,33 @@ from model.sensitivity import (
     sensitivity_steps,
 )
 from model.solution import OUTPUT_DESCRIPTIONS, OUTPUT_UNITS
-from model.statures import KMH_PER_MS, PROTOCOL_SPEED, StaturesTable, statures_table
+from model.statures import PROTOCOL_SPEED, StaturesTable, statures_table
 
 from .jobs import Job
 from .reconstruction import OUT_OF_DATE
 from .style import OKABE_ITO, add_legend, label_glyph, style_figure
+from .units import DEFAULT_UNIT, SPEED_UNITS, speed_in
 
-OUTPUT_CHOICES = {
-    f"{name} ({OUTPUT_UNITS[name]}): {OUTPUT_DESCRIPTIONS[name]}": name
-    for name in SENSITIVITY_OUTPUTS
-}
-"""The outputs a tornado can be drawn for, labelled with unit and meaning."""
+
+def shown_unit(unit: str, speed_unit: str) -> str:
+    """The unit a quantity in `unit` is shown in: a speed in the display unit."""
+    return speed_unit if unit == "m/s" else unit
+
+
+def shown_value(value, unit: str, speed_unit: str):
+    """A value (or array) in `unit` as shown: a speed [m/s] in the display unit."""
+    return speed_in(value, speed_unit) if unit == "m/s" else value
+
+
+def output_choices(speed_unit: str = DEFAULT_UNIT) -> dict:
+    """The outputs a tornado can be drawn for, labelled with their unit as shown (speeds in
+    the display unit) and meaning."""
+    return {
+        f"{name} ({shown_unit(OUTPUT_UNITS[name], speed_unit)}): {OUTPUT_DESCRIPTIONS[name]}": name
+        for name in SENSITIVITY_OUTPUTS
+    }
+
+
 DEFAULT_OUTPUT = "C_h"
 SPAN = f"{RELATIVE_SPAN:.0%}".replace("%", " %")
 """The span of every input, as the tab writes it: '10 %'."""
@@ -69,21 +85,27 @@ def input_label(name: str) -> str:
     return ImpactModel.param[name].label.rsplit(" (", 1)[0]
 
 
-def tornado_columns(ranked: Sensitivity) -> dict:
+def tornado_columns(ranked: Sensitivity, speed_unit: str = DEFAULT_UNIT) -> dict:
     """Columns of the tornado's source, largest change at the top: the change of the output
-    at each end of the input's span [output unit], the tick label (with the elasticity),
-    and the hover texts with units."""
-    unit = OUTPUT_UNITS[ranked.output]
+    at each end of the input's span [output unit; a speed in `speed_unit`], the tick label
+    (with the elasticity), and the hover texts with units."""
+    output_unit = OUTPUT_UNITS[ranked.output]
+    unit = shown_unit(output_unit, speed_unit)
+
+    def out(value):
+        return shown_value(value, output_unit, speed_unit)
+
     rows = ranked.rows[::-1]  # Bokeh's categorical axis runs bottom to top
     labels, low, high, ends, at, elasticity = [], [], [], [], [], []
     for row in rows:
         shown = "—" if math.isnan(row.elasticity) else f"{row.elasticity:.2g}"
         labels.append(f"{input_label(row.input)}   e = {shown}")
-        low.append(row.output_at_low - ranked.value)
-        high.append(row.output_at_high - ranked.value)
+        low.append(out(row.output_at_low - ranked.value))
+        high.append(out(row.output_at_high - ranked.value))
         input_unit = INPUT_UNITS[row.input]
-        ends.append(f"{row.low_value:.4g} → {row.high_value:.4g} {input_unit}")
-        at.append(f"{_number(row.output_at_low)} → {_number(row.output_at_high)} {unit}")
+        ends_at = [shown_value(v, input_unit, speed_unit) for v in (row.low_value, row.high_value)]
+        ends.append(f"{ends_at[0]:.4g} → {ends_at[1]:.4g} {shown_unit(input_unit, speed_unit)}")
+        at.append(f"{_number(out(row.output_at_low))} → {_number(out(row.output_at_high))} {unit}")
         elasticity.append(shown)
     return {
         "label": labels,
@@ -100,14 +122,25 @@ def _number(value: float) -> str:
     return "—" if math.isnan(value) else f"{value:.4g}"
 
 
-def tornado_title(ranked: Sensitivity) -> str:
-    unit = OUTPUT_UNITS[ranked.output]
-    now = "no head contact" if math.isnan(ranked.value) else f"{ranked.value:.4g} {unit}"
+def tornado_title(ranked: Sensitivity, speed_unit: str = DEFAULT_UNIT) -> str:
+    output_unit = OUTPUT_UNITS[ranked.output]
+    unit, value = (
+        shown_unit(output_unit, speed_unit),
+        shown_value(ranked.value, output_unit, speed_unit),
+    )
+    now = "no head contact" if math.isnan(value) else f"{value:.4g} {unit}"
     return f"{ranked.output} = {now} now"
 
 
-def statures_html(table: StaturesTable) -> str:
-    """The statures table with units (t_hc in ms), the fit, warnings and the model's note."""
+def protocol_speed(speed_unit: str) -> str:
+    """The test protocols' impact speed as shown: '40 km/h', '11.1 m/s'."""
+    value = float(speed_in(PROTOCOL_SPEED, speed_unit))
+    return f"{value:.0f} {speed_unit}" if speed_unit == "km/h" else f"{value:.1f} {speed_unit}"
+
+
+def statures_html(table: StaturesTable, speed_unit: str = DEFAULT_UNIT) -> str:
+    """The statures table with units (t_hc in ms), the fit, warnings and the model's note;
+    the impact speed in the display unit."""
     head = (
         "<tr><th>Stature</th><th title='height'>P<sub>h</sub> (m)</th>"
         "<th title='mass'>M<sub>p</sub> (kg)</th><th>t<sub>hc</sub> (ms)</th>"
@@ -125,8 +158,9 @@ def statures_html(table: StaturesTable) -> str:
             f"<td>{row['pedestrian_height']:.3f}</td><td>{row['pedestrian_mass']:.1f}</td>"
             f"<td>{t_hc}</td><td>{wad}</td><td>{region}</td></tr>"
         )
-    speed = table.impact_speed
-    caption = f"Struck at {speed * KMH_PER_MS:.0f} km/h ({speed:.2f} m/s) by the side bar's car."
+    speed = float(speed_in(table.impact_speed, speed_unit))
+    places = 0 if speed_unit == "km/h" else 2
+    caption = f"Struck at {speed:.{places}f} {speed_unit} by the side bar's car."
     fit = table.fit
     line = (
         "No line: fewer than two statures have head contact."
@@ -184,6 +218,9 @@ class DriversTab(param.Parameterized):
     output = param.Selector(
         default=DEFAULT_OUTPUT, objects=list(SENSITIVITY_OUTPUTS), doc="Output of the tornado"
     )
+    unit = param.Selector(
+        default=DEFAULT_UNIT, objects=list(SPEED_UNITS), doc="Speed unit shown (the side bar's)"
+    )
 
     def __init__(self, model: ImpactModel, **params):
         super().__init__(**params)
@@ -210,6 +247,8 @@ class DriversTab(param.Parameterized):
         self.tornado_pane = pn.pane.Bokeh(self.tornado_figure, sizing_mode="stretch_both")
         self.statures_figure = self._statures_figure()
         self.param.watch(lambda *_: self.update(), "output")
+        self.choose = None  # the output's Select, once the tab is built
+        self.param.watch(self._unit_changed, "unit")
 
     # --- updating --------------------------------------------------------------------------
     def show(self, shown: bool) -> None:
@@ -244,9 +283,19 @@ class DriversTab(param.Parameterized):
             self._failed,
         )
 
+    def _unit_changed(self, *_events) -> None:
+        """Show what is computed in the new unit (nothing to recompute)."""
+        if self.ranked is not None:
+            self._show_ranked(self.ranked, self._ranked_key)
+        if self.table is not None:
+            self.statures.object = statures_html(self.table, self.unit)
+        self.statures_figure.title.text = self._statures_title()
+        if self.choose is not None:  # built with the tab (deferred)
+            self.choose.options = output_choices(self.unit)
+
     def _show_ranked(self, ranked: Sensitivity, key) -> None:
         self.ranked, self._ranked_key, self._pending_key = ranked, key, None
-        columns = tornado_columns(ranked)
+        columns = tornado_columns(ranked, self.unit)
         fig = self.tornado_figure
         fig.y_range.factors = columns["label"]
         extent = max(
@@ -255,8 +304,8 @@ class DriversTab(param.Parameterized):
         extent = extent if extent > 0 else 1.0
         fig.x_range.update(start=-1.15 * extent, end=1.15 * extent)
         self.tornado.data = columns
-        unit = OUTPUT_UNITS[ranked.output]
-        fig.title.text = tornado_title(ranked)
+        unit = shown_unit(OUTPUT_UNITS[ranked.output], self.unit)
+        fig.title.text = tornado_title(ranked, self.unit)
         fig.xaxis.axis_label = f"change of {ranked.output} ({unit}), inputs ±{SPAN}"
         self.tornado_pane.styles = UP_TO_DATE
         self.status.object = (
@@ -285,7 +334,7 @@ class DriversTab(param.Parameterized):
         )
         fig.x_range.update(start=x_start, end=x_end)
         fig.y_range.update(start=y_start, end=y_end)
-        self.statures.object = statures_html(self.table)
+        self.statures.object = statures_html(self.table, self.unit)
 
     # --- downloads -------------------------------------------------------------------------
     def sensitivity_csv(self) -> str:
@@ -335,10 +384,12 @@ class DriversTab(param.Parameterized):
         style_figure(fig)
         return fig
 
+    def _statures_title(self) -> str:
+        return f"t_hc against WAD at {protocol_speed(self.unit)}"
+
     def _statures_figure(self):
-        speed = f"{PROTOCOL_SPEED * KMH_PER_MS:.0f} km/h"
         fig = figure(
-            title=f"t_hc against WAD at {speed}",
+            title=self._statures_title(),
             x_range=Range1d(0, 1),
             y_range=Range1d(0, 1),
             height=260,
@@ -364,8 +415,8 @@ class DriversTab(param.Parameterized):
 
     def panel(self) -> pn.Row:
         """The tab's content: the tornado on the left, the statures on the right."""
-        choose = pn.widgets.Select.from_param(
-            self.param.output, options=OUTPUT_CHOICES, name="Output ranked", width=300
+        choose = self.choose = pn.widgets.Select.from_param(
+            self.param.output, options=output_choices(self.unit), name="Output ranked", width=300
         )
         downloads = {
             "sensitivity": pn.widgets.FileDownload(

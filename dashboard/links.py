@@ -18,7 +18,9 @@ from urllib.parse import parse_qsl, urlencode
 from model import ImpactModel
 from model.impact import INPUT_UNITS, Quantity
 from model.presets import car_presets, preset_inputs
+from model.sensitivity import SENSITIVITY_OUTPUTS
 
+from .drivers import DEFAULT_OUTPUT
 from .page import PRESENTING_KEY
 from .plots import WRAP_MODES
 from .scenarios import SCENARIOS
@@ -26,6 +28,7 @@ from .steps import INPUT_STEPS, SPEED_STEP, decimals, round_to_step, slider_rang
 from .style import TEXT_STEPS
 from .units import DEFAULT_UNIT, SPEED_UNITS, speed_from, speed_in
 from .variability import Variability
+from .xaxis import SPEED_AXIS, X_AXES
 
 MAX_KEYS = 60
 """More keys than this and the link is not read at all (there are fewer than 40 settings)."""
@@ -58,8 +61,11 @@ class LinkState:
     scenario: str | None = None
     """A comparison of dashboard/scenarios.py: its pins and inputs, before the rest."""
     display: dict = field(default_factory=dict)
-    """`speed_unit`, `wrap_mode`, `presenting` and `text_step` of the Dashboard (the last two
-    may be left out when writing: not presenting, the smallest text)."""
+    """`speed_unit`, `wrap_mode`, `presenting`, `text_step` and `x_axis` of the Dashboard
+    (the last three may be left out when writing: not presenting, the smallest text, the
+    plots against impact speed)."""
+    tornado: str | None = None
+    """The output of the What-drives-it tab's tornado (dashboard/drivers.py)."""
     bands: dict = field(default_factory=dict)
     """`show`, `who`, `samples`, `seed` of the bands."""
     rejected: list[str] = field(default_factory=list)
@@ -162,6 +168,10 @@ def _read_pair(link: LinkState, key: str, value: str, car_names: list[str]) -> N
     elif key == "text":
         steps = [str(step) for step in range(len(TEXT_STEPS))]
         link.display["text_step"] = int(_choice(value, steps))
+    elif key == "x":
+        link.display["x_axis"] = _choice(value, list(X_AXES))
+    elif key == "drives_output":
+        link.tornado = _choice(value, list(SENSITIVITY_OUTPUTS))
     elif key == "bands":
         link.bands["show"] = _boolean(value)
     elif key == "bands_who":
@@ -230,6 +240,10 @@ def write_link(state: LinkState, default_preset: str, default_car: str) -> str:
         pairs.append((PRESENTING_KEY, "true"))
     if state.display.get("text_step", 0):
         pairs.append(("text", str(state.display["text_step"])))
+    if state.display.get("x_axis", SPEED_AXIS) != SPEED_AXIS:
+        pairs.append(("x", state.display["x_axis"]))
+    if state.tornado not in (None, DEFAULT_OUTPUT):
+        pairs.append(("drives_output", state.tornado))
     for name in BAND_OPTIONS:
         value = state.bands[name]
         if value != Variability.param[name].default:

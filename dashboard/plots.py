@@ -1,4 +1,5 @@
-"""The four live plots against impact speed, fed by ColumnDataSources updated in place."""
+"""The four live plots against impact speed (or another input: dashboard/xaxis.py), fed by
+ColumnDataSources updated in place."""
 
 from __future__ import annotations
 
@@ -30,6 +31,7 @@ from model.solution import CAR_STOPPED, CONTACT, NO_CONTACT, OUTSIDE_MODEL
 from model.uncertainty import Bands
 
 from .sources import replace_data
+from .steps import INPUT_STEPS, SPEED_STEP, decimals
 from .style import (
     CURRENT,
     FONT,
@@ -41,6 +43,7 @@ from .style import (
     style_figure,
 )
 from .units import speed_in
+from .xaxis import SPEED_AXIS, X_AXES, x_title, x_unit, x_values
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
 HEAD_TEST_ZONES = (1.0, 1.5, 1.7, 2.1)
@@ -76,9 +79,10 @@ def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
 
 
 def curve_columns(curves: ImpactCurves, unit: str, mode: str) -> dict:
-    """Columns of a curve source: speed in the display unit and one column per plot."""
+    """Columns of a curve source: the x values (`x_values`: speed in the display unit, or
+    the swept input's values) in the column named "speed", and one column per plot."""
     return {
-        "speed": speed_in(curves.impact_speed, unit),
+        "speed": x_values(curves, unit),
         "C_h": curves.C_h,
         "t_hc": curves.t_hc,
         "V_t_ratio": curves.V_t_ratio,
@@ -115,8 +119,8 @@ def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
 
 
 def no_contact_bands(curves: ImpactCurves, unit: str) -> dict:
-    """Speed intervals without a valid head contact, as vstrip edges in the display unit."""
-    speed = speed_in(curves.impact_speed, unit)
+    """Intervals of x without a valid head contact, as vstrip edges in the x unit."""
+    speed = x_values(curves, unit)
     bad = ~curves.head_contact
     if not bad.any():
         return {"x0": [], "x1": []}
@@ -127,9 +131,9 @@ def no_contact_bands(curves: ImpactCurves, unit: str) -> dict:
 
 
 def region_bands(curves: ImpactCurves, unit: str) -> dict:
-    """Speed intervals by struck region of a car profile (none on the secant line), as
-    vstrip edges in the display unit with each region's colour and name."""
-    speed = speed_in(curves.impact_speed, unit)
+    """Intervals of x by struck region of a car profile (none on the secant line), as
+    vstrip edges in the x unit with each region's colour and name."""
+    speed = x_values(curves, unit)
     region = np.where(np.isin(curves.region, list(REGION_COLOURS)), curves.region, "")
     change = np.nonzero(region[1:] != region[:-1])[0] + 1
     starts, stops = np.concatenate([[0], change]), np.concatenate([change, [region.size]]) - 1
@@ -157,7 +161,7 @@ EMPTY_NOTES = {
 def empty_note(curves: ImpactCurves) -> str:
     """Why the curves have no head contact at any speed, in a few words for the plots: the
     status all speeds share (bonnet edge above the c.g. named as such), else no contact."""
-    if curves.h <= 0:
+    if np.all(np.asarray(curves.h) <= 0):
         return "Bonnet edge above the c.g.: outside the model"
     statuses = set(curves.status.tolist()) - {CONTACT}
     if len(statuses) != 1:
@@ -166,10 +170,10 @@ def empty_note(curves: ImpactCurves) -> str:
 
 
 def extent_columns(curves: ImpactCurves, reference: ImpactCurves, unit: str, mode: str) -> dict:
-    """Two points spanning the speeds of `curves` and, per plot, the lowest and highest value
-    of `reference` (curves with head contact): the plots' y ranges fit them when the curves
-    themselves hold no number, so that an empty plot keeps its axes."""
-    low, high = speed_in(curves.impact_speed[[0, -1]], unit)
+    """Two points spanning the x values of `curves` and, per plot, the lowest and highest
+    value of `reference` (curves with head contact): the plots' y ranges fit them when the
+    curves themselves hold no number, so that an empty plot keeps its axes."""
+    low, high = x_values(curves, unit)[[0, -1]]
     values = curve_columns(reference, unit, mode)
     return {
         "speed": [float(low), float(high)],
@@ -227,6 +231,7 @@ class CurvePlots:
         self.legends = []
         self._region_strips = {}
         self._reference = None  # the last curves with head contact
+        self.axis = SPEED_AXIS  # the input the curves run over (dashboard/xaxis.py)
         for spec in PLOTS:
             self.figures[spec.key] = self._figure(spec, height)
 
@@ -337,10 +342,19 @@ class CurvePlots:
         return fig
 
     def show(
-        self, curves: ImpactCurves, result: ImpactResult, unit: str, mode: str, stature: float
+        self,
+        curves: ImpactCurves,
+        result: ImpactResult,
+        unit: str,
+        mode: str,
+        stature: float,
+        axis: str = SPEED_AXIS,
+        at: float | None = None,
     ) -> None:
         """Put a new curve, bands and marker on every plot (call inside pn.io.hold);
-        `stature` [m] places the head-test zones in ratio mode."""
+        `stature` [m] places the head-test zones in ratio mode; the curves run over `axis`
+        (dashboard/xaxis.py), the marker at x = `at` (default: the result's speed)."""
+        self.axis = axis
         columns = curve_columns(curves, unit, mode)
         replace_data(self.curve, columns)
         replace_data(self.bands, no_contact_bands(curves, unit))
@@ -353,8 +367,8 @@ class CurvePlots:
         note = empty_note(curves)
         for key, label in self.notes.items():
             label.update(text=note, visible=not np.isfinite(columns[key]).any())
-        self.show_marker(result, unit, mode)
-        low, high = speed_in(curves.impact_speed[[0, -1]], unit)
+        self.show_marker(result, unit, mode, at)
+        low, high = x_values(curves, unit)[[0, -1]]
         zones = zone_lines(mode, stature)
         replace_data(self.zones, zones)
         self.zone_ticks.ticks = zones["y"]
@@ -362,10 +376,12 @@ class CurvePlots:
         self._label(unit, mode)
         self._show_legend_items()
 
-    def show_marker(self, result: ImpactResult, unit: str, mode: str) -> None:
-        """Mark the current speed on every plot that has a value there (none without head
-        contact)."""
-        speed = float(speed_in(result.impact_speed, unit))
+    def show_marker(
+        self, result: ImpactResult, unit: str, mode: str, at: float | None = None
+    ) -> None:
+        """Mark the current inputs, at x = `at` (default: the result's speed in the display
+        unit), on every plot that has a value there (none without head contact)."""
+        speed = float(speed_in(result.impact_speed, unit)) if at is None else at
         data = {
             "speed": [speed],
             "C_h": [result.C_h],
@@ -403,12 +419,15 @@ class CurvePlots:
             show_drawn_items(legend)
 
     def _label(self, unit: str, mode: str) -> None:
+        x_name, x_shown = X_AXES[self.axis].lower(), x_unit(self.axis, unit)
+        x_digits = decimals(SPEED_STEP if self.axis == SPEED_AXIS else INPUT_STEPS[self.axis])
+        x_format = f"@speed{{0.{'0' * x_digits}}}" if x_digits else "@speed{0}"
         for key, fig in self.figures.items():
-            fig.xaxis.axis_label = f"Impact speed ({unit})"
+            fig.xaxis.axis_label = x_title(self.axis, unit)
             hover, spec = self.hovers[key]
             y_unit = spec.unit
             if key == "wrap":
                 fig.left[0].axis_label = WRAP_MODES[mode]
                 y_unit = "m" if mode == "distance" else ""
             value = f"@{key}{{0.{'0' * spec.digits}}}" + (f" {y_unit}" if y_unit else "")
-            hover.tooltips = [("impact speed", f"@speed{{0.0}} {unit}"), (spec.y_label, value)]
+            hover.tooltips = [(x_name, f"{x_format} {x_shown}"), (spec.y_label, value)]

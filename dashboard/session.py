@@ -17,17 +17,18 @@ import panel as pn
 import param
 
 from model import ImpactCurves, ImpactModel
-from model.export import curves_to_csv
+from model.export import curves_to_csv, sweep_to_csv
 from model.impact import INPUT_UNITS
 from model.presets import preset_inputs
 from model.profile import CarProfile
+from model.sweep import Sweep
 
 from .animation import FRAMES, SideView
 from .animation_file import animation_caption, animation_gif
 from .car_shape import SECANT
 from .controls import DEFAULT_PRESET, Controls
 from .deferred import Deferred
-from .drivers import DriversTab
+from .drivers import DEFAULT_OUTPUT, DriversTab
 from .exports import FigureExport, file_name
 from .links import (
     BAND_OPTIONS,
@@ -47,6 +48,7 @@ from .style import PIN_COLOURS, TEXT_STEPS, apply_look, look_for
 from .tickbox import TickBox
 from .units import DEFAULT_UNIT, SPEED_UNITS, speed_in
 from .variability import SETTLE_MS, Variability
+from .xaxis import SPEED_AXIS, X_AXES, axis_curves, plotted_axis, x_value
 
 ADDRESS_BAR_JS = (Path(__file__).parent / "address_bar.js").read_text(encoding="utf-8")
 TAB_CSS = (
@@ -137,6 +139,8 @@ class Pin:
     colour: str
     curves: ImpactCurves
     pose: dict
+    inputs: dict
+    """Every input when pinned: the pin's curves against another x-axis are swept from them."""
 
 
 def scenario_caption(scenario: Scenario) -> str:
@@ -158,6 +162,9 @@ class Dashboard(param.Parameterized):
     )
     text_step = param.Integer(
         default=0, bounds=(0, len(TEXT_STEPS) - 1), doc="Text size: a step of TEXT_STEPS"
+    )
+    x_axis = param.Selector(
+        default=SPEED_AXIS, objects=list(X_AXES), doc="The input the four plots run over"
     )
 
     def __init__(self, model: ImpactModel | None = None, link: str = "", **params):
@@ -218,6 +225,11 @@ class Dashboard(param.Parameterized):
             alert_type="info", visible=False, sizing_mode="stretch_width", name="caption"
         )
         self.deferred = Deferred()  # the parts sent after the first view (dashboard/deferred.py)
+        self.x_note = pn.pane.HTML(
+            "", css_classes=["note"], margin=(0, 10), visible=False, name="x-axis-note"
+        )
+        """Why the plots, their bands or pins are not all against the chosen x-axis."""
+        self._pin_curves: dict = {}  # (pin number, axis) → the pin's curves, or None
         self.template = None
         self.curves = None
         self.result = None
@@ -226,9 +238,10 @@ class Dashboard(param.Parameterized):
         self.open_link(link)
         self._watchers = [
             self.model.param.watch(self._input_changed, INPUT_NAMES),
-            self.param.watch(self._display_changed, ["speed_unit", "wrap_mode"]),
+            self.param.watch(self._display_changed, ["speed_unit", "wrap_mode", "x_axis"]),
             self.variability.param.watch(self._write_link, list(BAND_OPTIONS)),
             self.param.watch(self._look_changed, ["presenting", "text_step"]),
+            self.drivers.param.watch(self._write_link, "output"),
         ]
         self.refresh()
 
@@ -249,31 +262,40 @@ class Dashboard(param.Parameterized):
         self.refresh()
 
     def _draw_bands(self, bands) -> None:
-        self.plots.show_spread(bands, self.speed_unit, self.wrap_mode)
+        against_speed = self.plots.axis == SPEED_AXIS  # sampled over speeds only
+        self.plots.show_spread(bands if against_speed else None, self.speed_unit, self.wrap_mode)
+        self._show_x_note()
 
     def _show_unit(self) -> None:
         self.controls.speed.set_unit(self.speed_unit)
         self.reconstruction.show(self.speed_unit)
+        self.drivers.unit = self.speed_unit
 
     def refresh(self) -> None:
         """Recompute what the inputs changed and update every source in one batch."""
         self._pending = False
         model, unit, mode = self.model, self.speed_unit, self.wrap_mode
-        curve_inputs = model.curve_inputs()
+        inputs = model.inputs()
+        axis = plotted_axis(self.x_axis, inputs)
+        # against another input, the curves are at the current speed: they follow it too
+        curve_inputs = (model.curve_inputs() if axis == SPEED_AXIS else inputs, axis)
         new_curves = curve_inputs != self._curve_inputs
         if new_curves:
-            self.curves = model.curves()
+            self.curves = model.curves() if axis == SPEED_AXIS else axis_curves(inputs, axis)
         path = model.trajectory(frames=FRAMES)
         self.result = path.result
+        at = x_value(inputs, axis, unit)
         with pn.io.hold():
             if new_curves:
-                self.plots.show(self.curves, self.result, unit, mode, model.pedestrian_height)
-                self.plots.show_pins([(p.label, p.colour, p.curves) for p in self.pins], unit, mode)
+                stature = model.pedestrian_height
+                self.plots.show(self.curves, self.result, unit, mode, stature, axis, at)
+                self.plots.show_pins(self._pin_triples(), unit, mode)
                 self.variability.update(delay_ms=SETTLE_MS)
                 self.reconstruction.inputs_changed()
                 self._curve_inputs = curve_inputs
+                self._show_x_note()
             else:
-                self.plots.show_marker(self.result, unit, mode)
+                self.plots.show_marker(self.result, unit, mode, at)
             self.side_view.show(path, model.car(), model.surface())
             self.readout.object = readout_html(self.result, unit, mode)
             self.alert.object = warnings_html(self.result)
@@ -293,16 +315,21 @@ class Dashboard(param.Parameterized):
         parts = [label] if label else difference_parts(self.model, self.controls.preset.value)
         label = pin_label(self._pins_made, parts)
         pose = self.side_view.contact_pose()
-        self.pins.append(Pin(self._pins_made, label, colour, self.curves, pose))
+        curves = self.model.curves() if self.plots.axis != SPEED_AXIS else self.curves
+        inputs = self.model.inputs()
+        self.pins.append(Pin(self._pins_made, label, colour, curves, pose, inputs))
+        self._pin_curves[(self._pins_made, self.plots.axis)] = self.curves
         self._show_pins()
 
     def remove_pin(self, number: int) -> None:
         """Drop the pin of this number (the others keep theirs)."""
         self.pins = [pin for pin in self.pins if pin.number != number]
+        self._pin_curves = {k: v for k, v in self._pin_curves.items() if k[0] != number}
         self._show_pins()
 
     def clear_pins(self, *_events) -> None:
         self.pins.clear()
+        self._pin_curves.clear()
         self._pins_made = 0
         self._show_pins()
         self._leave_scenario()
@@ -341,10 +368,61 @@ class Dashboard(param.Parameterized):
 
     def _show_pins(self, *_events) -> None:
         with pn.io.hold():
-            triples = [(pin.label, pin.colour, pin.curves) for pin in self.pins]
-            self.plots.show_pins(triples, self.speed_unit, self.wrap_mode)
+            self.plots.show_pins(self._pin_triples(), self.speed_unit, self.wrap_mode)
+            self._show_x_note()
             self.side_view.show_pins(self.pins if self.pinned_figures.value else [])
             self.pin_list.objects = [self._pin_row(pin) for pin in self.pins] or [self._no_pins]
+
+    def _pin_triples(self) -> list:
+        """(label, colour, curves) of each pin drawable against the plots' x-axis: its curves
+        against speed, or its inputs swept over the axis at its own impact speed; none for a
+        pin whose car profile sets that input (the x note names it)."""
+        axis = self.plots.axis
+        kept = {(pin.number, axis) for pin in self.pins}
+        self._pin_curves = {key: c for key, c in self._pin_curves.items() if key[0] in kept}
+        triples = []
+        for pin in self.pins:
+            key = (pin.number, axis)
+            if key not in self._pin_curves:
+                if axis == SPEED_AXIS:
+                    self._pin_curves[key] = pin.curves
+                elif plotted_axis(axis, pin.inputs) == axis:
+                    self._pin_curves[key] = axis_curves(pin.inputs, axis)
+                else:
+                    self._pin_curves[key] = None
+            if self._pin_curves[key] is not None:
+                triples.append((pin.label, pin.colour, self._pin_curves[key]))
+        return triples
+
+    def _show_x_note(self) -> None:
+        """Say what of the chosen x-axis the plots cannot show: the axis a car profile sets,
+        the bands (sampled over speeds only), pins a car profile keeps off it."""
+        chosen, axis = self.x_axis, self.plots.axis
+        notes = []
+        if axis != chosen:
+            notes.append(
+                f"The car profile sets the {X_AXES[chosen].lower()}: "
+                "the plots are against impact speed."
+            )
+        if axis != SPEED_AXIS:
+            unit = self.speed_unit
+            speed = f"{float(speed_in(self.model.impact_speed, unit)):.1f} {unit}"
+            notes.append(f"Curves at the impact speed set ({speed}); each pin at its own.")
+            if self.variability.show:
+                notes.append(
+                    "No bands: they are sampled over impact speeds only (choose the impact "
+                    "speed axis to see them)."
+                )
+        hidden = [
+            str(p.number) for p in self.pins if self._pin_curves.get((p.number, axis), 0) is None
+        ]
+        if hidden:
+            notes.append(
+                f"Pin {', '.join(hidden)} not drawn: its car profile sets the "
+                f"{X_AXES[axis].lower()}."
+            )
+        self.x_note.object = " ".join(html.escape(note) for note in notes)
+        self.x_note.visible = bool(notes)
 
     def _pin_row(self, pin: Pin) -> pn.Row:
         swatch = (
@@ -370,17 +448,19 @@ class Dashboard(param.Parameterized):
                 {name: self.variability.param[name].default for name in BAND_OPTIONS}
             )
             self.variability.show_seed()
-            self.param.update(speed_unit=DEFAULT_UNIT, wrap_mode=DEFAULT_WRAP)
+            self.param.update(speed_unit=DEFAULT_UNIT, wrap_mode=DEFAULT_WRAP, x_axis=SPEED_AXIS)
+            self.drivers.output = DEFAULT_OUTPUT
             self.link_note.visible = False
             self._leave_scenario()
 
     def release(self, *_context) -> None:
         """Drop what the session holds once its browser is gone (on_session_destroyed)."""
-        model_watcher, display_watcher, bands_watcher, look_watcher = self._watchers
+        model_watcher, display_watcher, bands_watcher, look_watcher, output_watcher = self._watchers
         self.model.param.unwatch(model_watcher)
         self.param.unwatch(display_watcher)
         self.variability.param.unwatch(bands_watcher)
         self.param.unwatch(look_watcher)
+        self.drivers.param.unwatch(output_watcher)
         self.variability.job.cancel()
         self.reconstruction.job.cancel()
         self.drivers.job.cancel()
@@ -388,7 +468,10 @@ class Dashboard(param.Parameterized):
         self.curves = self.result = self.template = None
 
     def csv(self) -> str:
-        """The current curves as CSV, with units and inputs in the header."""
+        """The current curves as CSV, with units and inputs in the header: against impact
+        speed, or the swept input's column first (the x-axis chosen)."""
+        if isinstance(self.curves, Sweep):
+            return sweep_to_csv(self.curves, self.model.inputs())
         return curves_to_csv(self.curves, self.model.inputs())
 
     def animation_file(self) -> io.BytesIO:
@@ -423,6 +506,8 @@ class Dashboard(param.Parameterized):
         self.param.update(link.display)
         self._show_unit()
         self.variability.param.update(link.bands)
+        if link.tornado is not None:
+            self.drivers.output = link.tornado
         lines = ["Some settings of this link were not used:", *link.rejected]
         self.link_note.object = "<br>".join(html.escape(line) for line in lines)
         self.link_note.visible = bool(link.rejected)
@@ -439,7 +524,9 @@ class Dashboard(param.Parameterized):
                 "wrap_mode": self.wrap_mode,
                 "presenting": self.presenting,
                 "text_step": self.text_step,
+                "x_axis": self.x_axis,
             },
+            tornado=self.drivers.output,
             bands={name: getattr(self.variability, name) for name in BAND_OPTIONS},
         )
         return write_link(state, DEFAULT_PRESET, SECANT)
@@ -505,7 +592,18 @@ class Dashboard(param.Parameterized):
             "animation": animation,
         }
         bands = self.variability.panel(self.deferred)
-        controls = self.controls.panel(unit_switch, wrap_switch, bands, buttons, self.deferred)
+        x_axis = pn.widgets.Select.from_param(
+            self.param.x_axis,
+            options={label: name for name, label in X_AXES.items()},
+            name="Plots against",
+            description="The input along the four plots' x-axis: impact speed, or another "
+            "input across its slider's range at the impact speed set.",
+            sizing_mode="stretch_width",
+        )
+        self.x_axis_select = x_axis
+        controls = self.controls.panel(
+            unit_switch, wrap_switch, [x_axis, self.x_note], bands, buttons, self.deferred
+        )
         return pn.Column(
             self.link_note,
             self.scenarios,

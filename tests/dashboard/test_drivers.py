@@ -84,3 +84,33 @@ def test_a_tab_without_any_head_contact_says_so():
     assert "no head contact" in tab.tornado_figure.title.text
     assert "fewer than two statures have head contact" in tab.statures.object
     assert len(tab.points.data["x"]) == 0 and len(tab.fit_line.data["x"]) == 0
+
+
+KMH = 3.6
+"""km/h per m/s."""
+
+
+def test_the_tab_shows_speeds_in_the_side_bars_unit(board):
+    board.tabs.active = DRIVERS_TAB
+    board.drivers.output = "V_t"
+    board.speed_unit = "km/h"
+    tab = board.drivers
+    expected = sensitivity(board.model.inputs(), "V_t")
+    high = [(row.output_at_high - expected.value) * KMH for row in expected.rows[::-1]]
+    assert np.allclose(tab.tornado.data["high"], high, rtol=1e-12)
+    assert tab.tornado_figure.title.text == f"V_t = {expected.value * KMH:.4g} km/h now"
+    assert tab.tornado_figure.xaxis[0].axis_label.startswith("change of V_t (km/h)")
+    speed_row = next(r for r in expected.rows if r.input == "impact_speed")
+    ends = tab.tornado.data["ends"][expected.rows[::-1].index(speed_row)]
+    assert ends == f"{speed_row.low_value * KMH:.4g} → {speed_row.high_value * KMH:.4g} km/h"
+    assert tab.statures_figure.title.text == "t_hc against WAD at 40 km/h"
+    assert "Struck at 40 km/h by" in tab.statures.object
+    assert "V_t (km/h): " in next(iter(k for k, v in tab.choose.options.items() if v == "V_t"))
+    board.speed_unit = "m/s"
+    assert tab.statures_figure.title.text == "t_hc against WAD at 11.1 m/s"
+    assert "Struck at 11.11 m/s by" in tab.statures.object
+    assert tab.tornado_figure.title.text == f"V_t = {expected.value:.4g} m/s now"
+    board.drivers.output = "C_h"  # not a speed: the same in any unit
+    metres = list(tab.tornado.data["high"])
+    board.speed_unit = "mph"
+    assert np.allclose(tab.tornado.data["high"], metres)

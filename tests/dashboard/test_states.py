@@ -37,6 +37,7 @@ from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
 from dashboard.scenarios import SCENARIOS
 from dashboard.session import MAX_PINS, Dashboard
+from dashboard.xaxis import X_POINTS
 from model import ImpactModel
 from model.presets import CAR_INPUTS
 
@@ -162,6 +163,7 @@ INVARIANTS = {
     "readout": "the readout shows the library's result in the display unit",
     "readout_wrap": "... and its wrap-around row follows the wrap switch",
     "plots": "the four plots show the library's curves, marker and pins",
+    "x_axis": "the plotted x column is the chosen input's slider grid, the marker at its value",
     "bands": "the Monte Carlo bands are drawn in the display unit and mode, or not at all",
     "animation": "the animation frames are the library's trajectory",
     "evidence": "the evidence boxes hold what the reconstruction uses, or it says why not",
@@ -222,6 +224,15 @@ class Page:
             w for w in tab.select(pn.widgets.RadioButtonGroup) if w is not self.who
         ]
         self.tabs = board.tabs
+        self.tornado_output = next(
+            w for w in board.tabs[2].select(pn.widgets.Select) if w.name == "Output ranked"
+        )
+        self.x_axis = next(
+            w
+            for part in sidebar
+            for w in part.select(pn.widgets.Select)
+            if w.name == "Plots against"
+        )
         self.frame = board.side_view.slider
         self.scenarios = board.scenarios
 
@@ -241,6 +252,7 @@ class Page:
         shown["wrap"] = (self.wrap.value, False)
         shown["shape"] = (self.shape.value, False)
         shown["bands"] = (self.bands.value, False)
+        shown["x_axis"] = (self.x_axis.value, False)
         return shown
 
 
@@ -264,8 +276,40 @@ def expected_of(board: Dashboard, cache: dict = EXPECTED) -> tuple:
 
 
 def scenario_pins(name: str) -> list:
-    """The library's curves of a scenario's pins (dashboard/scenarios.py), oldest first."""
-    return [setting.model().curves() for setting in SCENARIOS[name].pins]
+    """The inputs of a scenario's pins (dashboard/scenarios.py), oldest first."""
+    return [setting.model().inputs() for setting in SCENARIOS[name].pins]
+
+
+SWEEPS: dict = {}
+"""The library's sweeps by inputs and axis, kept for the run."""
+PROFILE_SET = ("bonnet_height", "bonnet_angle")
+"""Inputs a car profile sets: no curve over them with a profile (drawn against speed)."""
+
+
+def plotted_axis(axis: str, inputs: dict) -> str:
+    """The input the plots run over: the chosen one, or impact speed where a car profile
+    sets it."""
+    return "impact_speed" if inputs["profile"] is not None and axis in PROFILE_SET else axis
+
+
+def axis_grid(axis: str) -> np.ndarray:
+    """The values a plot against `axis` runs over: X_POINTS from the start to the end of the
+    input's side-bar slider."""
+    slider = ImpactModel.param[axis]
+    return np.linspace(*slider.get_soft_bounds(), X_POINTS)
+
+
+def curves_against(inputs: dict, axis: str, cache: dict = SWEEPS):
+    """The library's curves for `inputs` against `axis`: `curves()` over speed, else
+    `sweep(axis, grid)` at the inputs' own impact speed."""
+    named = inputs | {"profile": None if inputs["profile"] is None else id(inputs["profile"])}
+    key = (repr(sorted(named.items())), axis)
+    if key not in cache:
+        model = ImpactModel(**inputs)
+        cache[key] = (
+            model.curves() if axis == "impact_speed" else model.sweep(axis, axis_grid(axis))
+        )
+    return cache[key]
 
 
 class DashboardStates(RuleBasedStateMachine):
@@ -401,8 +445,16 @@ class DashboardStates(RuleBasedStateMachine):
     def pin(self, _data):
         if len(self.pins) == MAX_PINS:
             self.pins.pop(0)
-        self.pins.append(expected_of(self.board)[1])
+        self.pins.append(self.board.model.inputs())
         self.act("Pin curves", click, self.board.buttons["pin"])
+
+    def choose_tornado_output(self, data):
+        options = list(self.page.tornado_output.options.values())
+        self.set("tornado output", self.page.tornado_output, data.draw(st.sampled_from(options)))
+
+    def choose_x_axis(self, data):
+        options = list(self.page.x_axis.options.values())
+        self.set("plots against", self.page.x_axis, data.draw(st.sampled_from(options)))
 
     def choose_scenario(self, data):
         name = data.draw(st.sampled_from(list(SCENARIOS)), label="scenario")
@@ -466,6 +518,7 @@ class DashboardStates(RuleBasedStateMachine):
         self.check("readout", self.readout_matches, "values")
         self.check("readout_wrap", self.readout_matches, "wrap")
         self.check("plots", self.plots_match)
+        self.check("x_axis", self.x_axis_matches)
         self.check("bands", self.bands_match)
         self.check("animation", self.animation_matches)
         self.check("evidence", self.evidence_matches)
@@ -579,49 +632,88 @@ class DashboardStates(RuleBasedStateMachine):
                 assert close(float(number), value, step), (label, number, value, self.where())
         assert seen == {r[0] for r in READOUT}, (sorted(seen), self.where())
 
+    def axis(self) -> str:
+        """The input the plots run over: the x-axis chosen in the side bar, unless the car
+        profile sets it."""
+        return plotted_axis(self.page.x_axis.value, self.board.model.inputs())
+
     def plots_match(self):
         board, unit, mode = self.board, self.board.speed_unit, self.board.wrap_mode
-        _, curves, result, _ = expected_of(board)
+        inputs, axis = board.model.inputs(), self.axis()
+        _, _, result, _ = expected_of(board)
+        curves = curves_against(inputs, axis)
         plots, to_unit = board.plots, TO_UNIT[unit]
         wrap = "wrap_distance" if mode == "distance" else "wrap_ratio"
 
-        def columns(c):
+        def columns(c, x):
             return {
-                "speed": c.impact_speed * to_unit,
+                "speed": x,
                 **{key: getattr(c, key) for key in ("C_h", "t_hc", "V_t_ratio")},
                 "wrap": getattr(c, wrap),
             }
 
-        for key, values in columns(curves).items():
+        def x_of(c):
+            return c.impact_speed * to_unit if axis == "impact_speed" else c.values
+
+        at = result.impact_speed * to_unit if axis == "impact_speed" else inputs[axis]
+        for key, values in columns(curves, x_of(curves)).items():
             assert nan_equal(plots.curve.data[key], values), (key, unit, mode, self.where())
-        for key, values in columns(result).items():
+        for key, values in columns(result, at).items():
             assert nan_equal(plots.marker.data[key], [values]), (key, unit, mode, self.where())
-        for span in plots.spans:
-            assert math.isclose(span.location, result.impact_speed * to_unit, rel_tol=1e-9)
-        low, high = curves.impact_speed[[0, -1]] * to_unit
+        low, high = x_of(curves)[[0, -1]]
         assert math.isclose(plots.x_range.start, low) and math.isclose(plots.x_range.end, high)
+        title = (
+            f"Impact speed ({unit})" if axis == "impact_speed" else ImpactModel.param[axis].label
+        )
         for key, fig in plots.figures.items():
-            assert fig.xaxis[0].axis_label == f"Impact speed ({unit})", (key, self.where())
+            assert fig.xaxis[0].axis_label == title, (key, fig.xaxis[0].axis_label, self.where())
         wrap_label = plots.figures["wrap"].yaxis[0].axis_label
         assert ("(m)" in wrap_label) == (mode == "distance"), (wrap_label, mode, self.where())
         no_contact = plots.bands.data
-        speeds = curves.impact_speed * to_unit
-        inside = np.zeros(speeds.size, dtype=bool)
+        xs = x_of(curves)
+        inside = np.zeros(xs.size, dtype=bool)
         for x0, x1 in zip(no_contact["x0"], no_contact["x1"], strict=True):
-            inside |= (speeds >= x0) & (speeds <= x1)
+            inside |= (xs >= x0) & (xs <= x1)
         assert (inside == ~curves.head_contact).all(), ("no-contact shading", self.where())
+        # a pin whose car profile sets the axis is not drawn (the x note says so)
+        drawn = [pin for pin in self.pins if plotted_axis(axis, pin) == axis]
         pins = plots.pins.data
-        assert len(pins["xs"]) == len(self.pins), (len(pins["xs"]), len(self.pins))
-        for i, pinned in enumerate(self.pins):
-            expected = columns(pinned)
+        assert len(pins["xs"]) == len(drawn), (len(pins["xs"]), len(drawn), self.where())
+        for i, pinned in enumerate(drawn):
+            pin_curves = curves_against(pinned, axis)
+            expected = columns(pin_curves, x_of(pin_curves))
             assert nan_equal(pins["xs"][i], expected["speed"]), ("pin", i, unit, self.where())
             for key in ("C_h", "t_hc", "V_t_ratio", "wrap"):
                 assert nan_equal(pins[key][i], expected[key]), ("pin", i, key, self.where())
+        hidden = len(self.pins) - len(drawn)
+        note = board.x_note
+        assert (hidden > 0) == ("not drawn" in note.object and note.visible), self.where()
+
+    def x_axis_matches(self):
+        """Against an input other than speed, the x column is X_POINTS from the start to the
+        end of its slider and the marker and lines sit at the slider's value."""
+        axis, plots = self.axis(), self.board.plots
+        if axis == "impact_speed":
+            slider = self.page.speed
+            at = slider.value
+        else:
+            slider = self.page.sliders[axis]
+            grid = np.linspace(slider.start, slider.end, X_POINTS)
+            assert nan_equal(plots.curve.data["speed"], grid), (axis, self.where())
+            at = slider.value
+        assert close(plots.marker.data["speed"][0], at, slider.step), (axis, self.where())
+        for span in plots.spans:
+            assert close(span.location, at, slider.step), (axis, span.location, self.where())
 
     def bands_match(self):
         board, unit, mode = self.board, self.board.speed_unit, self.board.wrap_mode
         variability, spread = board.variability, board.plots.spread.data
         bands = variability.bands
+        if self.axis() != "impact_speed":  # bands are sampled over speeds only
+            assert len(spread["speed"]) == 0, ("bands drawn against another axis", self.where())
+            if variability.show:
+                assert "No bands" in board.x_note.object, (board.x_note.object, self.where())
+            return
         if not variability.show or bands is None:
             assert len(spread["speed"]) == 0, ("bands drawn while off or failed", self.where())
             if variability.show:
@@ -680,6 +772,8 @@ class DashboardStates(RuleBasedStateMachine):
         # a car profile brings its preset's car inputs: the link's own may be lost there
         car = set(CAR_INPUTS) if board.model.profile is not None else set()
         assert (other.speed_unit, other.wrap_mode) == (board.speed_unit, board.wrap_mode), where
+        assert other.x_axis == board.x_axis, (board.x_axis, other.x_axis, where)
+        assert other.drivers.output == board.drivers.output, where
         shape = board.controls.car_shape.shape
         uploaded = shape not in other.controls.car_shape.param.shape.objects
         mine, theirs = board.model.inputs(), other.model.inputs()
@@ -735,6 +829,8 @@ class DashboardStates(RuleBasedStateMachine):
             "preset": page.preset.value,
             "follow height": page.follow.value,
             "bands": page.bands.value,
+            "x-axis": (board.x_axis, page.x_axis.value),
+            "tornado": board.drivers.output,
         }
         defaults = {
             "unit": ("m/s", "m/s"),
@@ -744,6 +840,8 @@ class DashboardStates(RuleBasedStateMachine):
             "preset": DEFAULT_PRESET,
             "follow height": True,
             "bands": False,
+            "x-axis": ("impact_speed", "impact_speed"),
+            "tornado": "C_h",
         }
         differ = {k: v for k, v in shown.items() if v != defaults[k]}
         assert not differ, f"Reset all leaves {differ}, {self.where()}"
@@ -785,6 +883,9 @@ USES = (
     "type_evidence",
     "choose_what_is_known",
     "scrub_frames",
+    "choose_x_axis",
+    "choose_x_axis",
+    "choose_tornado_output",
     "pin",
     "clear_pins",
     "choose_scenario",
