@@ -202,10 +202,11 @@ return best < 0 ? '' : zones.data.text[best]
 
 
 class CurvePlots:
-    """Four figures sharing one speed axis: the current curve (solid), pinned curves
-    (dashed), the current speed (marker and vertical line), and grey bands where there is no
-    head contact or the setting is outside the model. A plot without any value keeps its
-    axes (on the ranges of the last curves with head contact) and says why in its centre."""
+    """Four figures sharing one x-axis (impact speed, or the input `axis` names): the current
+    curve (solid), pinned curves (dashed), the current value of the x input (marker and
+    vertical line), and grey bands where there is no head contact or the setting is outside
+    the model. A plot without any value keeps its axes (on the ranges of the last curves with
+    head contact) and says why in its centre."""
 
     def __init__(self, height: int = 130):
         empty = {name: [] for name in ("speed", *KEYS)}

@@ -378,8 +378,8 @@ class Dashboard(param.Parameterized):
         against speed, or its inputs swept over the axis at its own impact speed; none for a
         pin whose car profile sets that input (the x note names it)."""
         axis = self.plots.axis
-        kept = {(pin.number, axis) for pin in self.pins}
-        self._pin_curves = {key: c for key, c in self._pin_curves.items() if key[0] in kept}
+        numbers = {pin.number for pin in self.pins}  # a pin dropped, its curves with it
+        self._pin_curves = {key: c for key, c in self._pin_curves.items() if key[0] in numbers}
         triples = []
         for pin in self.pins:
             key = (pin.number, axis)
