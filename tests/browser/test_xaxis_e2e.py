@@ -1,0 +1,41 @@
+"""The four plots against another input in the browser: choosing it redraws the curves, the
+axis titles and the marker, and the link keeps it."""
+
+import numpy as np
+import pytest
+
+from dashboard.xaxis import X_POINTS
+from model import ImpactModel
+
+from .test_dashboard_e2e import as_float
+
+
+def axis_titles(page) -> set:
+    """The x-axis titles of the four plots, as the browser holds them."""
+    return set(
+        page.page.evaluate(
+            """() => [...Bokeh.documents[0]._all_models.values()]
+                .filter(m => (m.name ?? '').startsWith('plot-'))
+                .map(m => m.below[0].axis_label)"""
+        )
+    )
+
+
+def test_choosing_an_x_axis_redraws_the_plots_against_it(dashboard):
+    page = dashboard.open()
+    before = page.source("curve")["speed"]
+    page.page.locator("#sidebar").get_by_label("Plots against").select_option(
+        label="Pedestrian height"
+    )
+    page.wait_for_change("curve", "speed", before)
+    curve = page.source("curve")
+    heights = np.linspace(*ImpactModel.param.pedestrian_height.get_soft_bounds(), X_POINTS)
+    assert as_float(curve["speed"]) == pytest.approx(heights)
+    model = ImpactModel()
+    i = 100  # a point of the curve is solve() at its height, at the current speed
+    expected = ImpactModel(pedestrian_height=heights[i]).solve()
+    assert as_float(curve["t_hc"])[i] == pytest.approx(expected.t_hc, rel=1e-9)
+    assert page.source("marker")["speed"] == [pytest.approx(model.pedestrian_height)]
+    assert axis_titles(page) == {"Pedestrian height (m)"}
+    page.page.wait_for_function("() => window.location.search.includes('x=pedestrian_height')")
+    assert not page.console_errors and not page.console_warnings
