@@ -43,7 +43,7 @@ from .style import (
     style_figure,
 )
 from .units import speed_in
-from .xaxis import SPEED_AXIS, X_AXES, x_title, x_unit, x_values
+from .xaxis import SPEED_AXIS, STATURE_AXIS, X_AXES, x_title, x_unit, x_values
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
 HEAD_TEST_ZONES = (1.0, 1.5, 1.7, 2.1)
@@ -189,6 +189,12 @@ def zone_lines(mode: str, stature: float) -> dict:
         "y": [wad * scale for wad in HEAD_TEST_ZONES],
         "text": [f"WAD {wad * 1000:.0f}" for wad in HEAD_TEST_ZONES],
     }
+
+
+def zones_hold(axis: str, mode: str) -> bool:
+    """Whether the head-test zones are level lines on the wrap-around plot: not for WAD /
+    height against the pedestrian's height, where each x has its own height."""
+    return not (mode == "ratio" and axis == STATURE_AXIS)
 
 
 ZONE_LABEL_JS = """
@@ -371,6 +377,8 @@ class CurvePlots:
         self.show_marker(result, unit, mode, at)
         low, high = x_values(curves, unit)[[0, -1]]
         zones = zone_lines(mode, stature)
+        if not zones_hold(axis, mode):
+            zones = {"y": [], "text": []}
         replace_data(self.zones, zones)
         self.zone_ticks.ticks = zones["y"]
         self.x_range.update(start=float(low), end=float(high))

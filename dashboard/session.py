@@ -40,7 +40,7 @@ from .links import (
     write_link,
 )
 from .page import page_template
-from .plots import WRAP_MODES, CurvePlots
+from .plots import WRAP_MODES, CurvePlots, zones_hold
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
 from .scenarios import SCENARIOS, Scenario, Setting
@@ -413,6 +413,8 @@ class Dashboard(param.Parameterized):
                     "No bands: they are sampled over impact speeds only (choose the impact "
                     "speed axis to see them)."
                 )
+        if not zones_hold(axis, self.wrap_mode):
+            notes.append("No head-test zones on WAD / height: each height has its own.")
         hidden = [
             str(p.number) for p in self.pins if self._pin_curves.get((p.number, axis), 0) is None
         ]

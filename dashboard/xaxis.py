@@ -17,9 +17,10 @@ from .steps import slider_range
 from .units import speed_in
 
 SPEED_AXIS = "impact_speed"
+STATURE_AXIS = "pedestrian_height"
 AXIS_INPUTS = (
     SPEED_AXIS,
-    "pedestrian_height",
+    STATURE_AXIS,
     "car_mass",
     "bonnet_height",
     "bonnet_angle",

@@ -163,3 +163,17 @@ def test_reset_all_puts_the_x_axis_and_tornado_output_back(board):
     board.x_axis, board.drivers.output = "braking", "V_t"
     board.reset()
     assert (board.x_axis, board.drivers.output) == ("impact_speed", "C_h")
+
+
+def test_the_head_test_zones_leave_wad_per_height_against_height(board):
+    """Against the pedestrian's height, WAD / height has no level zone line (each x has its
+    own height): none drawn, and the note says so; in distance mode they stay."""
+    board.x_axis = "pedestrian_height"
+    assert board.plots.zones.data["y"] == [1.0, 1.5, 1.7, 2.1]
+    board.wrap_mode = "ratio"
+    assert len(board.plots.zones.data["y"]) == 0
+    assert "No head-test zones" in board.x_note.object
+    board.x_axis = "car_mass"  # one height for the whole curve: the zones at WAD / height
+    assert board.plots.zones.data["y"] == pytest.approx(
+        [wad / board.model.pedestrian_height for wad in (1.0, 1.5, 1.7, 2.1)]
+    )
