@@ -303,7 +303,7 @@ class SideView:
             width=width,
             height=height,
             min_width=None,
-            min_height=height,
+            min_height=None,  # the page's look sets it (dashboard/style.py, side_height)
             sizing_mode="stretch_both",
             x_range=DataRange1d(range_padding=0),
             y_range=DataRange1d(range_padding=0),
@@ -394,10 +394,11 @@ class SideView:
         self.legend = add_legend(
             fig,
             [
-                ("secant line (bonnet, straightened)", secant),
+                ("bonnet secant line", secant),
                 ("wrap-around distance", wrap),
                 ("head centre path", trace),
             ],
+            "right",  # beside the frame: never over the clock or the figure
         )
         return fig
 

@@ -16,6 +16,7 @@ from bokeh.models import (
     LinearAxis,
     MultiLine,
     Node,
+    NoOverlap,
     Range1d,
     SaveTool,
     Scatter,
@@ -58,10 +59,11 @@ class PlotSpec:
 
 
 PLOTS = (
-    PlotSpec("C_h", "Where: head contact distance C_h", "C_h (m)", "m", 3),
-    PlotSpec("t_hc", "When: time to head contact t_hc", "t_hc (s)", "s", 3),
-    PlotSpec("V_t_ratio", "How hard: head speed / car speed", "V_t / V_ci", "", 2),
-    PlotSpec("wrap", "Wrap-around distance WAD", "WAD (m)", "m", 3),
+    # titles short enough for a plot 300 px wide (two beside the readout at 1366 × 768)
+    PlotSpec("C_h", "Where: head contact C_h", "C_h (m)", "m", 3),
+    PlotSpec("t_hc", "When: head contact t_hc", "t_hc (s)", "s", 3),
+    PlotSpec("V_t_ratio", "How hard: head / car speed", "V_t / V_ci", "", 2),
+    PlotSpec("wrap", "Wrap-around distance", "WAD (m)", "m", 3),
 )
 KEYS = tuple(spec.key for spec in PLOTS)
 LEGEND_PLOT = "V_t_ratio"
@@ -260,6 +262,8 @@ class CurvePlots:
                 ticker=self.zone_ticks,
                 formatter=CustomJSTickFormatter(args={"zones": self.zones}, code=ZONE_LABEL_JS),
                 major_label_text_color="#4D4D4D",
+                # a zone's name that would touch its neighbour's is left out (a short plot)
+                major_label_policy=NoOverlap(min_distance=2),
                 axis_line_color=None,
                 major_tick_line_color="#4D4D4D",
                 minor_tick_line_color=None,
@@ -318,6 +322,7 @@ class CurvePlots:
         fig.left[0].axis_label = spec.y_label
         fig.xaxis.axis_label = "Impact speed (m/s)"
         style_figure(fig)
+        # the keys in a row above the frame, where they cover no curve
         legend = add_legend(
             fig,
             [
@@ -325,13 +330,18 @@ class CurvePlots:
                 ("no head contact", strips),
                 ({"field": "label"}, regions),
             ],
+            "above",
         )
+        legend.orientation = "horizontal"
         legend.visible = spec.key == LEGEND_PLOT
         self.legends.append(legend)
         if spec.key == SPREAD_LEGEND_PLOT:
             self.spread_legend = add_legend(
-                fig, [(label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)]
+                fig,
+                [(label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)],
+                "above",
             )
+            self.spread_legend.orientation = "horizontal"
             self.spread_legend.visible = False
             self.legends.append(self.spread_legend)
         return fig

@@ -55,6 +55,40 @@ TAB_CSS = (
 )
 """Compact tab headers (they take height from the plots at 1366 × 768), on two lines when
 the three do not fit (a browser zoomed to 150 %)."""
+COLLISION_CSS = """
+:host {
+  display: grid !important; grid-template-columns: minmax(0, 1fr); align-content: start;
+  grid-template-areas: "side" "readout" "plots"; gap: 0 10px;
+}
+.pi-side { grid-area: side; height: max(var(--pi-side-height), 40vh) !important; }
+.pi-readout { grid-area: readout; width: auto !important; height: auto !important; }
+.pi-plots { grid-area: plots; }
+@container collision (min-width: 860px) {
+  :host {
+    grid-template-columns: minmax(0, 1fr) var(--pi-readout-width); height: 100%;
+    grid-template-rows: minmax(var(--pi-side-height), 1fr)
+                        minmax(calc(2 * var(--pi-plot-height)), 2fr);
+    grid-template-areas: "side readout" "plots readout";
+  }
+  .pi-side { height: auto !important; }
+  .pi-readout { height: 100% !important; min-height: 0; }
+}
+"""
+"""The collision tab's grid: the side view over the four plots and the readout in a column
+at their right, the plots getting what the side view's smallest height leaves; in a narrow
+tab (a zoomed browser) the three under one another. Sized by the look's CSS properties
+(dashboard/style.py, Look.layout_css)."""
+COLLISION_CONTAINER = {"container-type": "inline-size", "container-name": "collision"}
+"""The collision tab's box, whose width COLLISION_CSS queries."""
+PLOTS_CSS = """
+:host {
+  display: grid !important;
+  grid-template-columns: repeat(auto-fit, minmax(max(280px, calc(50% - 1px)), 1fr));
+  grid-auto-rows: minmax(var(--pi-plot-height), 1fr);
+}
+"""
+"""The four plots: two columns (one when two of 280 px do not fit), each row at least the
+look's plot height."""
 ALERT_OVER_READOUT = {
     "position": "absolute",
     "left": "0",
@@ -516,16 +550,18 @@ class Dashboard(param.Parameterized):
         )
 
     def main(self) -> pn.Column:
-        plots = pn.GridBox(
+        self.plot_grid = pn.Column(
+            # each in a box of its own: Bokeh lines up the frames of figures in one column,
+            # which gave every plot the widest axes of the four (the wrap plot's zone labels)
             *(
-                pn.pane.Bokeh(fig, sizing_mode="stretch_both")
+                pn.Column(
+                    pn.pane.Bokeh(fig, sizing_mode="stretch_both"), sizing_mode="stretch_both"
+                )
                 for fig in self.plots.figures.values()
             ),
-            ncols=2,
             sizing_mode="stretch_both",
-            min_height=2 * self.plots.min_height,
-            # one column of plots when two do not fit (a browser zoomed to 150 %)
-            styles={"grid-template-columns": "repeat(auto-fit, minmax(330px, 1fr))"},
+            css_classes=["pi-plots"],
+            stylesheets=[PLOTS_CSS],
         )
         # The warning lies over the foot of the readout, never below it: shown only without
         # head contact at the current speed, it hides the head-contact rows, empty then, and
@@ -535,11 +571,22 @@ class Dashboard(param.Parameterized):
             pn.pane.Bokeh(self.side_view.controls, sizing_mode="stretch_width"),
             self.readout,
             self.alert,
-            styles={"position": "relative"},
+            styles={"position": "relative", "overflow-y": "auto"},
+            css_classes=["pi-readout"],
         )
-        self.side = pn.pane.Bokeh(self.side_view.figure, sizing_mode="stretch_both")
-        self.plot_grid = plots
-        self.collision = collision = pn.Column(sizing_mode="stretch_both")
+        side = pn.Column(  # a Bokeh pane keeps no class of its own
+            pn.pane.Bokeh(self.side_view.figure, sizing_mode="stretch_both"),
+            sizing_mode="stretch_both",
+            css_classes=["pi-side"],
+        )
+        grid = pn.Column(
+            side,
+            self.readout_column,
+            self.plot_grid,
+            sizing_mode="stretch_both",
+            stylesheets=[COLLISION_CSS],
+        )
+        collision = pn.Column(grid, sizing_mode="stretch_both", styles=COLLISION_CONTAINER)
         reconstruct = pn.Column(sizing_mode="stretch_both")
         drivers = pn.Column(sizing_mode="stretch_both")
         self.tabs = pn.Tabs(
@@ -582,34 +629,6 @@ class Dashboard(param.Parameterized):
             self.header_controls["smaller"].disabled = self.text_step == low
             self.header_controls["larger"].disabled = self.text_step == high
 
-    def _arrange(self, look) -> None:
-        """The collision tab's layout. At a desk: the side view and, beside it (under it in
-        a narrow window), the readout, over the four plots. Presenting: the readout in a
-        column of its own at the right, the side view over the plots at the left, so that
-        all of it fits a 1366 × 768 window in large type."""
-        self.readout_column.width = round(look.readout_width)
-        if self.presenting:
-            self.side.styles = {"height": look.top_height, "flex-shrink": "0"}
-            self.readout_column.styles = {"position": "relative", "overflow-y": "auto"}
-            self.collision.objects = [
-                pn.Row(
-                    pn.Column(self.side, self.plot_grid, sizing_mode="stretch_both"),
-                    self.readout_column,
-                    sizing_mode="stretch_both",
-                )
-            ]
-        else:  # the row as tall as the taller of the two, the readout under a narrow side view
-            self.side.styles = {"height": look.top_height, "flex": "1 1 480px"}
-            self.readout_column.styles = {"position": "relative", "height": "auto"}
-            top = pn.Row(self.side, self.readout_column, sizing_mode="stretch_width")
-            top.styles = {
-                "flex-wrap": "wrap",
-                "flex": "0 0 auto",
-                "height": "auto",
-                "max-height": "none",
-            }
-            self.collision.objects = [top, self.plot_grid]
-
     def look(self):
         """The page's look (dashboard/style.py): its mode and text size."""
         return look_for(self.presenting, self.text_step)
@@ -621,15 +640,15 @@ class Dashboard(param.Parameterized):
 
     def show_look(self) -> None:
         """Put the look on the figures (their own fonts and strokes) and on the page (its
-        text sizes, as CSS properties on the side bar and the main area, and the readout's
-        column)."""
+        text sizes and the collision tab's sizes, as CSS properties on the side bar and the
+        main area)."""
         look = self.look()
         for fig in (*self.plots.figures.values(), self.side_view.figure):
             apply_look(fig, look)
         if self.template is not None:
-            for part in (self.sidebar_column, self.tabs, self.template.header[0]):
+            for part in (self.sidebar_column, self.template.header[0]):
                 part.styles = {**part.styles, **look.css()}
-            self._arrange(look)
+            self.tabs.styles = {**self.tabs.styles, **look.css(), **look.layout_css()}
         self._show_text_buttons()
 
     def open_about(self, *_events) -> None:

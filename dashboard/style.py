@@ -62,9 +62,12 @@ class Look:
     """Width of the column of the readout and the animation's buttons [px]."""
     y_ticks: int
     """How many ticks the figures' y axes aim at: fewer in large type."""
-    top_height: str
-    """Height of the row of the side view and the readout (CSS): the plots get the rest
-    of the window."""
+    side_height: int
+    """Smallest height of the side view [px], its strip below the ground still taller than
+    the contact label's line: the plots get the rest of the window."""
+    plot_height: int
+    """Smallest height of each of the four plots [px], title and axis included: at 1366 ×
+    768 the side view and the four plots fill the window with no scroll."""
 
     def scaled(self, factor: float) -> "Look":
         """The same look with all text and the readout's column `factor` times larger."""
@@ -75,6 +78,15 @@ class Look:
         """The CSS custom properties the stylesheets size the page's text by (assets/
         dashboard.css); set on a component, they reach into every shadow root inside it."""
         return {"--pi-text": f"{self.text}px", "--pi-title": f"{self.title}px"}
+
+    def layout_css(self) -> dict[str, str]:
+        """The CSS custom properties the collision tab's grid is sized by (COLLISION_CSS in
+        dashboard/session.py)."""
+        return {
+            "--pi-side-height": f"{self.side_height}px",
+            "--pi-plot-height": f"{self.plot_height}px",
+            "--pi-readout-width": f"{round(self.readout_width)}px",
+        }
 
 
 NORMAL = Look(
@@ -87,7 +99,8 @@ NORMAL = Look(
     stroke=1.0,
     readout_width=350,
     y_ticks=4,
-    top_height="clamp(300px, 43vh, 720px)",
+    side_height=216,
+    plot_height=220,
 )
 """The page at a desk: no text under 14 px."""
 PRESENTING = Look(
@@ -100,7 +113,8 @@ PRESENTING = Look(
     stroke=1.5,
     readout_width=380,
     y_ticks=3,
-    top_height="clamp(240px, 34vh, 720px)",
+    side_height=262,
+    plot_height=195,
 )
 """The page projected in a lecture hall: no text under 18 px, ticks 16 px or more."""
 TEXT_STEPS = (1.0, 1.15, 1.3, 1.5)
@@ -162,6 +176,8 @@ def add_legend(fig, items: list[tuple[str | dict, object]], place: str = "center
         spacing=0,
         glyph_height=round(NORMAL.legend),
     )
+    if place != "center":  # a band of its own beside the frame: no more of it than the entries
+        legend.update(margin=0, padding=2, background_fill_alpha=0, border_line_alpha=0)
     fig.add_layout(legend, place)
     return legend
 

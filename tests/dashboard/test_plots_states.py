@@ -142,12 +142,12 @@ def test_every_shown_legend_entry_has_a_visible_renderer_with_data(board):
 
 def test_the_side_view_legend_drops_the_wrap_path_without_contact_and_the_trace_standing(board):
     labels = lambda: shown_labels(board.side_view.legend)  # noqa: E731
-    everything = {"secant line (bonnet, straightened)", "wrap-around distance", "head centre path"}
+    everything = {"bonnet secant line", "wrap-around distance", "head centre path"}
     assert labels() == everything
     board.model.param.update(**NO_CONTACT_AT_SPEED)
     assert labels() == everything - {"wrap-around distance"}
     board.model.param.update(pedestrian_height=0.9)  # standing: one frame, no path
-    assert labels() == {"secant line (bonnet, straightened)"}
+    assert labels() == {"bonnet secant line"}
 
 
 def test_no_plot_is_left_without_a_y_range_in_any_state(board):
