@@ -65,12 +65,13 @@ COLLISION_CSS = """
 .pi-plots { grid-area: plots; }
 @container collision (min-width: 860px) {
   :host {
-    grid-template-columns: minmax(0, 1fr) var(--pi-readout-width); height: 100%;
+    grid-template-columns: minmax(0, 1fr) var(--pi-readout-width);
+    height: 100% !important; min-height: 0 !important;
     grid-template-rows: minmax(var(--pi-side-height), 1fr)
                         minmax(calc(2 * var(--pi-plot-height)), 2fr);
     grid-template-areas: "side readout" "plots readout";
   }
-  .pi-side { height: auto !important; }
+  .pi-side, .pi-plots { height: auto !important; min-height: 0 !important; }
   .pi-readout { height: 100% !important; min-height: 0; }
 }
 """
@@ -82,13 +83,18 @@ COLLISION_CONTAINER = {"container-type": "inline-size", "container-name": "colli
 """The collision tab's box, whose width COLLISION_CSS queries."""
 PLOTS_CSS = """
 :host {
-  display: grid !important;
-  grid-template-columns: repeat(auto-fit, minmax(max(280px, calc(50% - 1px)), 1fr));
-  grid-auto-rows: minmax(var(--pi-plot-height), 1fr);
+  display: grid !important; grid-template-columns: minmax(0, 1fr);
+  grid-template-rows: repeat(4, var(--pi-plot-height));
+}
+@container collision (min-width: 860px) {
+  :host {
+    grid-template-columns: repeat(2, minmax(0, 1fr));
+    grid-template-rows: repeat(2, minmax(var(--pi-plot-height), 1fr));
+  }
 }
 """
-"""The four plots: two columns (one when two of 280 px do not fit), each row at least the
-look's plot height."""
+"""The four plots: two a row beside the readout, one a row in a narrow tab (COLLISION_CSS),
+each at least the look's plot height."""
 ALERT_OVER_READOUT = {
     "position": "absolute",
     "left": "0",
