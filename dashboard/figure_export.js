@@ -3,25 +3,34 @@
 // PNG at SCALE times the screen's pixels (BokehJS exports at window.devicePixelRatio, which
 // is raised for the export only), SVG as vectors; saved at once, no prompt, under the name
 // file_name of dashboard/exports.py gives: pedimpact_WHAT_INPUTS.EXT, INPUTS being the part
-// of the name the server keeps in choice.tags.
+// of the name the server keeps in choice.tags. A plot with pins is saved with their key.
 const SCALE = 2
 const figure = figures[choice.value]
 const view = figure == null ? null : Bokeh.index.find_one(figure)
 if (view == null) return
-const own = Object.getOwnPropertyDescriptor(window, "devicePixelRatio")
-const screen = window.devicePixelRatio || 1
-let layer
-try {
-  if (format === "png")
-    Object.defineProperty(window, "devicePixelRatio", {get: () => SCALE * screen, configurable: true})
-  layer = view.export(format, true)
-} finally {
-  if (own != null) Object.defineProperty(window, "devicePixelRatio", own)
-  else delete window.devicePixelRatio
+// The pins' key (dashboard/plots.py PIN_KEY), hidden on the page, is shown for the save:
+// the image keeps its size and its frame makes room for the key, then all is as it was.
+const keys = [...figure.below, ...figure.right].filter(
+  (item) => item.name === "pin-key" && item.items.length > 0 &&
+    item.items[0].renderers[0].data_source.get_length() > 0)
+const saved = () => {
+  const own = Object.getOwnPropertyDescriptor(window, "devicePixelRatio")
+  const screen = window.devicePixelRatio || 1
+  try {
+    if (format === "png")
+      Object.defineProperty(window, "devicePixelRatio", {get: () => SCALE * screen, configurable: true})
+    return view.export(format, true)
+  } finally {
+    if (own != null) Object.defineProperty(window, "devicePixelRatio", own)
+    else delete window.devicePixelRatio
+    for (const key of keys) key.visible = false
+  }
 }
+const painted = () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))
+for (const key of keys) key.visible = true
 const inputs = choice.tags.length ? choice.tags[0] : "default"
 const name = `pedimpact_${choice.value}_${inputs}.${format}`
-layer.to_blob().then((blob) => {
+;(keys.length ? painted() : Promise.resolve()).then(saved).then((layer) => layer.to_blob()).then((blob) => {
   const link = document.createElement("a")
   link.href = URL.createObjectURL(blob)
   link.download = name

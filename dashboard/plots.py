@@ -68,6 +68,8 @@ PLOTS = (
 KEYS = tuple(spec.key for spec in PLOTS)
 LEGEND_PLOT = "V_t_ratio"
 """The plot that carries the legend: its curves fall away from the top right corner."""
+PIN_KEY = "pin-key"
+"""Name of each plot's legend of the pins, which only a saved image shows."""
 SPREAD_LEGEND_PLOT = "t_hc"
 """The plot that carries the legend of the Monte Carlo bands (the same free corner)."""
 
@@ -283,7 +285,7 @@ class CurvePlots:
             )
             for low, high, alpha, _ in SPREADS
         ]
-        fig.add_glyph(
+        pinned = fig.add_glyph(
             self.pins,
             MultiLine(
                 xs="xs", ys=spec.key, line_color="colour", line_dash="dashed", line_width=2.5
@@ -335,6 +337,10 @@ class CurvePlots:
         legend.orientation = "horizontal"
         legend.visible = spec.key == LEGEND_PLOT
         self.legends.append(legend)
+        # the pins' key (a list in the side bar on the page), shown in a saved image only
+        # (dashboard/figure_export.js): each pin's swatch, number and label under the plot
+        pin_key = add_legend(fig, [({"field": "label"}, pinned)], "below")
+        pin_key.update(visible=False, name=PIN_KEY)
         if spec.key == SPREAD_LEGEND_PLOT:
             self.spread_legend = add_legend(
                 fig,

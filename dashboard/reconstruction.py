@@ -39,7 +39,7 @@ from model.uncertainty import (
 
 from .fields import SEED, NumberField, NumberRule
 from .jobs import Job
-from .style import CURRENT, MARKER, OKABE_ITO, add_legend, style_figure
+from .style import CURRENT, MARKER, NORMAL, OKABE_ITO, Look, add_legend, apply_look, style_figure
 from .units import speed_from, speed_in
 
 AXIS_LABELS = {"wrap_distance": "WAD", "C_h": "C_h"}
@@ -231,6 +231,7 @@ class ReconstructionTab(param.Parameterized):
         self.median = ColumnDataSource({"x": []}, name="median-speed")
         self.evidence_band = ColumnDataSource({"y0": [], "y1": []}, name="evidence-band")
         self.evidence_figure = self.density_figure = None  # made for the first answer
+        self.look = NORMAL  # the page's look (dashboard/style.py), put on the plots once made
         self.titles: dict = {}  # figure → its title while the answer shown is current
         self.plots = pn.Row(
             sizing_mode="stretch_both", min_height=260, visible=False, name="reconstruct-plots"
@@ -382,6 +383,7 @@ class ReconstructionTab(param.Parameterized):
         if first:
             self.evidence_figure = self._evidence_figure()
             self.density_figure = self._density_figure()
+            self.show_look(self.look)
         self.answer.object = result_html(outcome, unit)
         self.message.param.update(
             object="<br>".join(html.escape(speeds_in_text(w, unit)) for w in r.warnings),
@@ -428,6 +430,14 @@ class ReconstructionTab(param.Parameterized):
         )
         median = fig.add_glyph(self.median, VSpan(x="x", line_color=MARKER, line_width=3))
         return [("speed: 90 % interval", strip), ("speed: median", median)]
+
+    def show_look(self, look: Look) -> None:
+        """Put the page's look on the tab's two plots, now or, before the first answer,
+        when they are made."""
+        self.look = look
+        for fig in (self.evidence_figure, self.density_figure):
+            if fig is not None:
+                apply_look(fig, look)
 
     def _figure(self, title: str, name: str, **options):
         fig = figure(

@@ -111,6 +111,11 @@ if (bar && toggle && bar.classList.contains('show') === cb_obj.active) toggle.cl
 """
 """Presenting mode folds the template's sidebar away, and back, with the template's own
 toggle (the header's ☰, which also brings it back in one click)."""
+RESET_HELP = (
+    "Every input, switch and option back to its default. Presenting mode and the text size "
+    "stay as they are: they set the view, not the inputs."
+)
+"""The help of Reset all: a lecturer who resets mid-lecture keeps presenting."""
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
 MAX_PINS = len(PIN_COLOURS)
 
@@ -403,7 +408,8 @@ class Dashboard(param.Parameterized):
         )
 
     def reset(self, *_events) -> None:
-        """Every input, switch and option back to its default."""
+        """Every input, switch and option back to its default; the view (presenting mode
+        and the text size) stays as it is (RESET_HELP)."""
         with pn.io.hold():
             self.controls.reset()
             self.variability.param.update(
@@ -507,7 +513,9 @@ class Dashboard(param.Parameterized):
         pin.on_click(self.pin)
         clear = pn.widgets.Button(label="Clear pins")
         clear.on_click(self.clear_pins)
-        reset = pn.widgets.Button(label="Reset all", color="warning", variant="outline")
+        reset = pn.widgets.Button(
+            label="Reset all", color="warning", variant="outline", description=RESET_HELP
+        )
         reset.on_click(self.reset)
         download = pn.widgets.FileDownload(
             callback=lambda: io.StringIO(self.csv()),
@@ -649,8 +657,10 @@ class Dashboard(param.Parameterized):
         text sizes and the collision tab's sizes, as CSS properties on the side bar and the
         main area)."""
         look = self.look()
-        for fig in (*self.plots.figures.values(), self.side_view.figure):
+        drivers = (self.drivers.tornado_figure, self.drivers.statures_figure)
+        for fig in (*self.plots.figures.values(), self.side_view.figure, *drivers):
             apply_look(fig, look)
+        self.reconstruction.show_look(look)
         if self.template is not None:
             for part in (self.sidebar_column, self.template.header[0]):
                 part.styles = {**part.styles, **look.css()}

@@ -118,3 +118,16 @@ def test_the_default_look_is_left_out_of_the_link():
     state.preset, state.car = "1980s saloon (paper)", "Secant line (paper)"
     state.bands = {"show": False, "who": "any", "samples": 2000, "seed": 0}
     assert write_link(state, "1980s saloon (paper)", "Secant line (paper)") == ""
+
+
+def test_reset_all_keeps_the_view_and_its_help_says_so():
+    board = Dashboard()
+    board.sidebar()
+    board.param.update(presenting=True, text_step=2)
+    board.model.impact_speed = 15.0
+    board.reset()
+    assert board.model.impact_speed == board.model.param.impact_speed.default
+    assert (board.presenting, board.text_step) == (True, 2)
+    assert board.look() == look_for(True, 2)
+    help_text = board.buttons["reset"].description
+    assert "Presenting mode and the text size stay" in help_text, help_text

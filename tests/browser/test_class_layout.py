@@ -1,0 +1,172 @@
+"""In the browser, the sizes a class reads: the four plots' data areas at 1366 × 768 in both
+modes with no scroll, legends beside the frames (never over a curve or the side view's
+clock), the zone labels apart, the pins' key in a saved plot, the presenting look on the
+other tabs' plots."""
+
+from __future__ import annotations
+
+from itertools import pairwise
+from xml.etree import ElementTree
+
+import pytest
+
+from dashboard.style import look_for
+
+from .conftest import VIEWPORT
+from .test_classroom import download
+from .test_presenting import JS_BOXES, open_at
+
+JS_FRAMES = """() => {
+  // each figure's data area (Bokeh's frame) and where its legends are placed
+  const found = {}
+  for (const model of Bokeh.documents[0]._all_models.values()) {
+    if (model.type !== 'Figure' || !(model.name === 'animation' || model.name.startsWith('plot-')))
+      continue
+    const view = Bokeh.index.find_one(model)
+    const place = (item) => ['center', 'above', 'below', 'left', 'right']
+      .find((side) => model[side].includes(item))
+    const legends = [...model.center, ...model.above, ...model.below, ...model.right]
+      .filter((item) => item.type === 'Legend' && item.visible).map(place)
+    found[model.name] = {frame: [view.frame.bbox.width, view.frame.bbox.height], legends}
+  }
+  return found
+}"""
+JS_FIGURE_SIZES = """(names) => {
+  const px = (size) => parseFloat(typeof size === 'string' ? size : size.value)
+  const found = {}
+  for (const model of Bokeh.documents[0]._all_models.values())
+    if (model.type === 'Figure' && names.includes(model.name))
+      found[model.name] = {title: px(model.title.text_font_size),
+        tick: Math.min(...[...model.left, ...model.below].map(
+          (axis) => px(axis.major_label_text_font_size)))}
+  return found
+}"""
+JS_ZONE_LABELS = """async () => {
+  // the wrap plot drawn as SVG: the y of each zone label it shows, and their font size
+  const fig = Array.from(Bokeh.documents[0]._all_models.values())
+    .find((model) => model.name === 'plot-wrap')
+  const svg = await Bokeh.index.find_one(fig).export('svg').to_blob().then((b) => b.text())
+  const doc = new DOMParser().parseFromString(svg, 'image/svg+xml')
+  const labels = Array.from(doc.querySelectorAll('text'))
+    .filter((text) => text.textContent.startsWith('WAD '))
+    .map((text) => ({text: text.textContent, y: parseFloat(text.getAttribute('y'))}))
+  const axis = fig.right.find((axis) => axis.name === 'zone-axis')
+  return {labels, size: parseFloat(axis.major_label_text_font_size)}
+}"""
+PLOTS = ("plot-C_h", "plot-t_hc", "plot-V_t_ratio", "plot-wrap")
+
+
+def no_scroll(page) -> dict:
+    layout = page.page.evaluate(JS_BOXES)
+    width, height, inner_width, inner_height = layout["page"]
+    assert (width, height) == (inner_width, inner_height), "the page scrolls"
+    scroll_width, client_width, scroll_height, client_height = layout["main"]
+    assert scroll_height <= client_height and scroll_width <= client_width, layout["main"]
+    for name, box in layout["boxes"].items():
+        assert box["bottom"] <= inner_height and box["right"] <= inner_width, (name, box)
+    return layout
+
+
+@pytest.mark.parametrize(
+    ("query", "lowest", "highest"), [("", 115, 135), ("?present=true", 80, 100)]
+)
+def test_the_plots_data_areas_at_1366_by_768_with_no_scroll(
+    browser, server, query, lowest, highest
+):
+    """Before: 51 px (normal) and 53 px (presenting). The plot with the legend band above
+    its frame is the lowest; the others reach `highest`."""
+    context, page = open_at(browser, server, (VIEWPORT["width"], VIEWPORT["height"]), query)
+    try:
+        no_scroll(page)
+        frames = page.page.evaluate(JS_FRAMES)
+        heights = [frames[name]["frame"][1] for name in PLOTS]
+        assert min(heights) >= lowest and sorted(heights)[1] >= highest, frames
+        assert min(frames[name]["frame"][0] for name in PLOTS) >= 110, frames
+        if not query:
+            assert page.page.evaluate(JS_BOXES)["sidebar"] > 300, "measured with the sidebar open"
+        assert page.console_errors == []
+    finally:
+        context.close()
+
+
+def test_the_plots_grow_with_a_1920_by_1080_window(browser, server):
+    context, page = open_at(browser, server, (1920, 1080))
+    try:
+        frames = page.page.evaluate(JS_FRAMES)
+        assert min(frames[name]["frame"][1] for name in PLOTS) >= 200, frames
+        assert frames["animation"]["frame"][1] >= 240, frames
+    finally:
+        context.close()
+
+
+@pytest.mark.parametrize(
+    ("size", "query"),
+    [((1366, 768), ""), ((1366, 768), "?present=true"), ((911, 512), ""), ((1093, 614), "")],
+)
+def test_no_legend_lies_in_a_data_area(browser, server, size, query):
+    """The legends of the four plots and the side view sit in a band beside the frame, so
+    that none covers a curve or the side view's clock (at 150 % zoom it did)."""
+    context, page = open_at(browser, server, size, query)
+    try:
+        frames = page.page.evaluate(JS_FRAMES)
+        assert frames["plot-V_t_ratio"]["legends"] == ["above"], frames
+        assert frames["animation"]["legends"] == ["right"], frames
+        assert all("center" not in found["legends"] for found in frames.values()), frames
+    finally:
+        context.close()
+
+
+def test_zone_labels_that_would_touch_are_left_out(browser, server):
+    """In presenting mode's short wrap plot WAD 1500 and WAD 1700 touched: the labels drawn
+    are at least a line apart."""
+    context, page = open_at(
+        browser, server, (VIEWPORT["width"], VIEWPORT["height"]), "?present=true"
+    )
+    try:
+        found = page.page.evaluate(JS_ZONE_LABELS)
+        ys = sorted(label["y"] for label in found["labels"])
+        assert len(ys) >= 2, found
+        assert all(b - a >= found["size"] for a, b in pairwise(ys)), found
+        assert {"WAD 1000", "WAD 2100"} <= {label["text"] for label in found["labels"]}, found
+    finally:
+        context.close()
+
+
+def test_a_saved_plot_carries_the_pins_key(dashboard):
+    page = dashboard.open()
+    page.page.get_by_role("button", name="Pin curves", exact=True).click()
+    page.wait_for_rows("pins", "label")
+    label = page.source("pins")["label"][0]
+    page.page.evaluate("() => { window.__pedimpactModel('export-choice').value = 'where-C_h' }")
+    name, svg = download(page, lambda: page.page.locator(".bk-btn", has_text="⬇ SVG").first.click())
+    texts = [node.text for node in ElementTree.fromstring(svg).iter() if node.text]
+    assert label in texts, (label, texts)
+    keys = page.page.evaluate(
+        """() => Array.from(Bokeh.documents[0]._all_models.values())
+             .filter((m) => m.name === 'pin-key').map((m) => m.visible)"""
+    )
+    assert keys and not any(keys), "hidden again on the page"
+    assert page.console_errors == []
+
+
+def test_presenting_mode_puts_its_look_on_the_other_tabs_plots(browser, server):
+    context, page = open_at(
+        browser, server, (VIEWPORT["width"], VIEWPORT["height"]), "?present=true"
+    )
+    try:
+        look = look_for(True, 0)
+        page.page.get_by_role("tab", name="What drives it").click()
+        page.page.get_by_role("tab", name="Reconstruct: head strike → speed").click()
+        page.page.get_by_role("button", name="Reconstruct impact speed").click()
+        page.page.wait_for_function(
+            "() => Array.from(Bokeh.documents[0]._all_models.values())"
+            ".some((m) => m.name === 'reconstruct-density')",
+            timeout=60_000,
+        )
+        names = ["reconstruct-evidence", "reconstruct-density", "tornado-figure"]
+        sizes = page.page.evaluate(JS_FIGURE_SIZES, names)
+        assert set(sizes) == set(names), sizes
+        for found in sizes.values():
+            assert found == {"title": look.title, "tick": look.tick}, sizes
+    finally:
+        context.close()
