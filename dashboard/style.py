@@ -114,7 +114,7 @@ PRESENTING = Look(
     readout_width=380,
     y_ticks=3,
     side_height=262,
-    plot_height=195,
+    plot_height=193,
 )
 """The page projected in a lecture hall: no text under 18 px, ticks 16 px or more."""
 TEXT_STEPS = (1.0, 1.15, 1.3, 1.5)

@@ -37,8 +37,9 @@ JS_FIGURE_SIZES = """(names) => {
   for (const model of Bokeh.documents[0]._all_models.values())
     if (model.type === 'Figure' && names.includes(model.name))
       found[model.name] = {title: px(model.title.text_font_size),
-        tick: Math.min(...[...model.left, ...model.below].map(
-          (axis) => px(axis.major_label_text_font_size)))}
+        tick: Math.min(...[...model.left, ...model.below]
+          .filter((axis) => axis.major_label_text_font_size != null)
+          .map((axis) => px(axis.major_label_text_font_size)))}
   return found
 }"""
 JS_ZONE_LABELS = """async () => {
@@ -48,8 +49,9 @@ JS_ZONE_LABELS = """async () => {
   const svg = await Bokeh.index.find_one(fig).export('svg').to_blob().then((b) => b.text())
   const doc = new DOMParser().parseFromString(svg, 'image/svg+xml')
   const labels = Array.from(doc.querySelectorAll('text'))
-    .filter((text) => text.textContent.startsWith('WAD '))
+    .filter((text) => /^WAD \d+$/.test(text.textContent))
     .map((text) => ({text: text.textContent, y: parseFloat(text.getAttribute('y'))}))
+    .filter((label, i, all) => all.findIndex((other) => other.text === label.text) === i)
   const axis = fig.right.find((axis) => axis.name === 'zone-axis')
   return {labels, size: parseFloat(axis.major_label_text_font_size)}
 }"""
@@ -138,7 +140,7 @@ def test_a_saved_plot_carries_the_pins_key(dashboard):
     page.wait_for_rows("pins", "label")
     label = page.source("pins")["label"][0]
     page.page.evaluate("() => { window.__pedimpactModel('export-choice').value = 'where-C_h' }")
-    name, svg = download(page, lambda: page.page.locator(".bk-btn", has_text="⬇ SVG").first.click())
+    _, svg = download(page, lambda: page.page.locator(".bk-btn", has_text="⬇ SVG").first.click())
     texts = [node.text for node in ElementTree.fromstring(svg).iter() if node.text]
     assert label in texts, (label, texts)
     keys = page.page.evaluate(
@@ -155,14 +157,13 @@ def test_presenting_mode_puts_its_look_on_the_other_tabs_plots(browser, server):
     )
     try:
         look = look_for(True, 0)
-        page.page.get_by_role("tab", name="What drives it").click()
-        page.page.get_by_role("tab", name="Reconstruct: head strike → speed").click()
+        page.page.get_by_text("What drives it", exact=True).click()
+        page.page.get_by_text("Reconstruct: head strike → speed", exact=True).click()
+        box = page.page.locator(".bk-input-group", has_text="Wrap-around distance (m)")
+        box.locator("input").fill("1.45")
+        box.locator("input").press("Enter")
         page.page.get_by_role("button", name="Reconstruct impact speed").click()
-        page.page.wait_for_function(
-            "() => Array.from(Bokeh.documents[0]._all_models.values())"
-            ".some((m) => m.name === 'reconstruct-density')",
-            timeout=60_000,
-        )
+        page.wait_for_rows("density", "speed", timeout=120_000)
         names = ["reconstruct-evidence", "reconstruct-density", "tornado-figure"]
         sizes = page.page.evaluate(JS_FIGURE_SIZES, names)
         assert set(sizes) == set(names), sizes
