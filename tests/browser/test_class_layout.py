@@ -42,7 +42,7 @@ JS_FIGURE_SIZES = """(names) => {
           .map((axis) => px(axis.major_label_text_font_size)))}
   return found
 }"""
-JS_ZONE_LABELS = """async () => {
+JS_ZONE_LABELS = r"""async () => {
   // the wrap plot drawn as SVG: the y of each zone label it shows, and their font size
   const fig = Array.from(Bokeh.documents[0]._all_models.values())
     .find((model) => model.name === 'plot-wrap')
