@@ -44,6 +44,7 @@ JS_FIGURE_FONTS = """() => {
       continue
     sizes.title.push(px(model.title.text_font_size))
     for (const axis of [...model.left, ...model.right, ...model.below]) {
+      if (axis.major_label_text_font_size == null) continue  // a legend below (the pins' key)
       sizes.tick.push(px(axis.major_label_text_font_size))
       sizes.axis.push(px(axis.axis_label_text_font_size))
     }
