@@ -215,10 +215,11 @@ def test_a_scenario_from_its_link_pins_and_keys_its_states(browser, server, size
         assert entry["colour"] == f"rgb{rgb}".replace(",", ", ").replace(",  ", ", ")
         box, bar = entry["box"], key["sidebar"]
         assert bar["left"] <= box["left"] and box["right"] <= bar["right"], "inside the side bar"
-    # the plot legend holds no pin: the key is off the plots, never over a curve
+    # no legend shown holds a pin: the key is off the plots, never over a curve (each
+    # plot's pins' key, hidden, is shown only in a saved image)
     keyed = page.page.evaluate(
         "() => Bokeh.documents[0]._all_models.values().toArray().filter((m) => m.type === "
-        "'Legend').flatMap((l) => l.items.flatMap((i) => i.renderers.map((r) => "
+        "'Legend' && m.visible).flatMap((l) => l.items.flatMap((i) => i.renderers.map((r) => "
         "r.data_source.name)))"
     )
     assert "curve" in keyed and "pins" not in keyed
