@@ -17,6 +17,7 @@ from bokeh.models import (
     LinearAxis,
     MultiLine,
     Node,
+    NoOverlap,
     Range1d,
     SaveTool,
     Scatter,
@@ -61,14 +62,17 @@ class PlotSpec:
 
 
 PLOTS = (
-    PlotSpec("C_h", "Where: head contact distance C_h", "C_h (m)", "m", 3),
-    PlotSpec("t_hc", "When: time to head contact t_hc", "t_hc (s)", "s", 3),
-    PlotSpec("V_t_ratio", "How hard: head speed / car speed", "V_t / V_ci", "", 2),
-    PlotSpec("wrap", "Wrap-around distance WAD", "WAD (m)", "m", 3),
+    # titles short enough for a plot 300 px wide (two beside the readout at 1366 × 768)
+    PlotSpec("C_h", "Where: head contact C_h", "C_h (m)", "m", 3),
+    PlotSpec("t_hc", "When: head contact t_hc", "t_hc (s)", "s", 3),
+    PlotSpec("V_t_ratio", "How hard: head / car speed", "V_t / V_ci", "", 2),
+    PlotSpec("wrap", "Wrap-around distance", "WAD (m)", "m", 3),
 )
 KEYS = tuple(spec.key for spec in PLOTS)
 LEGEND_PLOT = "V_t_ratio"
 """The plot that carries the legend: its curves fall away from the top right corner."""
+PIN_KEY = "pin-key"
+"""Name of each plot's legend of the pins, which only a saved image shows."""
 SPREAD_LEGEND_PLOT = "t_hc"
 """The plot that carries the legend of the Monte Carlo bands (the same free corner)."""
 
@@ -272,6 +276,8 @@ class CurvePlots:
                 ticker=self.zone_ticks,
                 formatter=CustomJSTickFormatter(args={"zones": self.zones}, code=ZONE_LABEL_JS),
                 major_label_text_color="#4D4D4D",
+                # a zone's name that would touch its neighbour's is left out (a short plot)
+                major_label_policy=NoOverlap(min_distance=2),
                 axis_line_color=None,
                 major_tick_line_color="#4D4D4D",
                 minor_tick_line_color=None,
@@ -291,7 +297,7 @@ class CurvePlots:
             )
             for low, high, alpha, _ in SPREADS
         ]
-        fig.add_glyph(
+        pinned = fig.add_glyph(
             self.pins,
             MultiLine(
                 xs="xs", ys=spec.key, line_color="colour", line_dash="dashed", line_width=2.5
@@ -330,6 +336,7 @@ class CurvePlots:
         fig.left[0].axis_label = spec.y_label
         fig.xaxis.axis_label = "Impact speed (m/s)"
         style_figure(fig)
+        # the keys in a row above the frame, where they cover no curve
         legend = add_legend(
             fig,
             [
@@ -337,13 +344,22 @@ class CurvePlots:
                 ("no head contact", strips),
                 ({"field": "label"}, regions),
             ],
+            "above",
         )
+        legend.orientation = "horizontal"
         legend.visible = spec.key == LEGEND_PLOT
         self.legends.append(legend)
+        # the pins' key (a list in the side bar on the page), shown in a saved image only
+        # (dashboard/figure_export.js): each pin's swatch, number and label under the plot
+        pin_key = add_legend(fig, [({"field": "label"}, pinned)], "below")
+        pin_key.update(visible=False, name=PIN_KEY)
         if spec.key == SPREAD_LEGEND_PLOT:
             self.spread_legend = add_legend(
-                fig, [(label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)]
+                fig,
+                [(label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)],
+                "above",
             )
+            self.spread_legend.orientation = "horizontal"
             self.spread_legend.visible = False
             self.legends.append(self.spread_legend)
         return fig
