@@ -35,6 +35,7 @@ from model.collision import Collision, DiveCar
 from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
+from .design import PROJECT_STYLE
 from .sources import replace_data
 from .style import (
     CAR_FILL,
@@ -76,6 +77,12 @@ PIN_NUMBER_GAP = 14
 SEGMENT_POINTS = 10
 """Body segment end points per pose: legs, torso and arms, 5 segments of 2 points."""
 
+SPEED_LABEL_CSS = (
+    "label { position: absolute; width: 1px; height: 1px; overflow: hidden;"
+    " clip-path: inset(50%); white-space: nowrap; }"
+)
+"""The playback speed's label, kept for screen readers but not drawn: a visible one would
+make the playback's controls taller, and the plots below lower, at 1366 × 768."""
 PLAY_JS = Path(__file__).with_name("playback.js").read_text(encoding="utf-8")
 """The playback code of the Play, Pause and frame slider callbacks (dashboard/playback.js)."""
 SPACE_KEY_JS = Path(__file__).with_name("space_key.js").read_text(encoding="utf-8")
@@ -258,6 +265,7 @@ class SideView:
         self.speed = Select(
             options=[(f"{speed:g}", f"{speed:g}×") for speed in PLAY_SPEEDS],
             value="1",
+            title="Playback speed",  # its accessible name, its label hidden (SPEED_LABEL_CSS)
             width=72,
             name="playback-speed",
             syncable=False,
@@ -270,6 +278,19 @@ class SideView:
         self.slider.js_on_change("value", self._callback("scrub"))
         self.speed.js_on_change("value", self._callback("speed"))
         self.frames.js_on_change("data", self._callback("frames"))
+        # Bokeh's own widgets, outside Panel's design: the project's stylesheet gives them its
+        # colours (Play's contrast) and focus ring
+        for widget in (
+            self.play,
+            self.pause,
+            self.back,
+            self.forward,
+            self.loop,
+            self.speed,
+            self.slider,
+        ):
+            widget.stylesheets = [PROJECT_STYLE]
+        self.speed.stylesheets = [PROJECT_STYLE, SPEED_LABEL_CSS]
         # the loop and speed beside the slider: the column is no taller than with the slider
         # alone, and the plots below keep their height at 1366 × 768
         self.controls = column(

@@ -66,6 +66,11 @@ def lean_reboot() -> str | None:
     return url
 
 
+PROJECT_STYLE = PROJECT_CSS.read_text(encoding="utf-8")
+"""The project's stylesheet, put in every component; as text in the `stylesheets` of the
+side view's own Bokeh widgets (dashboard/animation.py), which Panel's design does not reach."""
+
+
 class LeanBootstrap(Bootstrap):
     """Bootstrap with the reboot, not the whole of Bootstrap, in each component, and the
     project's stylesheet after Panel's own. It overrides Panel's (private)
@@ -74,7 +79,7 @@ class LeanBootstrap(Bootstrap):
     (tests/dashboard/test_page_document.py checks the reboot is used)."""
 
     reboot = lean_reboot() if allowed() else None
-    project = css_url(PROJECT_CSS.read_text(encoding="utf-8"), "pedimpact")
+    project = css_url(PROJECT_STYLE, "pedimpact")
 
     @classmethod
     def _get_modifiers(cls, *args, **kwargs):

@@ -18,6 +18,7 @@ import asyncio
 import contextlib
 from collections.abc import MutableMapping
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 from urllib.parse import parse_qsl
 
 import panel as pn
@@ -31,13 +32,16 @@ from .internals import allowed, log, not_installed
 PAGE_CSS = """
 body { font-family: 'DejaVu Sans', 'Liberation Sans', Arial, sans-serif; }
 #header-items { margin-left: auto; flex-shrink: 0; }
+#header { --pi-focus: #FFFFFF; }
+:focus-visible { outline: 3px solid var(--pi-focus, #1A1A1A); outline-offset: 2px; }
 #header .app-header { min-width: 0; flex: 1 1 0; }
 #header .app-header .title {
-  display: block; white-space: nowrap; overflow: hidden; text-overflow: ellipsis;
+  display: block; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; margin: 0;
 }
 """
 """The page's own CSS, outside the components (whose stylesheet is assets/dashboard.css,
-dashboard/design.py): the font, and the header's controls at its right end."""
+dashboard/design.py): the font, the header's controls at its right end, the focus ring
+(white on the header's blue)."""
 ABOUT_HTML = (ASSETS / "about.html").read_text(encoding="utf-8")
 """The About panel: the model in words and equations, plain HTML (rendered offline)."""
 
@@ -50,6 +54,18 @@ def presenting_link(query: str) -> bool:
     that the page's sidebar is folded from its first view (dashboard/links.py checks the key
     with the others and says if its value cannot be used)."""
     return (PRESENTING_KEY, "true") in parse_qsl(query.lstrip("?"))
+
+
+class AccessibleTemplate(pn.template.BootstrapTemplate):
+    """Panel's Bootstrap template with the landmarks of dashboard/page.html: one `main`, one
+    `h1` (the title), the sidebar a region named "Controls", the About box a named dialog.
+    Its template file is set as Panel's own templates set theirs, by the class's `_template`
+    (docs/architecture.md); without internals the page keeps Panel's own."""
+
+    _template = Path(__file__).with_name("page.html")
+
+
+PAGE_TEMPLATE = AccessibleTemplate if allowed() else pn.template.BootstrapTemplate
 
 
 BUILDER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="pedimpact-page")
@@ -65,12 +81,12 @@ LIVE_SESSIONS: set[str] = set()
 
 def page_template(
     presenting: bool = False,
-) -> tuple[pn.template.BootstrapTemplate, pn.Column, pn.Column]:
+) -> tuple[AccessibleTemplate, pn.Column, pn.Column]:
     """The page's template with its About box, and its sidebar and main, both empty, as are
     the header's controls (`template.header[0]`); the sidebar folded away when `presenting`."""
     sidebar = pn.Column(sizing_mode="stretch_width")
     main = pn.Column(sizing_mode="stretch_both")
-    template = pn.template.BootstrapTemplate(
+    template = PAGE_TEMPLATE(
         header=[pn.Row(margin=0)],
         collapsed_sidebar=presenting,
         design=PAGE_DESIGN,
