@@ -27,7 +27,7 @@ from __future__ import annotations
 import base64
 from pathlib import Path
 
-from .aria_names import ARIA_NAMES_JS
+from .access_fixes import ACCESS_FIXES_JS
 from .internals import allowed
 from .links import MAX_VALUE_CHARS
 
@@ -51,12 +51,12 @@ def _data_url(script: str) -> str:
 def js_files() -> dict[str, str]:
     """`pn.extension(js_files=...)` entries: the page's scripts as data URLs (no file to
     serve, so no static route is needed); the fixes and the widgets' accessible names
-    (dashboard/aria_names.py) only while internals are allowed (dashboard/internals.py)."""
+    (dashboard/access_fixes.py) only while internals are allowed (dashboard/internals.py)."""
     files = {
         "pedimpact-link-guard": _data_url(LINK_GUARD_JS),
         "pedimpact-connection-lost": _data_url(CONNECTION_LOST_JS),
     }
     if allowed():
         files["pedimpact-browser-fixes"] = _data_url(BROWSER_FIXES_JS)
-        files["pedimpact-aria-names"] = _data_url(ARIA_NAMES_JS)
+        files["pedimpact-access-fixes"] = _data_url(ACCESS_FIXES_JS)
     return files

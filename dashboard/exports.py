@@ -11,6 +11,8 @@ from pathlib import Path
 from bokeh.layouts import row
 from bokeh.models import Button, CustomJS, Select
 
+from .design import PROJECT_STYLE
+
 EXPORT_JS = Path(__file__).with_name("figure_export.js").read_text(encoding="utf-8")
 """The browser's save of one figure (dashboard/figure_export.js)."""
 MAX_INPUT_CHARS = 80
@@ -52,10 +54,16 @@ class FigureExport:
             syncable=False,
             sizing_mode="stretch_width",
             name="export-choice",
+            stylesheets=[PROJECT_STYLE],  # Bokeh's own widget: the project's focus ring
         )
         self.buttons = {}
         for extension in ("png", "svg"):
-            button = Button(label=f"⬇ {extension.upper()}", width=70, name=f"export-{extension}")
+            button = Button(
+                label=f"⬇ {extension.upper()}",
+                width=70,
+                name=f"export-{extension}",
+                stylesheets=[PROJECT_STYLE],
+            )
             args = {"figures": figures, "choice": self.choice, "format": extension}
             button.js_on_event("button_click", CustomJS(args=args, code=EXPORT_JS))
             self.buttons[extension] = button

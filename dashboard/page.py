@@ -33,7 +33,7 @@ PAGE_CSS = """
 body { font-family: 'DejaVu Sans', 'Liberation Sans', Arial, sans-serif; }
 #header-items { margin-left: auto; flex-shrink: 0; }
 #header { --pi-focus: #FFFFFF; }
-:focus-visible { outline: 3px solid var(--pi-focus, #1A1A1A); outline-offset: 2px; }
+:focus-visible { outline: 3px solid var(--pi-focus, #1A1A1A) !important; outline-offset: 2px; }
 #header .app-header { min-width: 0; flex: 1 1 0; }
 #header .app-header .title {
   display: block; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; margin: 0;

@@ -20,6 +20,8 @@ from bokeh.models import (
     VArea,
 )
 
+from .design import PROJECT_STYLE
+
 OKABE_ITO = {
     "black": "#000000",
     "orange": "#E69F00",
@@ -217,6 +219,7 @@ def style_figure(fig) -> None:
         if isinstance(fitted, DataRange1d):
             fitted.syncable = False  # fitted to the data by the browser; nothing here reads it
     fig.toolbar.logo = None
+    fig.toolbar.stylesheets = [PROJECT_STYLE]  # the project's focus ring on the tool buttons
     fig.outline_line_color = None
     fig.background_fill_color = "#FFFFFF"
     fig.border_fill_color = "#FFFFFF"

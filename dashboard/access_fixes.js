@@ -1,5 +1,5 @@
 // Accessible names the page's widgets lack in BokehJS 3.9 and Panel 1.9, given from what each
-// shows (dashboard/aria_names.py says why each is needed). Each wraps one method of a view and
+// shows, and the tabs' keyboard order (dashboard/access_fixes.py says why each is needed). Each wraps one method of a view and
 // does nothing (but warn) if that method is not there.
 (function () {
   const missing = (name, error) => {
@@ -47,6 +47,34 @@
     button.setAttribute("aria-label", text_of(text_of(html)).trim())  // Panel escapes the HTML
     button.setAttribute("aria-expanded", String(!view.model.collapsed))
   }
+  // 3. Tab headers before the tab's content in the keyboard order: BokehJS appends the
+  // header after the content, which the grid's areas then place above it.
+  after("tab order", () => Bokeh.require("models/layouts/tabs").TabsView.prototype,
+    ["render"], (view) => {
+      const first = [...view.shadow_el.children].find((child) => child.nodeName !== "STYLE"
+        && child.nodeName !== "LINK")
+      if (view.header_el != null && first != null && first !== view.header_el)
+        view.shadow_el.insertBefore(view.header_el, first)
+    })
+
+  // 4. A figure's focus ring as clear as the controls' (3 px, dark), not 1 px dotted in light
+  // blue: the ring of the canvas that takes the keyboard, drawn inside its edge.
+  try {
+    const {InlineStyleSheet} = Bokeh.require("core/dom")
+    const RING = ".bk-events:focus-visible { outline: 3px solid #1A1A1A; outline-offset: -3px; }"
+    const proto = Bokeh.require("models/canvas/canvas").CanvasView.prototype
+    const stylesheets = proto.stylesheets
+    if (typeof stylesheets !== "function") throw new Error("no method stylesheets")
+    if (!stylesheets.__pedimpact_named)
+      proto.stylesheets = Object.assign(function () {
+        // one sheet per view: a sheet's element sits in one shadow root at a time
+        this.__pedimpact_ring ??= new InlineStyleSheet(RING)
+        return [...stylesheets.call(this), this.__pedimpact_ring]
+      }, {__pedimpact_named: true})
+  } catch (error) {
+    missing("figure focus ring", error)
+  }
+
   // Panel's bundle loads after this script, and before the document renders
   document.addEventListener("DOMContentLoaded", () => after("card names", () =>
     Bokeh.Models.get("panel.models.layout.Card").prototype.default_view.prototype,
