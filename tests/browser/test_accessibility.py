@@ -1,0 +1,218 @@
+"""In the browser: axe-core finds no serious or critical WCAG violation in any main state of the
+page; the keyboard reaches every control in the page's order, each with a visible focus ring,
+and plays, pauses and steps the side view; a browser asking for reduced motion never sees the
+animation play by itself (docs/accessibility.md)."""
+
+import pytest
+from axe_playwright_python.sync_playwright import Axe
+
+from model import ImpactModel
+
+from .conftest import VIEWPORT, Page
+
+BLOCKING = ("serious", "critical")
+"""The impacts of axe-core's findings that fail a test; the others are printed."""
+AXE = Axe()
+CG_RATIO = ImpactModel.param.cg_ratio.label
+"""The first control inside the Advanced card."""
+
+JS_FOCUSED = """() => {
+  // the focused element, through the shadow roots Bokeh and Panel draw in
+  let el = document.activeElement
+  while (el && el.shadowRoot && el.shadowRoot.activeElement) el = el.shadowRoot.activeElement
+  if (el == null || el === document.body) return null
+  let host = el
+  while (host.getRootNode() !== document) host = host.getRootNode().host
+  const area = host.closest('#header') ? 'header' : host.closest('#sidebar') ? 'sidebar'
+    : host.closest('#main') ? 'main' : host.closest('#pn-Modal') ? 'about' : 'other'
+  const style = getComputedStyle(el)
+  return {
+    name: (el.getAttribute('aria-label') || el.textContent || '').trim(),
+    role: el.getAttribute('role') || el.tagName.toLowerCase(),
+    area, ring: style.outlineStyle === 'none' ? 0 : parseFloat(style.outlineWidth),
+    expanded: el.getAttribute('aria-expanded'),
+  }
+}"""
+JS_PLAYBACK = """() => {
+  for (const m of Bokeh.documents[0]._all_models.values())
+    if (m.name === 'frames') {
+      const state = m.__pedimpact || {}
+      return {playing: !!state.playing, index: state.index ?? null, painted: state.painted ?? 0}
+    }
+  return null
+}"""
+
+
+@pytest.fixture
+def dashboard(dashboard):
+    """The conftest's page, with waits long enough for a loaded machine (axe-core takes
+    seconds on this page)."""
+    dashboard.page.set_default_timeout(120_000)
+    return dashboard
+
+
+def run_axe(page: Page, state: str) -> None:
+    """axe-core on the whole page: fails on a serious or critical violation, prints the
+    others (moderate, minor) with the elements they were found on."""
+    page.settle()
+    results = AXE.run(page.page)
+    found = results.response["violations"]
+    for violation in found:
+        if violation["impact"] not in BLOCKING:
+            targets = [node["target"][-1] for node in violation["nodes"][:3]]
+            print(f"{state}: {violation['impact']} {violation['id']} ×{len(violation['nodes'])}")
+            print(f"    {violation['help']}; e.g. {targets}")
+    blocking = [v for v in found if v["impact"] in BLOCKING]
+    assert not blocking, f"{state}:\n" + results.generate_report()
+
+
+def open_reconstruct(page: Page) -> None:
+    page.page.get_by_text("Reconstruct: head strike → speed").click()
+    box = page.page.locator(".bk-input-group", has_text="Wrap-around distance (m)")
+    box.locator("input").fill("1.45")
+    box.locator("input").press("Enter")
+    page.page.get_by_role("button", name="Reconstruct impact speed").click()
+    page.wait_for_rows("density", "speed", timeout=60_000)
+
+
+def open_about(page: Page) -> None:
+    page.page.get_by_role("button", name="About the model").click()
+    page.page.locator("#pn-Modal").wait_for(state="visible")
+
+
+def open_drivers(page: Page) -> None:
+    page.page.get_by_text("What drives it").click()
+    page.wait_for_rows("tornado", "label", timeout=60_000)
+
+
+STATES = {
+    "default": ("", None),
+    "presenting": ("?present=true", None),
+    "car-profile": ("?car=Small+hatchback&impact_speed=12", None),
+    "bands": ("?bands=true", lambda page: page.wait_for_rows("spread", "speed", 120_000)),
+    "reconstruct-answer": ("", open_reconstruct),
+    "about": ("", open_about),
+    "what-drives-it": ("", open_drivers),
+}
+
+
+@pytest.mark.parametrize("state", list(STATES))
+def test_no_serious_or_critical_axe_violation(dashboard, state):
+    query, action = STATES[state]
+    page = dashboard.open(query)
+    if state == "car-profile":
+        page.wait_for_rows("region-labels", "text")  # the struck regions are drawn
+    if action is not None:
+        action(page)
+    run_axe(page, state)
+
+
+def tab_through(page: Page, presses: int) -> list[dict]:
+    """What each of `presses` Tab presses focuses (None where nothing is: the page's end)."""
+    stops = []
+    for _ in range(presses):
+        page.page.keyboard.press("Tab")
+        stops.append(page.page.evaluate(JS_FOCUSED))
+    return stops
+
+
+def test_tab_reaches_every_control_in_order_with_a_focus_ring(dashboard):
+    page = dashboard.open()
+    stops = tab_through(page, 90)
+    end = stops.index(None)  # the keyboard leaves the page after its last control: no trap
+    shown = stops[:end]
+    assert stops[end + 1] == shown[0], "Tab after the page's end starts again at its top"
+    areas = [stop["area"] for stop in shown]
+    assert areas == sorted(areas, key=["header", "sidebar", "main"].index), areas
+    names = [stop["name"] for stop in shown]
+    for control in (
+        "Show or hide the controls",
+        "Presenting",
+        "Car profile: head contact, your own car",
+        "Impact speed (m/s)",
+        "Braking (m/s²)",
+        "Advanced",
+        "Pin curves",
+        "About the model",
+        "▶ Play",
+        "◀ 1",
+        "1 ▶",
+        "Frame",
+    ):
+        assert control in names, f"{control!r} not reached by Tab: {names}"
+    main = [stop["name"] for stop in shown if stop["area"] == "main"]
+    assert main[0] == "Collision: speed → head strike", "the tabs come before their content"
+    assert names.index("Impact speed (m/s)") < names.index("Car mass (kg)")
+    assert names.index("▶ Play") < names.index("Frame")
+    rings = {stop["name"] or stop["role"]: stop["ring"] for stop in shown}
+    assert all(width >= 2 for width in rings.values()), rings
+
+
+def focus_by_tab(page: Page, name: str, presses: int = 90) -> dict:
+    for _ in range(presses):
+        page.page.keyboard.press("Tab")
+        stop = page.page.evaluate(JS_FOCUSED)
+        if stop is not None and stop["name"] == name:
+            return stop
+    pytest.fail(f"Tab never reached {name!r}")
+
+
+def test_the_keyboard_plays_pauses_and_steps_the_side_view(dashboard):
+    page = dashboard.open()
+    focus_by_tab(page, "◀ 1")
+    page.page.keyboard.press("Enter")  # one frame back from the last, 120
+    assert page.page.evaluate(JS_PLAYBACK)["index"] == 119
+    focus_by_tab(page, "1 ▶", presses=3)
+    page.page.keyboard.press("Enter")
+    assert page.page.evaluate(JS_PLAYBACK)["index"] == 120
+    focus_by_tab(page, "Frame", presses=5)
+    page.page.keyboard.press("ArrowLeft")
+    page.page.keyboard.press("ArrowLeft")
+    page.page.wait_for_function(f"() => ({JS_PLAYBACK})().index === 118")
+    page.page.keyboard.press("Home")
+    page.page.wait_for_function(f"() => ({JS_PLAYBACK})().index === 0")
+    page.page.evaluate("() => document.activeElement.blur()")  # Space as from anywhere
+    page.page.keyboard.press("Space")
+    page.page.wait_for_function(f"() => ({JS_PLAYBACK})().playing")
+    page.page.keyboard.press("Space")
+    page.page.wait_for_function(f"() => !({JS_PLAYBACK})().playing")
+    assert not page.console_errors
+
+
+def test_cards_and_the_about_box_let_the_keyboard_in_and_out(dashboard):
+    page = dashboard.open()
+    card = focus_by_tab(page, "Advanced")
+    assert card["expanded"] == "false"
+    page.page.keyboard.press("Enter")
+    page.page.wait_for_function(f"() => ({JS_FOCUSED})().expanded === 'true'")
+    inside = [stop["name"] for stop in tab_through(page, 18) if stop is not None]
+    assert inside[0] == CG_RATIO, "Tab goes from the card's header into its content"
+    assert "m/s" in inside, "and on past the card's last control"
+
+    focus_by_tab(page, "About the model")
+    page.page.keyboard.press("Enter")
+    page.page.locator("#pn-Modal").wait_for(state="visible")
+    page.page.wait_for_function(f"() => ({JS_FOCUSED}) !== null")
+    in_box = tab_through(page, 4)
+    assert all(stop is not None and stop["area"] == "about" for stop in in_box), in_box
+    page.page.keyboard.press("Escape")
+    page.page.locator("#pn-Modal").wait_for(state="hidden")
+    assert tab_through(page, 1)[0] is not None  # the page takes the keyboard again
+
+
+def test_the_animation_never_plays_by_itself_under_reduced_motion(browser, server):
+    context = browser.new_context(viewport=VIEWPORT, reduced_motion="reduce")
+    context.set_default_timeout(120_000)
+    try:
+        page = Page(context.new_page(), server).open("?present=true")
+        assert page.page.evaluate("() => matchMedia('(prefers-reduced-motion: reduce)').matches")
+        before = page.source("frames")["head_x"]
+        page.press("Impact speed (m/s)", "ArrowRight")  # new frames from the server
+        page.wait_for_change("frames", "head_x", before)
+        page.page.get_by_role("button", name="Presenting").click()  # back to the desk look
+        page.settle()
+        state = page.page.evaluate(JS_PLAYBACK)
+        assert not state["playing"] and state["painted"] == 0, state
+        assert page.page.evaluate(JS_PLAYBACK)["index"] in (None, 120)
+    finally:
+        context.close()
