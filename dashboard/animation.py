@@ -209,7 +209,8 @@ def region_lines(points: np.ndarray, segments, struck: str) -> dict:
             middle = part.mean(axis=0)
             labels["x"].append(float(middle[0]))
             labels["y"].append(float(middle[1]))
-            labels["text"].append(name)
+            # the struck region said in words, not only by a thicker line and darker text
+            labels["text"].append(f"{name} (struck)" if name == struck else name)
             labels["colour"].append("#000000" if name == struck else "#4D4D4D")
     return {"regions": lines, "region_labels": labels}
 

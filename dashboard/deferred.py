@@ -5,9 +5,16 @@ among them, so the first plot shows sooner. Nothing is built twice."""
 
 from __future__ import annotations
 
+import html
 from collections.abc import Callable
 
 import panel as pn
+
+
+def card_title(title: str) -> pn.pane.HTML:
+    """A card's title as a level-two heading, under the page's one h1 (Panel's own is an h3,
+    out of the headings' order)."""
+    return pn.pane.HTML(f"<h2>{html.escape(title)}</h2>", css_classes=["card-title"], margin=(5, 0))
 
 
 class Deferred:
@@ -33,7 +40,7 @@ class Deferred:
 
     def card(self, content: Callable[[], list], **options) -> pn.Card:
         """A collapsed Card whose content comes when it is first opened, or at `fill_all`."""
-        card = pn.Card(collapsed=True, **options)
+        card = pn.Card(collapsed=True, header=card_title(options.get("title", "")), **options)
         return self.part(card, content, (card, "collapsed"))
 
     def fill_all(self, *_events) -> None:

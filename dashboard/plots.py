@@ -34,6 +34,7 @@ from .style import (
     CURRENT,
     FONT,
     MARKER,
+    PIN_DASHES,
     REGION_COLOURS,
     SHADE,
     add_legend,
@@ -86,8 +87,12 @@ def curve_columns(curves: ImpactCurves, unit: str, mode: str) -> dict:
     }
 
 
-SPREADS = ((0.05, 0.95, 0.15, "5–95 % of sampled"), (0.25, 0.75, 0.3, "25–75 % of sampled"))
-"""The Monte Carlo bands drawn: (low level, high level, fill alpha, legend label)."""
+SPREADS = (
+    (0.05, 0.95, 0.15, "/", "5–95 % of sampled"),
+    (0.25, 0.75, 0.3, None, "25–75 % of sampled"),
+)
+"""The Monte Carlo bands drawn: (low level, high level, fill alpha, hatch pattern, legend
+label); the outer band is hatched, so the two differ by more than their shade."""
 
 
 def spread_column(key: str, level: float) -> str:
@@ -97,7 +102,7 @@ def spread_column(key: str, level: float) -> str:
 def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
     """Columns of the Monte Carlo band source: speed in the display unit and, per plot, the
     SPREADS quantile curves; all empty when there are no bands."""
-    levels = sorted({level for low, high, _, _ in SPREADS for level in (low, high)})
+    levels = sorted({level for low, high, *_ in SPREADS for level in (low, high)})
     if bands is None:
         return {"speed": [], **{spread_column(k, q): [] for k in KEYS for q in levels}}
     # each plot shows the output of its own name, but the wrap plot (by mode)
@@ -214,7 +219,8 @@ class CurvePlots:
         self.zones = ColumnDataSource(data={"y": [], "text": []}, name="zones")
         self.zone_ticks = FixedTicker(ticks=[])
         self.pins = ColumnDataSource(
-            data={"xs": [], "label": [], "colour": [], **{k: [] for k in KEYS}}, name="pins"
+            data={"xs": [], "label": [], "colour": [], "dash": [], **{k: [] for k in KEYS}},
+            name="pins",
         )
         self.spread = ColumnDataSource(data=spread_columns(None, "m/s", "distance"), name="spread")
         self.extent = ColumnDataSource(data=dict(empty), name="extent")
@@ -275,15 +281,16 @@ class CurvePlots:
                     y2=spread_column(spec.key, high),
                     fill_color=CURRENT,
                     fill_alpha=alpha,
+                    hatch_pattern=hatch,
+                    hatch_color=CURRENT,
+                    hatch_alpha=0.35,
                 ),
             )
-            for low, high, alpha, _ in SPREADS
+            for low, high, alpha, hatch, _ in SPREADS
         ]
         fig.add_glyph(
             self.pins,
-            MultiLine(
-                xs="xs", ys=spec.key, line_color="colour", line_dash="dashed", line_width=2.5
-            ),
+            MultiLine(xs="xs", ys=spec.key, line_color="colour", line_dash="dash", line_width=2.5),
         )
         line = fig.add_glyph(
             self.curve, Line(x="speed", y=spec.key, line_width=3.5, line_color=CURRENT)
@@ -387,12 +394,14 @@ class CurvePlots:
         self._show_legend_items()
 
     def show_pins(self, pins: list, unit: str, mode: str) -> None:
-        """pins: (label, colour, ImpactCurves) triples, drawn dashed."""
+        """pins: (label, colour, ImpactCurves) triples, each drawn in its colour's dash
+        pattern (PIN_DASHES)."""
         columns = [curve_columns(curves, unit, mode) for _, _, curves in pins]
         data = {
             "xs": [c["speed"] for c in columns],
             "label": [label for label, _, _ in pins],
             "colour": [colour for _, colour, _ in pins],
+            "dash": [PIN_DASHES[colour] for _, colour, _ in pins],
             **{key: [c[key] for c in columns] for key in KEYS},
         }
         replace_data(self.pins, data)

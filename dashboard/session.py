@@ -43,7 +43,7 @@ from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
 from .scenarios import SCENARIOS, Scenario, Setting
-from .style import PIN_COLOURS, TEXT_STEPS, apply_look, look_for
+from .style import PIN_COLOURS, PIN_DASHES, TEXT_STEPS, apply_look, look_for
 from .tickbox import TickBox
 from .units import DEFAULT_UNIT, SPEED_UNITS, speed_in
 from .variability import SETTLE_MS, Variability
@@ -347,9 +347,11 @@ class Dashboard(param.Parameterized):
             self.pin_list.objects = [self._pin_row(pin) for pin in self.pins] or [self._no_pins]
 
     def _pin_row(self, pin: Pin) -> pn.Row:
-        swatch = (
-            f'<span style="display: inline-block; width: 32px; margin-right: 8px; '
-            f'vertical-align: middle; border-top: 4px dashed {pin.colour}"></span>'
+        dash = " ".join(str(length) for length in PIN_DASHES[pin.colour])
+        swatch = (  # the pin's line as the plots draw it: its colour and its dash pattern
+            f'<svg width="32" height="6" aria-hidden="true" style="margin-right: 8px; '
+            f'vertical-align: middle"><line x1="0" y1="3" x2="32" y2="3" stroke="{pin.colour}" '
+            f'stroke-width="3" stroke-dasharray="{dash}"/></svg>'
             f"{html.escape(pin.label)}"
         )
         remove = pn.widgets.Button(
@@ -467,7 +469,7 @@ class Dashboard(param.Parameterized):
         pin.on_click(self.pin)
         clear = pn.widgets.Button(label="Clear pins")
         clear.on_click(self.clear_pins)
-        reset = pn.widgets.Button(label="Reset all", color="warning", variant="outline")
+        reset = pn.widgets.Button(label="Reset all", color="danger", variant="outline")  # 4.5:1
         reset.on_click(self.reset)
         download = pn.widgets.FileDownload(
             callback=lambda: io.StringIO(self.csv()),

@@ -34,7 +34,17 @@ OKABE_ITO = {
 }
 CURRENT = OKABE_ITO["blue"]
 MARKER = OKABE_ITO["vermillion"]
-PIN_COLOURS = [OKABE_ITO[name] for name in ("orange", "green", "purple", "sky", "black")]
+PIN_DASHES = {
+    "#A66F00": [8, 4],  # Okabe-Ito orange, darkened to 4.2:1 on white
+    OKABE_ITO["green"]: [2, 3],  # 3.4:1
+    OKABE_ITO["purple"]: [10, 3, 2, 3],  # 3.1:1
+    "#7A6E00": [4, 2],  # Okabe-Ito yellow, darkened to 5.2:1
+    OKABE_ITO["black"]: [14, 3, 2, 3, 2, 3],
+}
+"""The pins' colours, each with its own dash pattern [px on, px off, ...]: a pin is told by its
+line style as well as its colour, and every pin's line has at least 3:1 contrast on the
+plots' white (WCAG 1.4.1 and 1.4.11)."""
+PIN_COLOURS = list(PIN_DASHES)
 SHADE = "#999999"
 REGION_COLOURS = {
     "bumper": "#999999",

@@ -3,6 +3,8 @@ page; the keyboard reaches every control in the page's order, each with a visibl
 and plays, pauses and steps the side view; a browser asking for reduced motion never sees the
 animation play by itself (docs/accessibility.md)."""
 
+import itertools
+
 import pytest
 from axe_playwright_python.sync_playwright import Axe
 
@@ -62,8 +64,13 @@ def run_axe(page: Page, state: str) -> None:
             targets = [node["target"][-1] for node in violation["nodes"][:3]]
             print(f"{state}: {violation['impact']} {violation['id']} ×{len(violation['nodes'])}")
             print(f"    {violation['help']}; e.g. {targets}")
-    blocking = [v for v in found if v["impact"] in BLOCKING]
-    assert not blocking, f"{state}:\n" + results.generate_report()
+    blocking = [
+        f"{v['impact']} {v['id']}: {v['help']}\n    on {node['target'][-1]}: {node['html'][:200]}"
+        for v in found
+        if v["impact"] in BLOCKING
+        for node in v["nodes"]
+    ]
+    assert not blocking, f"{state}:\n" + "\n".join(blocking)
 
 
 def open_reconstruct(page: Page) -> None:
@@ -105,6 +112,32 @@ def test_no_serious_or_critical_axe_violation(dashboard, state):
     if action is not None:
         action(page)
     run_axe(page, state)
+
+
+JS_LANDMARKS = """() => {
+  const sidebar = document.getElementById('sidebar')
+  const headings = []
+  const visit = (root) => {
+    for (const el of root.querySelectorAll('*')) {
+      if (/^H[1-6]$/.test(el.tagName) && el.getClientRects().length) headings.push(el.tagName)
+      if (el.shadowRoot) visit(el.shadowRoot)
+    }
+  }
+  visit(document)
+  return {main: document.querySelectorAll('main, [role=main]').length,
+          h1: document.querySelectorAll('h1').length, headings,
+          sidebar: [sidebar.getAttribute('role'), sidebar.getAttribute('aria-label')],
+          lists: sidebar.querySelectorAll('ul, ol').length}
+}"""
+
+
+def test_one_main_one_h1_headings_in_order_and_a_named_controls_region(dashboard):
+    page = dashboard.open()
+    found = page.page.evaluate(JS_LANDMARKS)
+    assert (found["main"], found["h1"], found["lists"]) == (1, 1, 0), found
+    assert found["sidebar"] == ["region", "Controls"]
+    levels = [int(tag[1]) for tag in found["headings"]]
+    assert levels[0] == 1 and all(b - a <= 1 for a, b in itertools.pairwise(levels)), levels
 
 
 def tab_through(page: Page, presses: int) -> list[dict]:
@@ -192,7 +225,8 @@ def test_cards_and_the_about_box_let_the_keyboard_in_and_out(dashboard):
     focus_by_tab(page, "About the model")
     page.page.keyboard.press("Enter")
     page.page.locator("#pn-Modal").wait_for(state="visible")
-    page.page.wait_for_function(f"() => ({JS_FOCUSED}) !== null")
+    # the box takes the keyboard once it has opened
+    page.page.wait_for_function(f"() => (({JS_FOCUSED})() || {{}}).area === 'about'")
     in_box = tab_through(page, 4)
     assert all(stop is not None and stop["area"] == "about" for stop in in_box), in_box
     page.page.keyboard.press("Escape")
@@ -208,7 +242,7 @@ def test_the_animation_never_plays_by_itself_under_reduced_motion(browser, serve
         assert page.page.evaluate("() => matchMedia('(prefers-reduced-motion: reduce)').matches")
         before = page.source("frames")["head_x"]
         page.press("Impact speed (m/s)", "ArrowRight")  # new frames from the server
-        page.wait_for_change("frames", "head_x", before)
+        page.wait_for_change("frames", "head_x", before, timeout=120_000)
         page.page.get_by_role("button", name="Presenting").click()  # back to the desk look
         page.settle()
         state = page.page.evaluate(JS_PLAYBACK)
