@@ -16,7 +16,11 @@
         if (original.__pedimpact_named) continue
         proto[method] = Object.assign(function (...args) {
           const result = original.apply(this, args)
-          then(this)
+          try {
+            then(this)
+          } catch (error) {  // never the view's own work
+            console.warn(`pedimpact: ${name} failed`, error)
+          }
           return result
         }, {__pedimpact_named: true})
       }
