@@ -228,7 +228,10 @@ def test_cards_and_the_about_box_let_the_keyboard_in_and_out(dashboard):
     # the box takes the keyboard once it has opened
     page.page.wait_for_function(f"() => (({JS_FOCUSED})() || {{}}).area === 'about'")
     in_box = tab_through(page, 4)
-    assert all(stop is not None and stop["area"] == "about" for stop in in_box), in_box
+    # the box's trap sends the keyboard from its last control back to its top, never on into
+    # the page behind (None: the document itself, on the way round)
+    assert all(stop is None or stop["area"] == "about" for stop in in_box), in_box
+    assert "Close" in [stop["name"] for stop in in_box if stop is not None]
     page.page.keyboard.press("Escape")
     page.page.locator("#pn-Modal").wait_for(state="hidden")
     assert tab_through(page, 1)[0] is not None  # the page takes the keyboard again
@@ -240,10 +243,11 @@ def test_the_animation_never_plays_by_itself_under_reduced_motion(browser, serve
     try:
         page = Page(context.new_page(), server).open("?present=true")
         assert page.page.evaluate("() => matchMedia('(prefers-reduced-motion: reduce)').matches")
+        page.page.get_by_role("button", name="Presenting").click()  # back to the desk look
+        page.settle()
         before = page.source("frames")["head_x"]
         page.press("Impact speed (m/s)", "ArrowRight")  # new frames from the server
         page.wait_for_change("frames", "head_x", before, timeout=120_000)
-        page.page.get_by_role("button", name="Presenting").click()  # back to the desk look
         page.settle()
         state = page.page.evaluate(JS_PLAYBACK)
         assert not state["playing"] and state["painted"] == 0, state
