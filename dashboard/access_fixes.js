@@ -79,6 +79,15 @@
     missing("figure focus ring", error)
   }
 
+  // 5. Escape closes the About box wherever the focus is: Bootstrap listens on the box itself,
+  // and its focus trap passes the focus through the document on its way round.
+  document.addEventListener("keydown", (event) => {
+    const box = document.getElementById("pn-Modal")
+    if (event.key !== "Escape" || box == null || !box.classList.contains("show")) return
+    const modal = window.bootstrap && bootstrap.Modal.getInstance(box)
+    if (modal) modal.hide()
+  })
+
   // Panel's bundle loads after this script, and before the document renders
   document.addEventListener("DOMContentLoaded", () => after("card names", () =>
     Bokeh.Models.get("panel.models.layout.Card").prototype.default_view.prototype,

@@ -17,6 +17,9 @@ dashboard/access_fixes.js; docs/accessibility.md.
 4. Figure focus ring. A figure's canvas takes the keyboard (for its tools) with BokehJS's 1 px
    dotted light-blue ring, hard to see (WCAG 2.4.7 "Focus Visible"): it gets the controls'
    3 px dark ring, drawn inside its edge (its `stylesheets` gain one rule).
+5. Escape on the About box. Bootstrap closes its dialog on Escape only while the focus is
+   inside it, and its focus trap passes the focus through the document itself on every other
+   Tab: a page-wide Escape closes the box through Bootstrap's public `Modal.hide`.
 Loaded as one of the page's `js_files` while internals are allowed (dashboard/internals.py);
 a wrap whose method is missing is not installed, with a warning in the console and, once the
 page has loaded, in the server's log. tests/browser/test_accessibility.py runs axe-core on the
