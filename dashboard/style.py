@@ -20,6 +20,8 @@ from bokeh.models import (
     VArea,
 )
 
+from .design import PROJECT_STYLE
+
 OKABE_ITO = {
     "black": "#000000",
     "orange": "#E69F00",
@@ -32,7 +34,17 @@ OKABE_ITO = {
 }
 CURRENT = OKABE_ITO["blue"]
 MARKER = OKABE_ITO["vermillion"]
-PIN_COLOURS = [OKABE_ITO[name] for name in ("orange", "green", "purple", "sky", "black")]
+PIN_DASHES = {
+    "#A66F00": [8, 4],  # Okabe-Ito orange, darkened to 4.2:1 on white
+    OKABE_ITO["green"]: [2, 3],  # 3.4:1
+    OKABE_ITO["purple"]: [10, 3, 2, 3],  # 3.1:1
+    "#7A6E00": [4, 2],  # Okabe-Ito yellow, darkened to 5.2:1
+    OKABE_ITO["black"]: [14, 3, 2, 3, 2, 3],
+}
+"""The pins' colours, each with its own dash pattern [px on, px off, ...]: a pin is told by its
+line style as well as its colour, and every pin's line has at least 3:1 contrast on the
+plots' white (WCAG 1.4.1 and 1.4.11)."""
+PIN_COLOURS = list(PIN_DASHES)
 SHADE = "#999999"
 REGION_COLOURS = {
     "bumper": "#999999",
@@ -233,6 +245,7 @@ def style_figure(fig) -> None:
         if isinstance(fitted, DataRange1d):
             fitted.syncable = False  # fitted to the data by the browser; nothing here reads it
     fig.toolbar.logo = None
+    fig.toolbar.stylesheets = [PROJECT_STYLE]  # the project's focus ring on the tool buttons
     fig.outline_line_color = None
     fig.background_fill_color = "#FFFFFF"
     fig.border_fill_color = "#FFFFFF"
