@@ -1,5 +1,5 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|drivers|browser|load``, which rewrites only its section."""
+``python -m benchmarks model|penetration|drivers|browser|load``, which rewrites only its section."""
 
 from __future__ import annotations
 
@@ -496,6 +496,11 @@ def main() -> None:
             lines.append(f"| {name} | {ms(ours)} | {ms(base)} | {base / ours:.1f}× | {target} |")
         lines.append("")
         print("\n".join(lines), flush=True)
+    if what in ("all", "penetration"):
+        from benchmarks.penetration import penetration_benchmarks
+
+        lines += penetration_benchmarks()
+        print("\n".join(lines), flush=True)
     if what in ("all", "drivers"):
         lines += [
             "## What drives it: sweeps, sensitivity, statures",
@@ -528,6 +533,7 @@ def main() -> None:
         RESULTS.write_text(text)
     elif what in (
         "model",
+        "penetration",
         "drivers",
         "browser",
         "load",

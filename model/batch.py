@@ -69,11 +69,13 @@ def batch_collision(inputs: dict, size: int) -> Collision:
     )
 
 
-def solve_batch(**inputs) -> dict[str, np.ndarray]:
+def solve_batch(penetration: bool = True, **inputs) -> dict[str, np.ndarray]:
     """Outputs for each row of the given inputs (names as ImpactModel's; arrays broadcast
     together; `impact_speed` is the speed of each row [m/s]). Returns the per-speed outputs
     of ImpactResult as arrays plus `impact_speed`, `status`, `region`, `head_contact` and the
-    car front after the dive (`bonnet_height` [m], `bonnet_angle` [deg], `h` [m])."""
+    car front after the dive (`bonnet_height` [m], `bonnet_angle` [deg], `h` [m]); without
+    `body_penetration` unless `penetration` (its search costs more than the rest of the
+    batch)."""
     shapes = [np.shape(v) for k, v in inputs.items() if k not in SCALAR_INPUTS and v is not None]
     shape = np.broadcast_shapes(*shapes) if shapes else ()
     size = int(np.prod(shape)) if shape else 1
@@ -86,8 +88,8 @@ def solve_batch(**inputs) -> dict[str, np.ndarray]:
     speeds = np.broadcast_to(check_speeds(np.ravel(speed)), (size,)).copy()
     profile = flat.get("profile")
     surface = None if profile is None else ProfileSurface(profile, flat.get("contact", "centre"))
-    out, status = evaluate(collision, speeds, first_contact_scan, surface)
-    result = {name: out[name].reshape(shape) for name in PER_SPEED}
+    out, status = evaluate(collision, speeds, first_contact_scan, surface, penetration)
+    result = {name: out[name].reshape(shape) for name in PER_SPEED if name in out}
     result["impact_speed"] = speeds.reshape(shape)
     result["status"] = status.reshape(shape)
     result["region"] = out["region"].reshape(shape)

@@ -53,21 +53,24 @@ PEDESTRIAN_INPUTS = (
     "head_radius",
 )
 """Inputs the command line takes as known (not drawn) when given."""
+MEASURABLE = tuple(name for name in PER_SPEED if name != "body_penetration")
+"""Outputs that can be evidence: those `sample_outputs` gives."""
 EVIDENCE_LABELS = {"wrap_distance": "wrap-around distance", "C_h": "head-contact distance C_h"}
 
 
 @dataclass(frozen=True)
 class Measured:
-    """Evidence: an output (a name of PER_SPEED) measured as value ± tolerance, in the
-    output's unit (OUTPUT_UNITS), the error uniform within the tolerance."""
+    """Evidence: an output (a name of PER_SPEED but `body_penetration`, which no one
+    measures) measured as value ± tolerance, in the output's unit (OUTPUT_UNITS), the
+    error uniform within the tolerance."""
 
     output: str
     value: float
     tolerance: float = DEFAULT_TOLERANCE
 
     def __post_init__(self):
-        if self.output not in PER_SPEED:
-            raise ValueError(f"unknown output {self.output!r}: one of {', '.join(PER_SPEED)}")
+        if self.output not in MEASURABLE:
+            raise ValueError(f"unknown output {self.output!r}: one of {', '.join(MEASURABLE)}")
         if not math.isfinite(self.value):
             raise ValueError(f"{self.output} must be a finite number, not {self.value!r}")
         if not (math.isfinite(self.tolerance) and self.tolerance > 0):

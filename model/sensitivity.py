@@ -160,7 +160,8 @@ def _steps(model, inputs, names, output, span, step):
     bounds = np.array([ImpactModel.param[name].bounds for name in names])
     factors = np.array([1 - span, 1 + span, 1 - step, 1 + step])
     points = np.clip(x[:, None] * factors, bounds[:, :1], bounds[:, 1:])  # (input, point)
-    values = solve_batch(**{**inputs, **_columns(model, names, points)})[output]
+    columns = {**inputs, **_columns(model, names, points)}
+    values = solve_batch(output == "body_penetration", **columns)[output]
     values = values.reshape(points.shape)
     yield 1.0
     with np.errstate(all="ignore"):  # y = 0 or NaN: the elasticity is undefined (NaN)

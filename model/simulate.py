@@ -17,9 +17,11 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.optimize import minimize_scalar
 
 from .collision import Collision
 from .equations import G
+from .penetration import TOUCH
 from .profile_contact import ProfileSurface
 
 
@@ -180,3 +182,90 @@ def simulate_flight(
         state = run.y[:, -1]
     nan = float("nan")
     return Flight(False, nan, nan, nan, nan, nan, nan, car_stopped=end >= stop_time)
+
+
+@dataclass(frozen=True)
+class FlightPenetration:
+    """The deepest point of the body inside the car before the head contact, by brute
+    force on the integrated flight: depth [m] (0 outside, NaN without head contact), time
+    [s] after the primary impact and height [m] above the feet along the body."""
+
+    depth: float
+    time: float
+    height: float
+
+
+def _car_depth_brute(c: Collision, surface: ProfileSurface | None, x: float, y: float):
+    """Depth of (x, y) (car frame after the dive) inside the car, by `profile_gap` in the
+    undived car's frame: the solid below the secant line (a long segment from P0) or the
+    profile, above the ground; negative outside."""
+    cos, sin = math.cos(c.pitch), math.sin(c.pitch)  # into the undived car's frame
+    if surface is None:
+        far, nominal = 50.0, c.alpha - c.pitch
+        points = [(0.0, 0.0), (far * math.cos(nominal), far * math.sin(nominal))]
+    else:
+        points = surface.profile.relative_points().tolist()
+    car = -profile_gap(points, x * cos + y * sin, y * cos - x * sin, 0.0)
+    ground = y + c.bonnet_height
+    return min(car, ground) if car > 0 and ground > 0 else -min(abs(car), abs(ground))
+
+
+def flight_penetration(
+    c: Collision,
+    impact_speed: float,
+    surface: ProfileSurface | None = None,
+    grid: tuple[int, int] = (160, 90),
+) -> FlightPenetration:
+    """How deep the body's centreline (feet to head centre) passes into the car between the
+    primary impact and the head contact, both from `simulate_flight`: the depth by
+    `profile_gap` on a grid of times × points along the body, then the best grid cell
+    polished by nested bounded scalar searches (scipy `minimize_scalar`)."""
+    flight = simulate_flight(c, impact_speed, surface=surface)
+    if not flight.contact:
+        return FlightPenetration(math.nan, math.nan, math.nan)
+    impulse = primary_impulse(c, impact_speed)
+    with np.errstate(over="ignore"):
+        stop_time = np.float64(impulse.car_speed) / c.braking if c.braking > 0 else np.inf
+
+    def rates(t, y):
+        return [y[2], y[3], -(c.braking if t < stop_time else 0.0), -G]
+
+    start = [
+        -c.half_width,
+        c.h,
+        impulse.car_speed - impulse.pedestrian_forward,
+        impulse.pedestrian_up,
+    ]
+    run = solve_ivp(
+        rates, (0.0, flight.time), start, method="DOP853", rtol=1e-12, atol=1e-13, dense_output=True
+    )
+    feet, head = -(c.h + c.bonnet_height), c.head_arm
+
+    def depth(t: float, s: float) -> float:
+        cg_x, cg_y = run.sol(t)[:2]
+        phi = impulse.omega * t
+        return _car_depth_brute(c, surface, cg_x + s * math.sin(phi), cg_y + s * math.cos(phi))
+
+    times = np.linspace(0.0, flight.time, grid[0])
+    along = np.linspace(feet, head, grid[1])
+    values = np.array([[depth(t, s) for s in along] for t in times])
+    i, j = np.unravel_index(values.argmax(), values.shape)
+    d_t, d_s = times[1] - times[0], along[1] - along[0]
+    s_range = (max(feet, along[j] - 2 * d_s), min(head, along[j] + 2 * d_s))
+
+    def deepest_along(t: float):
+        best = minimize_scalar(
+            lambda s: -depth(t, s), bounds=s_range, method="bounded", options={"xatol": 1e-11}
+        )
+        ends = [(-depth(t, s), s) for s in s_range]
+        return min([(best.fun, best.x), *ends])
+
+    t_range = (max(0.0, times[i] - d_t), min(flight.time, times[i] + d_t))
+    best = minimize_scalar(
+        lambda t: deepest_along(t)[0], bounds=t_range, method="bounded", options={"xatol": 1e-12}
+    )
+    value, t = min([(best.fun, best.x), *((deepest_along(t)[0], t) for t in t_range)])
+    value, s = deepest_along(t)
+    if -value <= TOUCH:
+        return FlightPenetration(0.0, math.nan, math.nan)
+    return FlightPenetration(-value, t, s - feet)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import enum
 import math
+from contextlib import nullcontext
 from dataclasses import asdict, dataclass, field, fields
 
 import numpy as np
@@ -17,6 +18,7 @@ import numpy as np
 from . import equations as eq
 from .collision import MAX_LINE_ANGLE, Collision
 from .contact import MAX_ANGLE, first_contact_angle
+from .penetration import WARNING_DEPTH, Penetration, body_part, body_penetration
 from .profile import NO_REGION, SECANT_REGION
 from .profile_contact import ProfileSurface
 
@@ -37,6 +39,7 @@ OUTPUT_UNITS = {
     "V_rv": "m/s",
     "V_t": "m/s",
     "V_t_ratio": "1",
+    "body_penetration": "m",
     "bonnet_height": "m",
     "bonnet_angle": "deg",
     "h": "m",
@@ -62,6 +65,8 @@ OUTPUT_DESCRIPTIONS = {
     "V_rv": "head speed relative to the car at contact, downward (eq 10)",
     "V_t": "head impact speed relative to the car (eq 11)",
     "V_t_ratio": "head impact speed / car impact speed (eq 11)",
+    "body_penetration": "deepest the body's centreline passes into the car before the head "
+    "strikes (the model ignores that contact)",
     "bonnet_height": "bonnet leading-edge height after the braking dive",
     "bonnet_angle": "secant (bonnet) angle after the braking dive",
     "h": "height of the pedestrian c.g. above the bonnet edge, after the dive",
@@ -83,6 +88,7 @@ PER_SPEED = (
     "V_rv",
     "V_t",
     "V_t_ratio",
+    "body_penetration",
 )
 """Numeric outputs that vary with impact speed, in the order they are reported."""
 
@@ -113,29 +119,37 @@ def evaluate(
     speeds: np.ndarray,
     first_contact=first_contact_angle,
     surface: ProfileSurface | None = None,
+    penetration: bool = True,
 ):
     """All per-speed outputs as arrays (numeric ones, and `region`), and each speed's status.
 
     Element-wise: `c` is one collision evaluated at many speeds (first_contact_angle), or a
     batch of collisions, one per speed (first_contact_scan). With a `surface` (a car
     profile) the first contact is found numerically on it instead of on the secant line.
+    `body_penetration` (model.penetration) is left out unless `penetration`; when it is
+    computed, `out["penetration"]` holds the deepest point's time and place too.
     Returns (outputs, status).
     """
+    names = PER_SPEED if penetration else tuple(n for n in PER_SPEED if n != "body_penetration")
     inside = np.broadcast_to(in_model(c, surface), speeds.shape)
     if not inside.any():
         nan = np.full(speeds.shape, np.nan)
-        out = {name: nan for name in PER_SPEED} | {"region": np.full(speeds.shape, NO_REGION)}
+        out = {name: nan for name in names} | {"region": np.full(speeds.shape, NO_REGION)}
+        if penetration:
+            out["penetration"] = Penetration(nan, nan, nan)
         return out, np.full(speeds.shape, OUTSIDE_MODEL, "U16")
-    if inside.all():
-        return _evaluate(c, speeds, first_contact, surface)
-    # a batch with some rows outside the model: computed like the others, then blanked
-    with np.errstate(all="ignore"):
-        out, status = _evaluate(c, speeds, first_contact, surface)
-    outside = np.nonzero(~inside)[0]
-    for name in PER_SPEED:
-        out[name][outside] = np.nan
-    out["region"][outside] = NO_REGION
-    status[outside] = OUTSIDE_MODEL
+    with nullcontext() if inside.all() else np.errstate(all="ignore"):
+        out, status = _evaluate(c, speeds, first_contact, surface, names)
+    if not inside.all():  # a batch with some rows outside the model: blanked
+        outside = np.nonzero(~inside)[0]
+        for name in names:
+            out[name][outside] = np.nan
+        out["region"][outside] = NO_REGION
+        status[outside] = OUTSIDE_MODEL
+    if penetration:
+        found = np.where(status == CONTACT, out["theta"], np.nan)
+        out["penetration"] = body_penetration(c, speeds, found, surface)
+        out["body_penetration"] = out["penetration"].depth
     return out, status
 
 
@@ -146,7 +160,7 @@ def in_model(c: Collision, surface: ProfileSurface | None = None):
     return inside if surface is None else inside & surface.above_ground(c)
 
 
-def _evaluate(c: Collision, speeds, first_contact, surface):
+def _evaluate(c: Collision, speeds, first_contact, surface, names):
     """evaluate() for collisions taken as inside the model (`in_model`)."""
     k, h, b_w, b, d_c = c.impact_gyration, c.h, c.half_width, c.lift_arm, c.head_arm
     V_ph = eq.pedestrian_horizontal_velocity(speeds, k, h, *c.masses)
@@ -203,7 +217,8 @@ def _evaluate(c: Collision, speeds, first_contact, surface):
         "V_t": V_t,
         "V_t_ratio": V_t / speeds,
     }
-    return {name: out[name] for name in (*PER_SPEED, "region")}, _STATUS_NAMES[code]
+    out["body_penetration"] = np.full(speeds.shape, np.nan)  # filled in by evaluate()
+    return {name: out[name] for name in (*names, "region")}, _STATUS_NAMES[code]
 
 
 def _speed_span(speeds: np.ndarray, mask: np.ndarray) -> str:
@@ -239,13 +254,40 @@ def _outside_sentences(c: Collision, surface: ProfileSurface | None) -> list[str
     return sentences
 
 
-def explain(
-    c: Collision, speeds: np.ndarray, status: np.ndarray, surface: ProfileSurface | None = None
+def _penetration_sentences(
+    c: Collision, speeds: np.ndarray, t_hc: np.ndarray, penetration: Penetration
 ) -> list[str]:
-    """Plain-language sentences for every status other than contact."""
+    """Where the body passes more than WARNING_DEPTH into the car before the head strikes:
+    at which speeds, and the deepest point's part of the body, time and depth."""
+    deep = penetration.depth > WARNING_DEPTH  # NaN (no head contact) compares False
+    if not deep.any():
+        return []
+    worst = int(np.nanargmax(penetration.depth))
+    part = body_part(penetration.height[worst], np.broadcast_to(c.stature, speeds.shape)[worst])
+    return [
+        f"The {part} passes up to {penetration.depth[worst]:.2f} m into the car before the "
+        f"head strikes {_speed_span(speeds, deep)} (deepest at {speeds[worst]:.3g} m/s, "
+        f"{1000 * penetration.time[worst]:.0f} ms after the primary impact; head strike at "
+        f"{1000 * t_hc[worst]:.0f} ms): the single-segment model ignores this contact, so "
+        "the real head strike would come later and further back."
+    ]
+
+
+def explain(
+    c: Collision,
+    speeds: np.ndarray,
+    status: np.ndarray,
+    surface: ProfileSurface | None = None,
+    penetration: Penetration | None = None,
+    t_hc: np.ndarray | None = None,
+) -> list[str]:
+    """Plain-language sentences for every status other than contact, and for a body that
+    passes into the car (`penetration`, with the head-contact times `t_hc` [s])."""
     if not in_model(c, surface):
         return _outside_sentences(c, surface)
     sentences = []
+    if penetration is not None:
+        sentences += _penetration_sentences(c, speeds, t_hc, penetration)
     no_contact = status == NO_CONTACT
     if no_contact.any():
         span = _speed_span(speeds, no_contact)
@@ -313,6 +355,7 @@ class ImpactResult:
     V_rv: float
     V_t: float
     V_t_ratio: float
+    body_penetration: float
     head_contact: bool
     status: Status
     region: str
@@ -347,6 +390,7 @@ class ImpactCurves:
     V_rv: np.ndarray
     V_t: np.ndarray
     V_t_ratio: np.ndarray
+    body_penetration: np.ndarray
     head_contact: np.ndarray
     status: np.ndarray
     region: np.ndarray
@@ -371,6 +415,7 @@ def solve_curves(
     (`model.impact.check_speeds`)."""
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
     out, status = evaluate(c, speeds, first_contact, surface)
+    penetration = out.pop("penetration")
     return ImpactCurves(
         impact_speed=speeds,
         **out,
@@ -379,7 +424,7 @@ def solve_curves(
         bonnet_height=c.bonnet_height,
         bonnet_angle=math.degrees(c.alpha),
         h=c.h,
-        warnings=explain(c, speeds, status, surface),
+        warnings=explain(c, speeds, status, surface, penetration, out["t_hc"]),
     )
 
 

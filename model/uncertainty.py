@@ -258,7 +258,7 @@ def sample_output_steps(
             name: value[chunk_rows, None] if np.ndim(value) else value
             for name, value in samples.items()
         }
-        parts.append(solve_batch(**{**chunk, "impact_speed": speeds[None, :]}))
+        parts.append(solve_batch(False, **{**chunk, "impact_speed": speeds[None, :]}))
         yield chunk_rows.stop / n
     return {
         name: np.concatenate([part[name] for part in parts])
@@ -278,7 +278,7 @@ def run_steps(steps):
 
 
 def sample_outputs(nominal_inputs: dict | None = None, speeds=BAND_SPEEDS, **options):
-    """Every output of `solve_batch` (PER_SPEED, `status`, `head_contact`, ...) for n sampled
+    """Every output of `solve_batch` (PER_SPEED but `body_penetration`, `status`, ...) for n sampled
     input sets at each speed [m/s]: arrays of shape (n, len(speeds)), NaN where there is no
     head contact. The same input sets are used at every speed: each row is one curve.
     `options` (n, seed, distributions) as `sample_output_steps`."""

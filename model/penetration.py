@@ -1,0 +1,455 @@
+"""How deep the body passes into the car before the head strikes: the model's own limit.
+
+The single-segment model tests only the head against the car. The rest of the body's
+centreline, the segment from the feet to the head centre, can pass into the car first.
+`body_penetration` measures how deep it goes: the largest depth of any point of that
+segment inside the car at any time from the primary impact to the head contact, the depth
+of a point being its distance to the nearest point of the car's boundary (normal to the
+car's surface).
+
+The car is the solid below the secant line behind P0 (bounded in front by the face below
+P0), or below a car profile with the vertical rays down from its two ends (as
+`ProfileSurface`), and above the ground, pitched by the dive's Δα about P0. Its boundary
+is a set of straight pieces: segments, two rays and the ground line. The body's pose at
+rotation θ = ωt is that of the closed form (docs/model.md, free flight): the c.g. at
+(X_G, Y_G) and the point at distance s from it along the body at
+(X_G + s sinθ, Y_G + s cosθ), s from −(h + d_b) (the feet) to d_c (the head centre).
+
+At one θ the body is a straight segment, and the distance of its point s to one straight
+piece of the boundary is a convex function of s (the distance to a convex set), linear
+where the nearest point lies inside the piece. The depth is the least of them, so along
+the body it is largest at an end of the body or where two of them are equal: where the
+body crosses the bisector of two pieces' lines (a linear equation in s) or, at a reflex
+corner of the car (the base of a windscreen), the parabola between a line and the corner
+(a quadratic). These few candidates give the deepest point along the body exactly.
+
+Over time the depth is taken on a grid of TIME_STEPS poses, then refined by a
+golden-section search in θ about the best pose, for the rows whose grid maximum could be
+inside the car. On a profile, the refinement uses the NEAREST pieces of the boundary to the
+grid's deepest point and, where the car turns back on itself, its nearest REFLEX corners,
+within the ball about that point in which no other piece can be nearer; the depth found is
+recomputed against the whole boundary.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .collision import Collision
+from .equations import G
+from .profile_contact import ProfileSurface
+
+WARNING_DEPTH = 0.02
+"""Body penetration [m] above which the results carry a warning."""
+HIP_JOINT = 0.530
+"""Height of the hip joint over stature (Winter, Biomechanics and Motor Control of Human
+Movement, 4th ed., 2009, fig. 4.1, after Drillis & Contini 1966)."""
+HIP_BAND = 0.08
+"""Half-height of the band of the body called the hip, about HIP_JOINT, over stature."""
+BODY_PARTS = ("legs", "hip", "torso")
+"""Parts of the body's centreline named in the warning, from the feet up: legs below the
+hip band, hip within it, torso above it (up to the head centre)."""
+TIME_STEPS = 24
+"""Poses of the grid in θ, from the primary impact to the head contact."""
+BODY_STEPS = 14
+"""Points along the body of the grid on a profile (on the secant line the grid takes the
+deepest point along the body exactly)."""
+GOLDEN_STEPS = 30
+"""Golden-section steps in θ about the best grid pose: the bracket shrinks by 0.618 each."""
+NEAREST, REFLEX = 4, 1
+"""Pieces of a profile's boundary, and reflex corners, the refinement works with."""
+TOUCH = 1e-9
+"""Depths below this [m] are taken as 0: the head centre itself is on the car at the head
+contact, and rounding puts it a few ulp inside."""
+_FAR = 50.0
+"""Length [m] of the pieces standing for the rays and the ground: far beyond any body."""
+_INV_PHI = (math.sqrt(5.0) - 1.0) / 2.0
+
+
+@dataclass(frozen=True)
+class Penetration:
+    """The deepest point of the body inside the car, per speed (or batch row).
+
+    depth [m]: 0 where the body stays outside, NaN where there is no head contact;
+    time [s] after the primary impact and height [m] above the feet along the body of the
+    deepest point (NaN where the depth is 0 or NaN).
+    """
+
+    depth: np.ndarray
+    time: np.ndarray
+    height: np.ndarray
+
+
+def flight_rows(c: Collision, speeds) -> dict[str, np.ndarray]:
+    """Coefficients of the body's flight and of the car for each speed (or batch row)."""
+    speeds = np.asarray(speeds, float)
+    omega = c.omega_per_speed * speeds
+    values = {
+        "omega": omega,
+        "h": c.h,
+        "half_width": c.half_width,
+        "lift_arm": c.lift_arm,
+        "pull": 0.5 * c.braking / omega**2,
+        "fall": 0.5 * G / omega**2,
+        "feet": -(c.h + c.bonnet_height),
+        "head": c.head_arm,
+        "alpha": c.alpha,
+        "pitch": c.pitch,
+        "bonnet_height": c.bonnet_height,
+    }
+    return {name: np.broadcast_to(value, speeds.shape) for name, value in values.items()}
+
+
+def _take(rows: dict, chosen) -> dict:
+    return {name: value[chosen] for name, value in rows.items()}
+
+
+def _column(rows: dict) -> dict:
+    """The rows' coefficients as a column, to broadcast against (rows, poses) arrays."""
+    return {name: value[:, None] for name, value in rows.items()}
+
+
+def body_point(rows: dict, theta, s):
+    """(X, Y) [m], car frame after the dive, of the point at distance s [m] from the c.g.
+    along the body (towards the head) at rotation θ [rad]."""
+    x = -rows["half_width"] + rows["h"] * theta - rows["pull"] * theta**2 + s * np.sin(theta)
+    y = rows["h"] + rows["lift_arm"] * theta - rows["fall"] * theta**2 + s * np.cos(theta)
+    return x, y
+
+
+def _undived(rows: dict, x, y):
+    """(x, y) of the car frame after the dive turned by −Δα into the car's own frame."""
+    cos, sin = np.cos(rows["pitch"]), np.sin(rows["pitch"])
+    return x * cos + y * sin, y * cos - x * sin
+
+
+def car_depth(rows: dict, surface: ProfileSurface | None, x, y):
+    """Depth [m] of points (x, y) (car frame after the dive) inside the car: the distance
+    to the car's boundary inside it, negative outside (on the secant line, outside, not the
+    distance). `rows` from `flight_rows`, shaped to broadcast with x and y."""
+    ground = y + rows["bonnet_height"]
+    px, py = _undived(rows, x, y)
+    if surface is None:
+        nominal = rows["alpha"] - rows["pitch"]
+        line = px * np.sin(nominal) - py * np.cos(nominal)
+        return np.minimum(np.minimum(px, line), ground)
+    v = surface.profile.relative_points()
+    start, step = v[:-1], np.diff(v, axis=0)
+    rel_x, rel_y = px[..., None] - start[:, 0], py[..., None] - start[:, 1]
+    # inside: below the upper envelope, the highest segment over x (vertical ones aside)
+    covers = (step[:, 0] != 0) & (rel_x * (rel_x - step[:, 0]) <= 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        top_gap = rel_y - rel_x * step[:, 1] / step[:, 0]
+    inside = np.any(covers & (top_gap < 0), axis=-1) & (ground > 0)
+    fraction = (rel_x * step[:, 0] + rel_y * step[:, 1]) / (step**2).sum(-1)
+    fraction = np.clip(fraction, 0.0, 1.0)
+    distance = np.hypot(rel_x - fraction * step[:, 0], rel_y - fraction * step[:, 1])
+    distance = np.minimum(distance.min(-1), np.abs(ground))
+    for end_x, end_y in (v[0], v[-1]):  # the rays straight down from the two ends
+        distance = np.minimum(distance, np.hypot(px - end_x, np.maximum(py - end_y, 0.0)))
+    return np.where(inside, distance, -distance)
+
+
+def _pieces(rows: dict, surface: ProfileSurface | None):
+    """The boundary's straight pieces in the car's own frame (before the dive), as start
+    points and steps (rows, pieces, 2) [m], each traversed with the car on its right: the
+    ray up the front to the outline's first point, the outline (the secant line out to
+    _FAR behind P0, or the profile), the ray down from its last point and the ground back to
+    the front; and the reflex corners (corners, 2) [m], where the car's inside meets two
+    pieces at more than 180°."""
+    n = rows["pitch"].shape[0]
+    if surface is None:
+        nominal = rows["alpha"] - rows["pitch"]
+        far = _FAR * np.stack([np.cos(nominal), np.sin(nominal)], -1)
+        outline = np.stack([np.zeros((n, 2)), far], 1)
+    else:
+        outline = np.broadcast_to(
+            surface.profile.relative_points(), (n, *surface.profile.points.shape)
+        )
+    sin, cos = np.sin(rows["pitch"])[:, None], np.cos(rows["pitch"])[:, None]
+    ends = outline[:, [0, -1]]
+    # the ground Y = −d_b of the dived car, in its own frame: x sinΔα + y cosΔα = −d_b
+    feet = np.stack(
+        [ends[..., 0], -(rows["bonnet_height"][:, None] + sin * ends[..., 0]) / cos], -1
+    )
+    starts = np.concatenate([feet[:, :1], outline[:, :-1], outline[:, -1:], feet[:, 1:]], 1)
+    steps = np.concatenate(
+        [
+            outline[:, :1] - feet[:, :1],
+            np.diff(outline, axis=1),
+            feet[:, 1:] - outline[:, -1:],
+            feet[:, :1] - feet[:, 1:],
+        ],
+        1,
+    )
+    if surface is None:
+        return starts, steps, np.empty((0, 2))
+    turning = steps[0, :-2]  # the pieces that end at an outline point, and the next ones
+    following = steps[0, 1:-1]
+    turn = turning[:, 0] * following[:, 1] - turning[:, 1] * following[:, 0]
+    return starts, steps, outline[0][turn > 0]  # a left turn with the car on the right
+
+
+def _distances(point, starts, steps, corners):
+    """Distance [m] of points (..., 2) to each piece (..., pieces) and corner, and whether
+    each nearest point lies inside its piece (not at an end)."""
+    rel = point[..., None, :] - starts
+    length2 = (steps**2).sum(-1)
+    raw = (rel * steps).sum(-1) / length2
+    fraction = np.clip(raw, 0.0, 1.0)
+    gap = rel - fraction[..., None] * steps
+    to_piece = np.hypot(gap[..., 0], gap[..., 1])
+    side = rel[..., 0] * steps[..., 1] - rel[..., 1] * steps[..., 0]  # > 0: the car's side
+    inside = np.where((raw > 0) & (raw < 1), side > 0, False)
+    if corners.shape[-2] == 0:
+        return to_piece, inside
+    rel = point[..., None, :] - corners
+    to_corner = np.hypot(rel[..., 0], rel[..., 1])
+    distance = np.concatenate([to_piece, to_corner], -1)
+    inside = np.concatenate([inside, np.ones(to_corner.shape, bool)], -1)
+    return distance, inside
+
+
+def _signed_depth(point, starts, steps, corners):
+    """Depth [m] of points (..., 2) inside the car bounded by these pieces and corners (own
+    frame), negative outside: the distance to the nearest, inside when the nearest point is
+    within a piece on the car's side or a reflex corner (convex corners face outwards)."""
+    distance, inside = _distances(point, starts, steps, corners)
+    nearest = distance.min(-1)
+    tied = distance <= nearest[..., None] * (1.0 + 1e-12) + 1e-15
+    return np.where(np.any(tied & inside, -1), nearest, -nearest)
+
+
+def _candidates(a, u, starts, steps, corners, low, high):
+    """The points s [m] along the body (a + s u, unit u; own frame) where its depth can be
+    largest: the ends `low`, `high`, and where two of the pieces' lines, or a line and a
+    corner, or two corners, are at the same distance; clipped to [low, high]."""
+    length = np.hypot(steps[..., 0], steps[..., 1])
+    normal = np.stack([steps[..., 1], -steps[..., 0]], -1) / length[..., None]
+    rel = a[..., None, :] - starts
+    alpha = (rel * normal).sum(-1)  # signed distance to each line, α + β s
+    beta = (u[..., None, :] * normal).sum(-1)
+    i, j = np.triu_indices(alpha.shape[-1], 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        found = [(alpha[..., j] - alpha[..., i]) / (beta[..., i] - beta[..., j])]
+        if corners.shape[-2]:
+            w = a[..., None, :] - corners  # (..., corners, 2)
+            uw = (u[..., None, :] * w).sum(-1)
+            ww = (w**2).sum(-1)
+            al, be = alpha[..., :, None], beta[..., :, None]
+            quad, half, const = 1.0 - be**2, uw[..., None, :] - al * be, ww[..., None, :] - al**2
+            root = np.sqrt(half**2 - quad * const)
+            found += [
+                ((-half + root) / quad).reshape(*alpha.shape[:-1], -1),
+                ((-half - root) / quad).reshape(*alpha.shape[:-1], -1),
+            ]
+            k, m = np.triu_indices(corners.shape[-2], 1)
+            found.append((ww[..., m] - ww[..., k]) / (2.0 * (uw[..., k] - uw[..., m])))
+    s = np.concatenate([low[..., None], high[..., None], *found], -1)
+    s = np.where(np.isfinite(s), s, low[..., None])
+    return np.clip(s, low[..., None], high[..., None])
+
+
+def _deepest_along(rows: dict, theta, starts, steps, corners, ball=None):
+    """(s [m], depth [m]) of the deepest point along the body at θ [rad] (rows, poses),
+    against these pieces and corners (rows, 1, k, 2); within `ball` (centre (rows, 1, 2),
+    radius (rows, 1)) of the car's own frame when given (depth −∞ where the body misses it)."""
+    x0, y0 = body_point(rows, theta, 0.0)
+    a = np.stack(_undived(rows, x0, y0), -1)
+    turned = theta + rows["pitch"]  # the body direction (sinθ, cosθ) turned by −Δα
+    u = np.stack([np.sin(turned), np.cos(turned)], -1)
+    low, high = np.broadcast_arrays(rows["feet"], rows["head"], theta)[:2]
+    if ball is not None:
+        centre, radius = ball
+        middle = ((centre - a) * u).sum(-1)
+        off2 = ((centre - a) ** 2).sum(-1) - middle**2
+        half = np.sqrt(np.maximum(radius**2 - off2, 0.0))
+        missed = off2 >= radius**2
+        low, high = np.maximum(low, middle - half), np.minimum(high, middle + half)
+        missed |= low > high
+        high = np.maximum(low, high)
+    s = _candidates(a, u, starts, steps, corners, low, high)
+    points = a[..., None, :] + s[..., None] * u[..., None, :]
+    depth = _signed_depth(
+        points, starts[..., None, :, :], steps[..., None, :, :], corners[..., None, :, :]
+    )
+    best = depth.argmax(-1)[..., None]
+    s, depth = np.take_along_axis(s, best, -1)[..., 0], np.take_along_axis(depth, best, -1)[..., 0]
+    if ball is not None:
+        depth = np.where(missed, -np.inf, depth)
+    return s, depth
+
+
+def _deepest_along_line(rows: dict, theta):
+    """`_deepest_along` on the secant line: the car is convex there, so the depth inside it
+    is the least of three functions linear in s (the front face below P0, pitched with the
+    car: X cosΔα + Y sinΔα; the secant line X sinα − Y cosα; the ground Y + d_b) and its
+    largest along the body is at an end of it or where two of them are equal."""
+    x0, y0 = body_point(rows, theta, 0.0)
+    sin_t, cos_t = np.sin(theta), np.cos(theta)
+    sin_a, cos_a = np.sin(rows["alpha"]), np.cos(rows["alpha"])
+    cos_p, sin_p = np.cos(rows["pitch"]), np.sin(rows["pitch"])
+    offsets = [x0 * cos_p + y0 * sin_p, x0 * sin_a - y0 * cos_a, y0 + rows["bonnet_height"]]
+    slopes = [sin_t * cos_p + cos_t * sin_p, sin_t * sin_a - cos_t * cos_a, cos_t]
+    low, high = np.broadcast_arrays(rows["feet"], rows["head"], theta)[:2]
+    candidates = [low, high]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for i, j in ((0, 1), (0, 2), (1, 2)):
+            equal = (offsets[j] - offsets[i]) / (slopes[i] - slopes[j])
+            candidates.append(np.clip(np.nan_to_num(equal, nan=0.0), low, high))
+    s = np.stack(candidates)
+    values = np.minimum(
+        np.minimum(offsets[0] + slopes[0] * s, offsets[1] + slopes[1] * s),
+        offsets[2] + slopes[2] * s,
+    )
+    pick = values.argmax(axis=0)[None]
+    return np.take_along_axis(s, pick, 0)[0], np.take_along_axis(values, pick, 0)[0]
+
+
+def _coarse(rows: dict, surface, end):
+    """Depth on the grid of poses (rows, TIME_STEPS), with the deepest point's s [m]: exact
+    along the body on the secant line, over BODY_STEPS points of it on a profile."""
+    theta = end[:, None] * np.linspace(0.0, 1.0, TIME_STEPS)
+    if surface is None:
+        return theta, *_deepest_along_line(_column(rows), theta)
+    fraction = np.linspace(0.0, 1.0, BODY_STEPS)
+    body = rows["feet"][:, None] + (rows["head"] - rows["feet"])[:, None] * fraction
+    x, y = body_point(
+        {k: v[:, None, None] for k, v in rows.items()}, theta[..., None], body[:, None]
+    )
+    values = car_depth({k: v[:, None, None] for k, v in rows.items()}, surface, x, y)
+    index = values.argmax(-1)
+    s = np.take_along_axis(body[:, None, :], index[..., None], -1)[..., 0]
+    return theta, s, values.max(-1)
+
+
+def _travel(rows: dict, end):
+    """Bound on how fast [m/rad] any point of the body moves as θ runs over [0, end]."""
+    return (
+        np.abs(rows["h"])
+        + np.abs(rows["lift_arm"])
+        + 2.0 * (rows["pull"] + rows["fall"]) * end
+        + np.maximum(-rows["feet"], rows["head"])
+    )
+
+
+def _local(rows: dict, surface: ProfileSurface, theta, s, depth):
+    """The NEAREST pieces and REFLEX corners of the boundary to the body's
+    point s at θ (whose depth is `depth`), and the ball about it within which none of the
+    others can be nearer: (starts, steps, corners, (centre, radius)), in the car's own
+    frame, one row each."""
+    starts, steps, corners = _pieces(rows, surface)
+    point = np.stack(_undived(rows, *body_point(rows, theta, s)), -1)
+    to_piece, _ = _distances(point, starts, steps, np.empty((0, 2)))
+    order = np.argsort(to_piece, axis=-1)
+    near = order[:, :NEAREST]
+    rest = np.take_along_axis(to_piece, order[:, NEAREST : NEAREST + 1], -1)[:, 0]
+    rows_index = np.arange(point.shape[0])[:, None]
+    local_starts, local_steps = starts[rows_index, near], steps[rows_index, near]
+    if corners.shape[0] > REFLEX:
+        to_corner = np.hypot(*(point[:, None, :] - corners).transpose(2, 0, 1))
+        corner_order = np.argsort(to_corner, axis=-1)
+        rest = np.minimum(rest, to_corner[rows_index[:, 0], corner_order[:, REFLEX]])
+        local_corners = corners[corner_order[:, :REFLEX]][:, None]
+    else:
+        local_corners = np.broadcast_to(corners, (point.shape[0], 1, *corners.shape))
+    # a point within r of this one is within |depth| + r of its nearest piece, and at least
+    # rest − r from every other piece: r = (rest − |depth|) / 2 keeps the nearest local
+    radius = np.maximum(0.5 * (rest - np.abs(depth)), 0.0)
+    return (
+        local_starts[:, None],
+        local_steps[:, None],
+        local_corners,
+        (point[:, None], radius[:, None]),
+    )
+
+
+def _golden_max(value, low, high, steps):
+    """Maximiser and maximum of value(x) over [low, high], per row (arrays), by `steps`
+    steps of a golden-section search, taking the bracket's ends too; value unimodal in each
+    bracket."""
+    a, b = low, high
+    x1, x2 = b - _INV_PHI * (b - a), a + _INV_PHI * (b - a)
+    f1, f2 = value(x1), value(x2)
+    for _ in range(steps):
+        right = f2 > f1  # the maximum lies in [x1, b]
+        a, b = np.where(right, x1, a), np.where(right, b, x2)
+        x1, x2 = (
+            np.where(right, x2, b - _INV_PHI * (b - a)),
+            np.where(right, a + _INV_PHI * (b - a), x1),
+        )
+        probe = value(np.where(right, x2, x1))
+        f1, f2 = np.where(right, f2, probe), np.where(right, probe, f1)
+    candidates = np.stack([np.where(f1 >= f2, x1, x2), low, high])
+    values = np.stack([np.maximum(f1, f2), value(low), value(high)])
+    pick = values.argmax(axis=0)
+    columns = np.arange(low.size)
+    return candidates[pick, columns], values[pick, columns]
+
+
+def body_penetration(
+    c: Collision, speeds, theta_hc, surface: ProfileSurface | None = None
+) -> Penetration:
+    """The deepest point of the body's centreline inside the car between the primary impact
+    and the head contact at θ_hc [rad], for each speed [m/s] (or batch row); see the
+    module text. theta_hc: NaN where there is no head contact (the depth is then NaN)."""
+    speeds, theta_hc = np.asarray(speeds, float), np.asarray(theta_hc, float)
+    depth = np.full(speeds.shape, np.nan)
+    time, height = np.full(speeds.shape, np.nan), np.full(speeds.shape, np.nan)
+    contact = np.nonzero(np.isfinite(theta_hc))[0]
+    if contact.size == 0:
+        return Penetration(depth, time, height)
+    rows = _take(flight_rows(c, speeds), contact)
+    end = theta_hc[contact]
+    grid, grid_s, values = _coarse(rows, surface, end)
+    best = values.argmax(-1)
+    top = values[np.arange(end.size), best]
+    # within a grid cell a point of the body moves at most d_θ × travel (and, on a
+    # profile, the grid along the body misses at most half a cell)
+    d_theta = end / (TIME_STEPS - 1)
+    slack = d_theta * _travel(rows, end)
+    if surface is not None:
+        slack = slack + 0.5 * (rows["head"] - rows["feet"]) / (BODY_STEPS - 1)
+    deepest = np.zeros(end.size)
+    at_theta, at_s = np.full(end.size, np.nan), np.full(end.size, np.nan)
+    row = np.nonzero(top > -slack)[0]
+    if row.size:
+        near = _take(rows, row)
+        pick = best[row]
+        theta0, s0 = grid[row, pick], grid_s[row, pick]
+        if surface is None:
+
+            def deepest_at(theta):
+                return _deepest_along_line(near, theta)
+
+        else:
+            local, column = _local(near, surface, theta0, s0, top[row]), _column(near)
+
+            def deepest_at(theta):
+                s, value = _deepest_along(column, theta[:, None], *local)
+                return s[:, 0], value[:, 0]
+
+        low = np.maximum(0.0, theta0 - d_theta[row])
+        high = np.minimum(end[row], theta0 + d_theta[row])
+        theta, _ = _golden_max(lambda theta: deepest_at(theta)[1], low, high, GOLDEN_STEPS)
+        s, _ = deepest_at(theta)
+        # the depth found, against the whole boundary
+        value = car_depth(near, surface, *body_point(near, theta, s))
+        inside = value > TOUCH
+        deepest[row[inside]] = value[inside]
+        at_theta[row[inside]], at_s[row[inside]] = theta[inside], s[inside]
+    depth[contact] = deepest
+    time[contact] = at_theta / rows["omega"]
+    height[contact] = at_s - rows["feet"]
+    return Penetration(depth, time, height)
+
+
+def body_part(height, stature) -> np.ndarray:
+    """Name from BODY_PARTS of the part of the body at `height` [m] above the feet along it,
+    for a pedestrian of `stature` [m]."""
+    share = np.asarray(height) / np.asarray(stature)
+    index = (share >= HIP_JOINT - HIP_BAND).astype(int) + (share > HIP_JOINT + HIP_BAND)
+    return np.asarray(BODY_PARTS)[index]

@@ -1,0 +1,220 @@
+"""body_penetration: against the brute force on the integrated flight, hand-checked cases,
+the warning and its properties."""
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from model.batch import solve_batch
+from model.impact import ImpactModel
+from model.penetration import (
+    BODY_PARTS,
+    HIP_BAND,
+    HIP_JOINT,
+    WARNING_DEPTH,
+    body_part,
+    car_depth,
+    flight_rows,
+)
+from model.presets import car_presets, preset_inputs, preset_profile
+from model.profile_io import load_profile
+from model.simulate import flight_penetration
+from model.solution import CONTACT
+
+AGREEMENT = 1e-6
+"""Closed form against brute force [m]."""
+
+
+def preset_model(preset: str, with_profile: bool, **inputs) -> ImpactModel:
+    profile = load_profile(preset_profile(preset)) if with_profile else None
+    return ImpactModel(**preset_inputs(preset), profile=profile, **inputs)
+
+
+def assert_agrees(model: ImpactModel, speeds) -> int:
+    """Closed form and brute force agree at every speed with head contact; returns how
+    many speeds had the body inside the car."""
+    curves = model.curves(speeds)
+    collision, surface = model.collision(), model.surface()
+    inside = 0
+    for speed, depth, status in zip(speeds, curves.body_penetration, curves.status, strict=True):
+        if status != CONTACT:
+            assert math.isnan(depth)
+            continue
+        brute = flight_penetration(collision, speed, surface)
+        assert abs(brute.depth - depth) <= AGREEMENT, (speed, depth, brute.depth)
+        inside += depth > 0
+    return inside
+
+
+FAST_CASES = list(itertools.product((False, True), ("side", "front"), (0.0, 7.85)))
+
+
+@pytest.mark.parametrize(("with_profile", "orientation", "braking"), FAST_CASES)
+def test_default_car_agrees_with_the_integrated_flight(with_profile, orientation, braking):
+    model = preset_model(
+        "1980s saloon (paper)", with_profile, orientation=orientation, braking=braking
+    )
+    assert assert_agrees(model, np.array([3.0, 4.0, 12.0])) >= 1
+
+
+SWEEP_CASES = list(itertools.product(car_presets(), (False, True), ("side", "front"), (0.0, 7.85)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("preset", "with_profile", "orientation", "braking"), SWEEP_CASES)
+def test_every_preset_and_profile_agrees_with_the_integrated_flight(
+    preset, with_profile, orientation, braking
+):
+    model = preset_model(preset, with_profile, orientation=orientation, braking=braking)
+    assert_agrees(model, np.array([2.0, 3.0, 5.0, 8.0, 12.0, 18.0, 25.0]))
+
+
+def kink_depth(result, alpha):
+    """Hand lower bound at head contact on the secant line, without the dive: the head
+    centre is on the line at (C_h, C_h tanα); the body below it runs at θ from vertical,
+    steeper than the line when θ + α < 90°, so the point u below the head is
+    u cos(θ + α) under the line and C_h − u sinθ behind the front face; both are equal at
+    u = C_h / (cos(θ + α) + sinθ)."""
+    steep = math.cos(result.theta + alpha)
+    u = result.C_h / (steep + math.sin(result.theta))
+    return u, u * steep
+
+
+def test_slow_impact_clearly_passes_through_the_bonnet():
+    model = ImpactModel(impact_speed=3.0)
+    result = model.solve()
+    u, bound = kink_depth(result, math.radians(model.bonnet_angle))
+    assert result.status == CONTACT
+    assert u < model.pedestrian().head_arm + model.pedestrian().cg_height  # on the body
+    assert bound > 0.1
+    assert result.body_penetration >= bound - 1e-12
+    assert result.body_penetration > WARNING_DEPTH
+    assert any("passes up to" in warning for warning in result.warnings)
+
+
+def test_fast_impact_clearly_stays_outside():
+    """At 20 m/s the body has turned past the line's normal by the head strike (θ + α >
+    90°), and earlier it is still ahead of the car: nothing of it is inside."""
+    model = ImpactModel(impact_speed=20.0)
+    result = model.solve()
+    assert result.theta + math.radians(model.bonnet_angle) > math.pi / 2
+    assert result.body_penetration == 0.0
+    assert not any("passes up to" in warning for warning in result.warnings)
+    assert flight_penetration(model.collision(), 20.0).depth == 0.0
+
+
+def test_car_depth_by_hand():
+    model = ImpactModel(bonnet_height=0.75, bonnet_angle=0.0)
+    rows = flight_rows(model.collision(), np.array([10.0]))
+    # below the flat bonnet 0.1 m, 0.5 m behind P0: the bonnet is the nearest surface
+    assert car_depth(rows, None, np.array([0.5]), np.array([-0.1]))[0] == pytest.approx(0.1)
+    # 0.05 m behind the front face, 0.3 m below P0
+    assert car_depth(rows, None, np.array([0.05]), np.array([-0.3]))[0] == pytest.approx(0.05)
+    # just above the ground, well inside
+    assert car_depth(rows, None, np.array([1.0]), np.array([-0.74]))[0] == pytest.approx(0.01)
+    assert car_depth(rows, None, np.array([-0.2]), np.array([-0.3]))[0] < 0  # ahead of it
+    assert car_depth(rows, None, np.array([0.5]), np.array([0.2]))[0] < 0  # above it
+
+
+def test_profile_depth_by_hand():
+    """The saloon's profile: a point 5 cm straight below the middle of a bonnet segment is
+    about 5 cm cos(slope) deep; a point above the profile is outside."""
+    profile = load_profile("saloon_1980s")
+    model = ImpactModel(profile=profile)
+    rows = flight_rows(model.collision(), np.array([10.0]))
+    points = profile.relative_points()
+    k = profile.segments.index("bonnet") + 1
+    (ax, ay), (bx, by) = points[k], points[k + 1]
+    mid_x, mid_y = (ax + bx) / 2, (ay + by) / 2
+    slope = math.atan2(by - ay, bx - ax)
+    inside = car_depth(rows, model.surface(), np.array([mid_x]), np.array([mid_y - 0.05]))
+    assert inside[0] == pytest.approx(0.05 * math.cos(slope), rel=1e-9)
+    outside = car_depth(rows, model.surface(), np.array([mid_x]), np.array([mid_y + 0.05]))
+    assert outside[0] < 0
+
+
+def test_body_parts_by_height_along_the_body():
+    stature = 1.8
+    heights = np.array([0.1, HIP_JOINT - HIP_BAND - 0.01, HIP_JOINT, HIP_JOINT + HIP_BAND + 0.01])
+    names = body_part(heights * stature, stature)
+    assert list(names) == ["legs", "legs", "hip", "torso"]
+    assert set(BODY_PARTS) == {"legs", "hip", "torso"}
+
+
+def test_warning_names_the_part_the_time_and_the_depth():
+    curves = ImpactModel().curves()
+    deep = curves.body_penetration > WARNING_DEPTH
+    assert deep.any() and not deep.all()
+    assert set(curves.status[deep]) == {CONTACT}, "the status stays contact"
+    (sentence,) = [w for w in curves.warnings if "into the car" in w]
+    worst = int(np.nanargmax(curves.body_penetration))
+    assert f"{curves.body_penetration[worst]:.2f} m" in sentence
+    low, high = curves.impact_speed[deep].min(), curves.impact_speed[deep].max()
+    assert f"from {low:.3g} to {high:.3g} m/s" in sentence
+    assert any(f"The {part} passes" in sentence for part in BODY_PARTS)
+    assert " ms after the primary impact" in sentence
+
+
+def test_no_warning_below_the_threshold():
+    result = ImpactModel(impact_speed=12.0).solve()
+    assert 0.0 <= result.body_penetration <= WARNING_DEPTH
+    assert not any("into the car" in w for w in result.warnings)
+
+
+def test_batch_gives_it_and_can_leave_it_out():
+    speeds = np.array([3.0, 12.0])
+    batch = solve_batch(impact_speed=speeds)
+    curves = ImpactModel().curves(speeds)
+    np.testing.assert_allclose(batch["body_penetration"], curves.body_penetration, atol=1e-9)
+    assert "body_penetration" not in solve_batch(False, impact_speed=speeds)
+
+
+def test_no_head_contact_gives_nan():
+    result = ImpactModel(braking=7.85, impact_speed=2.0).solve()
+    assert result.status != CONTACT and math.isnan(result.body_penetration)
+
+
+MODELS = st.builds(
+    dict,
+    pedestrian_height=st.floats(1.0, 2.1),
+    orientation=st.sampled_from(["side", "front"]),
+    bonnet_height=st.floats(0.4, 0.9),
+    bonnet_angle=st.floats(0.0, 30.0),
+    braking=st.sampled_from([0.0, 7.85]),
+    impact_speed=st.floats(2.0, 25.0),
+)
+
+
+@settings(max_examples=40)
+@given(MODELS)
+def test_depth_is_non_negative_and_at_least_the_hand_bound(inputs):
+    model = ImpactModel(dive=False, **inputs)
+    result = model.solve()
+    if result.status != CONTACT:
+        assert math.isnan(result.body_penetration)
+        return
+    assert result.body_penetration >= 0.0
+    pedestrian = model.pedestrian()
+    alpha = math.radians(model.bonnet_angle)
+    if result.theta + alpha < math.pi / 2:
+        u, bound = kink_depth(result, alpha)
+        above_ground = result.C_h * math.tan(alpha) - u * math.cos(result.theta)
+        if u <= pedestrian.head_arm + pedestrian.cg_height and above_ground > -model.bonnet_height:
+            assert result.body_penetration >= min(bound, above_ground + model.bonnet_height) - 1e-9
+
+
+@settings(max_examples=20)
+@given(MODELS, st.floats(1.0, 3.0))
+def test_a_car_lowered_out_of_the_way_is_never_entered(inputs, drop):
+    """Depth at any point is below its height under the car's top: a car whose top is
+    `drop` m below the lowest the body goes is never entered (car_depth < 0 there)."""
+    model = ImpactModel(dive=False, **inputs)
+    rows = flight_rows(model.collision(), np.array([inputs["impact_speed"]]))
+    x = np.linspace(-1.0, 3.0, 50)
+    alpha = math.radians(model.bonnet_angle)
+    y = x * math.tan(alpha) + drop  # points above the bonnet line and the front face
+    assert np.all(car_depth(rows, None, x, y) < 0)
