@@ -32,6 +32,14 @@ from bokeh.models import (
 from bokeh.plotting import figure
 
 from model.collision import Collision, DiveCar
+from model.penetration import (
+    TOUCH,
+    body_part,
+    body_penetration,
+    body_point,
+    flight_rows,
+    pose_depth,
+)
 from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
@@ -39,6 +47,7 @@ from .sources import replace_data
 from .style import (
     CAR_FILL,
     CURRENT,
+    INSIDE_CAR,
     MARKER,
     OKABE_ITO,
     REGION_COLOURS,
@@ -133,7 +142,11 @@ def frame_data(frames: dict, poses: dict, i: int) -> dict[str, dict]:
         return values[i * k : (i + 1) * k].reshape(-1, 2).tolist()
 
     return {
-        "body": {"xs": segments(poses["x"]), "ys": segments(poses["y"])},
+        "body": {
+            "xs": segments(poses["x"]),
+            "ys": segments(poses["y"]),
+            "colour": [frames["body_colour"][i]] * (k // 2),
+        },
         "head": {"x": [frames["head_x"][i]], "y": [frames["head_y"][i]]},
         "cg": {"x": [frames["cg_x"][i]], "y": [frames["cg_y"][i]]},
         "trace": {"x": frames["head_x"][: i + 1], "y": frames["head_y"][: i + 1]},
@@ -213,7 +226,8 @@ class SideView:
     def __init__(self):
         self.frames = ColumnDataSource(data={}, name="frames")
         self.poses = ColumnDataSource(data={"x": [], "y": []}, name="poses")
-        self.body = ColumnDataSource(data={"xs": [], "ys": []}, name="body")
+        self.body = ColumnDataSource(data={"xs": [], "ys": [], "colour": []}, name="body")
+        self.deepest = ColumnDataSource(data={"x": [], "y": [], "text": []}, name="deepest")
         self.head = ColumnDataSource(data={"x": [], "y": [], "radius": []}, name="head")
         self.cg = ColumnDataSource(data={"x": [], "y": []}, name="cg")
         self.trace = ColumnDataSource(data={"x": [], "y": []}, name="trace")
@@ -367,7 +381,27 @@ class SideView:
         trace = fig.add_glyph(
             self.trace, Line(x="x", y="y", line_color=OKABE_ITO["purple"], line_width=2.5)
         )
-        fig.add_glyph(self.body, MultiLine(xs="xs", ys="ys", line_color=CURRENT, line_width=5))
+        fig.add_glyph(self.body, MultiLine(xs="xs", ys="ys", line_color="colour", line_width=5))
+        deepest = fig.add_glyph(
+            self.deepest,
+            Scatter(
+                x="x", y="y", marker="circle_x", size=16, line_width=2.5,
+                line_color=INSIDE_CAR, fill_color="white",
+            ),
+        )  # fmt: skip
+        fig.add_glyph(
+            self.deepest,
+            label_glyph(
+                text_font_size="15px",
+                text_font_style="bold",
+                text_color=INSIDE_CAR,
+                text_align="right",
+                text_baseline="middle",
+                x_offset=-14,
+                background_fill_color="white",
+                background_fill_alpha=0.8,
+            ),
+        )
         fig.add_glyph(
             self.head,
             Circle(
@@ -397,6 +431,7 @@ class SideView:
                 ("secant line (bonnet, straightened)", secant),
                 ("wrap-around distance", wrap),
                 ("head centre path", trace),
+                ("deepest point of the body inside the car", deepest),
             ],
         )
         return fig
@@ -409,6 +444,7 @@ class SideView:
         collision = path.collision
         d_b, tan_a = collision.bonnet_height, collision.tan_alpha
         frames, poses = body_points(path, d_b)
+        frames["body_colour"], deepest = inside_car(path, surface)
         last = path.time.size - 1
         shown = frame_data(frames, poses, last)
         shown["head"] |= {"radius": [path.pedestrian.head_radius]}
@@ -419,7 +455,14 @@ class SideView:
             else profile_scene(result, collision, surface)
         )
         outline = car_outline(collision, dive_car, surface)
-        everything = {"frames": frames, "poses": poses, **shown, **outline, **scene}
+        everything = {
+            "frames": frames,
+            "poses": poses,
+            "deepest": deepest,
+            **shown,
+            **outline,
+            **scene,
+        }
         for name, data in everything.items():
             replace_data(getattr(self, name), data)
         self.slider.update(end=last if last > 0 else 1, value=last)
@@ -450,6 +493,28 @@ class SideView:
             heads["offset"].append(PIN_NUMBER_GAP * (k - (len(pins) - 1) / 2))  # side by side
         replace_data(self.pinned_bodies, bodies)
         replace_data(self.pinned_heads, heads)
+
+
+def inside_car(path: Trajectory, surface: ProfileSurface | None) -> tuple[list[str], dict]:
+    """The body's colour in each frame (INSIDE_CAR where it is inside the car) and the
+    deepest point it reaches inside the car before the head contact, labelled with the part
+    of the body and the depth, in display coordinates (none when it stays outside)."""
+    result, c = path.result, path.collision
+    none = {"x": [], "y": [], "text": []}
+    if not result.head_contact:
+        return [CURRENT] * path.time.size, none
+    depth = pose_depth(c, result.impact_speed, path.theta, surface)
+    colours = np.where(depth > TOUCH, INSIDE_CAR, CURRENT).tolist()
+    speed = np.array([result.impact_speed])
+    deepest = body_penetration(c, speed, np.array([result.theta]), surface)
+    if not deepest.depth[0] > 0:
+        return colours, none
+    rows = flight_rows(c, speed)
+    theta = result.omega * deepest.time
+    x, y = body_point(rows, theta, deepest.height + rows["feet"])
+    part = body_part(deepest.height[0], c.stature)
+    label = f"{part} {deepest.depth[0]:.2f} m inside"
+    return colours, {"x": x.tolist(), "y": (y + c.bonnet_height).tolist(), "text": [label]}
 
 
 NO_CONTACT_SCENE = {

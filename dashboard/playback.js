@@ -24,6 +24,7 @@ function show(i) {
   const d = frames.data
   body.data.xs = segments(poses.data.x, i)
   body.data.ys = segments(poses.data.y, i)
+  body.data.colour = body.data.xs.map(() => d.body_colour[i])
   head.data.x = [d.head_x[i]]
   head.data.y = [d.head_y[i]]
   cg.data.x = [d.cg_x[i]]

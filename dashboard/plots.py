@@ -26,6 +26,7 @@ from bokeh.models import (
 from bokeh.plotting import figure
 
 from model import ImpactCurves, ImpactModel, ImpactResult
+from model.penetration import WARNING_DEPTH
 from model.solution import CAR_STOPPED, CONTACT, NO_CONTACT, OUTSIDE_MODEL
 from model.uncertainty import Bands
 
@@ -33,6 +34,7 @@ from .sources import replace_data
 from .style import (
     CURRENT,
     FONT,
+    INSIDE_CAR,
     MARKER,
     REGION_COLOURS,
     SHADE,
@@ -116,8 +118,18 @@ def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
 
 def no_contact_bands(curves: ImpactCurves, unit: str) -> dict:
     """Speed intervals without a valid head contact, as vstrip edges in the display unit."""
+    return speed_bands(curves, unit, ~curves.head_contact)
+
+
+def penetration_bands(curves: ImpactCurves, unit: str) -> dict:
+    """Speed intervals where the body passes more than WARNING_DEPTH into the car before
+    the head strikes (the model's limit), as vstrip edges in the display unit."""
+    return speed_bands(curves, unit, curves.body_penetration > WARNING_DEPTH)
+
+
+def speed_bands(curves: ImpactCurves, unit: str, bad: np.ndarray) -> dict:
+    """The runs of speeds where `bad` holds, as vstrip edges in the display unit."""
     speed = speed_in(curves.impact_speed, unit)
-    bad = ~curves.head_contact
     if not bad.any():
         return {"x0": [], "x1": []}
     edges = np.diff(np.concatenate([[0], bad.astype(int), [0]]))
@@ -143,6 +155,25 @@ def region_bands(curves: ImpactCurves, unit: str) -> dict:
         "colour": [REGION_COLOURS[name] for name in names],
         "label": [f"head strikes {name}" for name in names],
     }
+
+
+INSIDE_LABEL = f"body > {100 * WARNING_DEPTH:.0f} cm inside the car"
+"""Legend entry of the `penetration_bands` strips."""
+
+
+def inside_car_strip() -> VStrip:
+    """Hatched strips in INSIDE_CAR over the speeds of `penetration_bands`."""
+    return VStrip(
+        x0="x0",
+        x1="x1",
+        fill_alpha=0,
+        line_alpha=0,
+        hatch_pattern="/",
+        hatch_color=INSIDE_CAR,
+        hatch_alpha=0.4,
+        hatch_scale=14,
+        hatch_weight=1.5,
+    )
 
 
 NO_CONTACT_NOTE = "No head contact for these inputs"
@@ -208,6 +239,7 @@ class CurvePlots:
         self.curve = ColumnDataSource(data=dict(empty), name="curve")
         self.marker = ColumnDataSource(data=dict(empty), name="marker")
         self.bands = ColumnDataSource(data={"x0": [], "x1": []}, name="bands")
+        self.inside = ColumnDataSource(data={"x0": [], "x1": []}, name="inside-car")
         self.regions = ColumnDataSource(
             data={"x0": [], "x1": [], "colour": [], "label": []}, name="regions"
         )
@@ -252,6 +284,7 @@ class CurvePlots:
         strips = fig.add_glyph(
             self.bands, VStrip(x0="x0", x1="x1", fill_color=SHADE, fill_alpha=0.3, line_alpha=0)
         )
+        inside = fig.add_glyph(self.inside, inside_car_strip())
         if spec.key == "wrap":
             fig.y_range.range_padding = 0.1
             fig.add_glyph(self.zones, HSpan(y="y", line_color="#4D4D4D", line_dash="dotdash"))
@@ -323,6 +356,7 @@ class CurvePlots:
             [
                 ("current", line),  # the pins' key is a list in the side bar (session.py)
                 ("no head contact", strips),
+                (INSIDE_LABEL, inside),
                 ({"field": "label"}, regions),
             ],
         )
@@ -344,6 +378,7 @@ class CurvePlots:
         columns = curve_columns(curves, unit, mode)
         replace_data(self.curve, columns)
         replace_data(self.bands, no_contact_bands(curves, unit))
+        replace_data(self.inside, penetration_bands(curves, unit))
         replace_data(self.regions, region_bands(curves, unit))
         if curves.head_contact.any():
             self._reference = curves

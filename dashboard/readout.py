@@ -10,8 +10,10 @@ from model.profile import NO_REGION, SECANT_REGION
 
 from .units import speed_in
 
-# (label, output name, kind, digits): kind "speed" follows the display unit
+# (label, output name, kind, digits): kind "speed" follows the display unit; the body's
+# penetration first, where the warning box over the readout's foot never hides it
 ROWS = (
+    ("body inside the car, deepest", "body_penetration", "m", 2),
     ("V<sub>ph</sub> c.g. forward speed", "V_ph", "speed", 2),
     ("V<sub>pv</sub> c.g. upward speed", "V_pv", "speed", 2),
     ("ω rotation rate", "omega", "rad/s", 2),

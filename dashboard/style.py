@@ -41,6 +41,9 @@ REGION_COLOURS = {
     "roof": OKABE_ITO["yellow"],
 }
 """Colour of each struck region of a car profile, in the side view and the plots' bands."""
+INSIDE_CAR = OKABE_ITO["vermillion"]
+"""The body in the frames where it is inside the car, and the speeds where it goes deeper
+than model.penetration.WARNING_DEPTH."""
 CAR_FILL = "#D9E6F2"
 FONT = "'DejaVu Sans', 'Liberation Sans', Arial, sans-serif"
 

@@ -453,3 +453,18 @@ def body_part(height, stature) -> np.ndarray:
     share = np.asarray(height) / np.asarray(stature)
     index = (share >= HIP_JOINT - HIP_BAND).astype(int) + (share > HIP_JOINT + HIP_BAND)
     return np.asarray(BODY_PARTS)[index]
+
+
+def pose_depth(c: Collision, speed: float, theta, surface: ProfileSurface | None = None):
+    """How deep the body is inside the car in each pose θ [rad] of one flight at `speed`
+    [m/s]: the depth [m] of its deepest point along the body, exactly (negative when it is
+    outside), against the whole boundary (for drawing each frame; `body_penetration` is the
+    search over the whole flight)."""
+    theta = np.atleast_1d(np.asarray(theta, float))
+    rows = flight_rows(c, np.full(theta.shape, float(speed)))
+    if surface is None:
+        return _deepest_along_line(rows, theta)[1]
+    starts, steps, corners = _pieces(rows, surface)
+    every = np.broadcast_to(corners, (theta.size, 1, *corners.shape))
+    column = _column(rows)
+    return _deepest_along(column, theta[:, None], starts[:, None], steps[:, None], every)[1][:, 0]

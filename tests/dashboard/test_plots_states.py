@@ -8,7 +8,7 @@ import pytest
 from bokeh.core.property.vectorization import Field
 from bokeh.models import GlyphRenderer, HSpan
 
-from dashboard.plots import KEYS, NO_CONTACT_NOTE, empty_note
+from dashboard.plots import INSIDE_LABEL, KEYS, NO_CONTACT_NOTE, empty_note
 from model import ImpactModel
 from model.profile_io import shipped_profiles
 from model.solution import CAR_STOPPED, NO_CONTACT, OUTSIDE_MODEL
@@ -105,13 +105,19 @@ def test_short_notes_name_the_status_every_speed_shares():
     assert empty_note(curves("a_status_added_later")) == NO_CONTACT_NOTE
 
 
+def inside_entry(board) -> set:
+    """The legend entry of the hatched strips where the body is inside the car, if drawn."""
+    return {INSIDE_LABEL} if len(board.plots.inside.data["x0"]) else set()
+
+
 def test_the_legend_shows_only_what_is_drawn(board):
     legend = legend_of(board)
-    assert shown_labels(legend) == {"current"}, "no grey band: no 'no head contact' entry"
+    assert inside_entry(board), "the default car: the body passes into it at low speeds"
+    assert shown_labels(legend) == {"current", INSIDE_LABEL}, "no grey band: no entry"
     board.model.param.update(**NO_CONTACT_AT_SPEED)
-    assert shown_labels(legend) == {"current", "no head contact"}
+    assert shown_labels(legend) == {"current", "no head contact"} | inside_entry(board)
     board.pin()  # the pins' key is the list in the side bar, not the plot's legend
-    assert shown_labels(legend) == {"current", "no head contact"}
+    assert shown_labels(legend) == {"current", "no head contact"} | inside_entry(board)
     board.clear_pins()
     board.model.param.update(pedestrian_height=0.9)  # no curve left: only the grey band
     assert shown_labels(legend) == {"no head contact"}

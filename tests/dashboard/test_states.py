@@ -71,6 +71,7 @@ BODY_FIELDS = {  # model input: (orientation it is used in, Pedestrian field)
 BONNET = {"bonnet_height": "bonnet_height", "bonnet_angle": "nominal_angle"}
 """Bonnet sliders a profile overrides, and the profile attribute they show."""
 READOUT = (  # label start, result field, kind; first match wins
+    ("body inside the car", "body_penetration", "m"),
     ("V<sub>ph</sub>", "V_ph", "speed"),
     ("V<sub>pv</sub>", "V_pv", "speed"),
     ("ω", "omega", "rad/s"),
