@@ -17,8 +17,10 @@ from model.penetration import (
     HIP_JOINT,
     WARNING_DEPTH,
     body_part,
+    body_point,
     car_depth,
     flight_rows,
+    pose_depth,
 )
 from model.presets import car_presets, preset_inputs, preset_profile
 from model.profile_io import load_profile
@@ -218,3 +220,23 @@ def test_a_car_lowered_out_of_the_way_is_never_entered(inputs, drop):
     alpha = math.radians(model.bonnet_angle)
     y = x * math.tan(alpha) + drop  # points above the bonnet line and the front face
     assert np.all(car_depth(rows, None, x, y) < 0)
+
+
+@pytest.mark.parametrize("car", [None, "suv", "one_box_van"])
+def test_pose_depth_is_the_densely_sampled_depth_where_inside(car):
+    """Per frame, the exact deepest point along the body against a dense sampling of it:
+    never below it, and within the sampling's spacing of it where the body is inside."""
+    model = ImpactModel(impact_speed=5.0, profile=car and load_profile(car))
+    result, collision = model.solve(), model.collision()
+    theta = np.linspace(0.0, result.theta, 25)
+    exact = pose_depth(collision, 5.0, theta, model.surface())
+    rows = {k: v[:, None] for k, v in flight_rows(collision, np.full(theta.size, 5.0)).items()}
+    along = np.linspace(rows["feet"][0, 0], rows["head"][0, 0], 20001)
+    x, y = body_point(rows, theta[:, None], along[None, :])
+    sampled = car_depth(rows, model.surface(), x, y).max(axis=1)
+    inside = sampled > 0
+    assert inside.any()
+    spacing = along[1] - along[0]
+    assert np.all(exact[inside] >= sampled[inside] - 1e-12)
+    assert np.all(exact[inside] <= sampled[inside] + spacing)
+    assert np.max(exact) <= result.body_penetration + 1e-9, "the frames sample the flight"
