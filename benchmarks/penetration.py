@@ -18,14 +18,15 @@ REPEATS = 21
 
 
 def _interleaved(first, second, repeats: int = REPEATS) -> tuple[float, float]:
-    """Median wall times [s] of two calls, timed alternately so both see the same machine."""
+    """Median CPU times [s] of this process for two calls, timed alternately: on a shared
+    machine the wall time mostly measures the other processes."""
     first(), second()
     times = ([], [])
     for _ in range(repeats):
         for function, samples in zip((first, second), times, strict=True):
-            start = time.perf_counter()
+            start = time.process_time()
             function()
-            samples.append(time.perf_counter() - start)
+            samples.append(time.process_time() - start)
     return statistics.median(times[0]), statistics.median(times[1])
 
 
@@ -35,7 +36,7 @@ def penetration_benchmarks() -> list[str]:
         "## Body penetration",
         "",
         f"`curves()` over its {DEFAULT_SPEEDS.size} default speeds, which computes",
-        "`body_penetration`, against the same evaluation without it; medians of "
+        "`body_penetration`, against the same evaluation without it; CPU-time medians of "
         f"{REPEATS}, the two timed in turn. Target: at most about 2×.",
         "",
         "| car | without | with `body_penetration` | ratio |",
