@@ -1,5 +1,7 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|drivers|browser|load``, which rewrites only its section."""
+``python -m benchmarks model|drivers|browser|load|arrival|class``, which rewrites only its
+section. ``--students N`` sets the class size of `arrival` and `class` (smaller on a loaded
+machine; the scale used is written with the figures)."""
 
 from __future__ import annotations
 
@@ -461,8 +463,140 @@ def load_benchmarks(sessions: int, changes: int) -> list[str]:
     return lines
 
 
+def load_average() -> str:
+    one, five, _ = os.getloadavg()
+    return f"load average {one:.1f} (1 min), {five:.1f} (5 min) on {os.cpu_count()} cores"
+
+
+def seconds(times: dict) -> str:
+    first, median, last = times["first"], times["median"], times["last"]
+    return f"first {first:.1f} s, median {median:.1f} s, last {last:.1f} s"
+
+
+def arrival_benchmarks(students: int, proxy_students: int, proxy_over: float) -> list[str]:
+    """Markdown lines: a class arriving at once on one process, against the bare Bokeh page
+    in the same run; then arriving through the proxy (benchmarks/arrival.py)."""
+    from benchmarks.arrival import DASHBOARD, FLOOR, at_once
+    from benchmarks.browser import served, wait_for_http
+    from benchmarks.classroom import Deployment, run_arrival
+
+    rows, loads = {}, []
+    for name, page, port in ((BOKEH_FLOOR, FLOOR, 5117), (OURS, DASHBOARD, 5118)):
+        with served(page[0], port=port) as (url, process, _):
+            wait_for_http(url, process)  # one session first: the server's imports are done
+            rows[name] = at_once(url, page, students)
+            loads.append(load_average())
+    floor, ours = rows[BOKEH_FLOOR]["working"]["last"], rows[OURS]["working"]["last"]
+    deployment = Deployment(os.cpu_count() or 1)
+    try:
+        proxied = run_arrival(deployment, proxy_students, proxy_over)
+    finally:
+        deployment.stop()
+    lines = [
+        "## A class arriving at once",
+        "",
+        f"{students} students open the page together on one `panel serve` process, each a",
+        "Bokeh-protocol client (benchmarks/arrival.py): it loads the page, pulls the document",
+        "and moves a slider once. Timed from its arrival to the document received and to the",
+        "slider's first update answered (a working page); the same class on the bare Bokeh",
+        "page (one slider, five plots) in the same run.",
+        "",
+        "| page | errors | document received | working page |",
+        "|---|---|---|---|",
+    ]
+    for name, row in rows.items():
+        lines.append(
+            f"| {name} | {len(row['errors'])} | {seconds(row['document'])} | "
+            f"{seconds(row['working'])} |"
+        )
+    lines += [
+        "",
+        f"- Last working page: {ours / floor:.2f}× the bare Bokeh page's (target ≤ 1.5×); "
+        f"machine: {'; then '.join(loads)}.",
+        f"- Through the proxy (deploy/, {deployment.procs} processes): {proxy_students} "
+        f"students arriving evenly over {proxy_over:g} s, errors "
+        f"{len(proxied['errors'])}; working page {seconds(proxied['working'])} after each "
+        f"one's arrival (target: all within 10 s); {load_average()}.",
+        "",
+    ]
+    return lines
+
+
+def class_benchmarks(students: int, over: float, pages: int) -> list[str]:
+    """Markdown lines: a class through the proxy, and one backend killed
+    (benchmarks/classroom.py)."""
+    from benchmarks.browser import summary
+    from benchmarks.classroom import STEP_EVERY, class_test
+
+    r = class_test(students, over, pages)
+    sessions = {u: p["sessions"] for u, p in r["per_process"].items()}
+    even = sum(sessions.values()) / len(sessions)
+    spread = max(abs(n - even) / even for n in sessions.values()) if even else float("nan")
+    probes = summary(r["latencies"]) if r["latencies"] else None
+    clients = summary(r["client_latencies"]) if r["client_latencies"] else None
+    banners = r["banners"]
+    lines = [
+        "## A class through the proxy",
+        "",
+        f"The deployment of deploy/ on loopback (nginx, {len(sessions)} `panel serve`",
+        f"processes, one per core), {students} students arriving evenly over {over:g} s",
+        "(benchmarks/classroom.py): Bokeh-protocol clients, each stepping the car-mass slider",
+        f"every {STEP_EVERY:g} s once its page works, and {r['pages']} real pages in headless",
+        "Chromium timing slider-to-redraw (keydown to the frame holding the new data).",
+        f"Scale: {students} students{' (the issue asks for 300)' if students < 300 else ''}; "
+        f"{load_average()} at the end.",
+        "",
+        "| process | sessions | memory (RSS) | CPU, arrival and use |",
+        "|---|---|---|---|",
+    ]
+    for upstream, p in r["per_process"].items():
+        lines.append(
+            f"| {upstream} | {p['sessions']} | {p['rss_mb']:.0f} MB | "
+            f"{100 * p['cpu']:.0f} % of a core |"
+        )
+    lines += [
+        "",
+        f"- Spread: the fullest or emptiest process is {100 * spread:.0f} % off an even share "
+        "(target within 20 %).",
+        f"- Errors: {len(r['errors'])}"
+        + (f" (first: {r['errors'][0][:120]})" if r["errors"] else "")
+        + f"; working page {seconds(r['arrival']['working'])} after arrival.",
+        (
+            f"- Slider to redraw in the real pages: median {probes['median']:.0f} ms, "
+            f"p95 {probes['p95']:.0f} ms over {probes['n']} steps"
+            if probes
+            else "- Slider to redraw in the real pages: no step measured"
+        ),
+        (
+            f"- Change to update in the protocol clients: median {clients['median']:.0f} ms, "
+            f"p95 {clients['p95']:.0f} ms over {clients['n']} steps"
+            if clients
+            else "- Change to update in the protocol clients: no step measured"
+        ),
+        f"- One process killed ({r['dead']}, SIGKILL): {r['lost']} of its {r['on_dead']} "
+        f"students saw their connection closed (the last {r['lost_within']:.1f} s after); "
+        f"the message shown on {banners[True]} of its {r['dead_pages']} real pages and on "
+        f"{banners[False]} of the live processes' {r['pages'] - r['dead_pages']}; "
+        f"a reload landed on {r['reload'] or 'no page to reload'}. On the live processes: "
+        f"{r['live_lost']} of {r['live']} students lost their connection, "
+        f"{r['live_answered']} were answered after the kill; errors after the kill "
+        f"{len(r['errors_after_kill'])}. New students after the kill went to: "
+        + ", ".join(sorted(set(map(str, r["after"]))))
+        + f" ({len(r['after'])} students).",
+        "",
+    ]
+    return lines
+
+
+def flag(name: str, default: float) -> float:
+    """The value of `--name VALUE` on the command line, or `default`."""
+    if f"--{name}" in sys.argv:
+        return type(default)(sys.argv[sys.argv.index(f"--{name}") + 1])
+    return default
+
+
 def main() -> None:
-    what = sys.argv[1] if len(sys.argv) > 1 else "all"
+    what = sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith("--") else "all"
     lines = [
         "# Performance",
         "",
@@ -523,6 +657,11 @@ def main() -> None:
         print("\n".join(lines[-14:]), flush=True)
     if what in ("all", "load"):
         lines += load_benchmarks(sessions=50, changes=20)
+    if what in ("all", "arrival"):
+        lines += arrival_benchmarks(int(flag("students", 30)), 60, 10.0)
+        print("\n".join(lines[-14:]), flush=True)
+    if what in ("all", "class"):
+        lines += class_benchmarks(int(flag("students", 300)), flag("over", 60.0), 3)
     text = "\n".join(lines) + "\n"
     if what == "all":
         RESULTS.write_text(text)
@@ -531,6 +670,8 @@ def main() -> None:
         "drivers",
         "browser",
         "load",
+        "arrival",
+        "class",
     ):  # only its section: keep the other figures
         section = lines[4:]  # from its "## " heading
         section[2:2] = [

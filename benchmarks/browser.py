@@ -89,10 +89,10 @@ def free_port() -> int:
 
 
 @contextlib.contextmanager
-def served(app: str, *extra: str, env: dict[str, str] | None = None):
-    """`panel serve app` on 127.0.0.1 and a free port, with `env` added to the environment;
-    yields (url, process, started_at)."""
-    port = free_port()
+def served(app: str, *extra: str, env: dict[str, str] | None = None, port: int | None = None):
+    """`panel serve app` on 127.0.0.1 and `port` (a free one if None), with `env` added to
+    the environment; yields (url, process, started_at)."""
+    port = port or free_port()
     name = Path(app).stem
     command = [
         sys.executable, "-m", "panel", "serve", app, "--address", "127.0.0.1",

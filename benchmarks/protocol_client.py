@@ -54,12 +54,17 @@ def find_models(doc: dict, names: list[str], title: str) -> tuple[dict[str, str]
 class ProtocolSession:
     """One dashboard session over the Bokeh protocol; `open` it, then `step` its slider."""
 
-    def __init__(self, socket, watched: set[str], slider: dict):
+    def __init__(self, socket, watched: set[str], slider: dict, upstream: str | None = None):
         self.socket = socket
+        self.upstream = upstream
+        """The process that served the page, as a proxy names it (X-Upstream), or None."""
         self.watched = watched
         self.slider = slider
         self.touched: set[str] = set()
         self.updated = asyncio.Event()
+        self.lost = asyncio.Event()
+        self.lost_at: float | None = None
+        """time.monotonic() when the server closed the connection."""
         self.reader = asyncio.ensure_future(self._read())
 
     @classmethod
@@ -69,7 +74,13 @@ class ProtocolSession:
         page = await AsyncHTTPClient().fetch(url, request_timeout=60)
         token = re.search(r'"token":"([^"]+)"', page.body.decode()).group(1)
         origin = re.match(r"https?://[^/]+", url).group(0)
-        request = HTTPRequest(re.sub("^http", "ws", url) + "/ws", headers={"Origin": origin})
+        headers = {"Origin": origin}
+        # a proxy's routing cookie, sent back as a browser does, so that the websocket reaches
+        # the process holding the session (deploy/nginx.conf.template)
+        cookies = [c.split(";", 1)[0] for c in page.headers.get_list("Set-Cookie")]
+        if cookies:
+            headers["Cookie"] = "; ".join(cookies)
+        request = HTTPRequest(re.sub("^http", "ws", url) + "/ws", headers=headers)
         socket = await websocket_connect(request, subprotocols=["bokeh", token])
         socket.protocol.set_nodelay(True)  # as browsers do: no Nagle delay on small frames
         receiver = Receiver(Protocol())
@@ -78,7 +89,8 @@ class ProtocolSession:
         doc = (await _receive(socket, receiver)).content["doc"]
         ids, widget = find_models(doc, watched, slider)
         await _send(socket, "PATCH-DOC", {"events": [DOCUMENT_READY]})
-        return cls(socket, set(ids.values()), widget)
+        upstream = page.headers.get("X-Upstream")
+        return cls(socket, set(ids.values()), widget, upstream and upstream.split(", ")[-1])
 
     async def step(self, direction: int, timeout: float) -> float:
         """Move the slider one step up (+1) or down (-1); ms until every watched source
@@ -92,6 +104,8 @@ class ProtocolSession:
             change.update(attr=attribute, new=self.slider["value"])
             await _send(self.socket, "PATCH-DOC", {"events": [change]})
         await asyncio.wait_for(self.updated.wait(), timeout)
+        if self.lost.is_set():
+            raise ConnectionError("the server closed the websocket")
         return 1000 * (time.perf_counter() - began)
 
     def close(self) -> None:
@@ -99,10 +113,17 @@ class ProtocolSession:
         self.socket.close()
 
     async def _read(self) -> None:
-        """Note which models each PATCH-DOC from the server changes."""
+        """Note which models each PATCH-DOC from the server changes; `lost` is set when the
+        server closes the connection."""
         receiver = Receiver(Protocol())
         while True:
-            message = await _receive(self.socket, receiver)
+            try:
+                message = await _receive(self.socket, receiver)
+            except ConnectionError:
+                self.lost_at = time.monotonic()
+                self.lost.set()
+                self.updated.set()  # a step waiting for its update ends
+                return
             if message.msgtype == "PATCH-DOC":
                 events = message.content["events"]
                 self.touched.update(e["model"]["id"] for e in events if "model" in e)

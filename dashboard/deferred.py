@@ -1,7 +1,8 @@
 """Page parts that start empty: the reconstruction tab and the collapsed cards. Their content
-is sent once the page has shown its first view (pn.state.onload), or when the user opens the
-part, whichever comes first. They are a quarter of the page's models, 11 of its sliders
-among them, so the first plot shows sooner. Nothing is built twice."""
+is sent after the page has shown its first view, one part at a time while the server has no
+new page to build (dashboard/page.py), or when the user opens the part, whichever comes
+first. They are a quarter of the page's models, 11 of its sliders among them, so the first
+plot shows sooner. Nothing is built twice."""
 
 from __future__ import annotations
 
@@ -26,6 +27,7 @@ class Deferred:
             if not container.objects:
                 container.objects = content()
 
+        fill.container = container
         owner, name = opened_by
         owner.param.watch(fill, name)
         self._fills.append(fill)
@@ -39,3 +41,10 @@ class Deferred:
     def fill_all(self, *_events) -> None:
         for fill in self._fills:
             fill()
+
+    def fill_next(self) -> bool:
+        """Put in the content of the next part not yet in; whether any part is left."""
+        self._fills = [fill for fill in self._fills if not fill.container.objects]
+        if self._fills:
+            self._fills.pop(0)()
+        return bool(self._fills)

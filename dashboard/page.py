@@ -61,6 +61,10 @@ BUILD_FAILED = (
 )
 LIVE_SESSIONS: set[str] = set()
 """Ids of the sessions of this server process whose page is still held."""
+BUILDING: set[str] = set()
+"""Ids of the sessions of this server process whose dashboard is not yet in their page."""
+IDLE_WAIT_MS = 250
+"""How long a page's deferred parts wait, each time, for the other pages to be built."""
 
 
 def page_template(
@@ -114,6 +118,18 @@ def applied_at_once(doc, marks: MutableMapping):
         marks.pop(doc, None)
 
 
+_PAGE_GATE: list[asyncio.Lock] = []
+
+
+def one_page_at_a_time() -> asyncio.Lock:
+    """The process's lock on building a page and putting it in: a page is built whole
+    before the next is started. Sharing the core, pages built side by side would all be
+    ready late, near the last of them; one at a time, the first students get theirs first."""
+    if not _PAGE_GATE:
+        _PAGE_GATE.append(asyncio.Lock())  # made on the server's event loop, its first use
+    return _PAGE_GATE[0]
+
+
 FIXES_REPORT_JS = "cb_obj.value = (window.__pedimpactMissing || []).join('; ').slice(0, 300)"
 """Run in the browser once the page has loaded: the browser fixes it could not install
 (dashboard/browser_fixes.js lists them), sent back for the server's log."""
@@ -142,6 +158,7 @@ class SessionPage:
         self.fixes_report.param.watch(self._fixes_missing, "value")
         self.template.header.append(self.fixes_report)
         LIVE_SESSIONS.add(self._id)
+        BUILDING.add(self._id)
         pn.state.on_session_destroyed(self.close)
         pn.state.onload(self.loaded)
         self._marks = connected_marks() if allowed() else None
@@ -167,6 +184,7 @@ class SessionPage:
             return self._built()
 
     def _put_in(self, dashboard) -> None:
+        BUILDING.discard(self._id)
         if dashboard is None:
             self.main.objects = [pn.pane.Alert(BUILD_FAILED, alert_type="danger")]
         else:
@@ -175,21 +193,39 @@ class SessionPage:
         self.dashboard = dashboard
 
     async def fill(self) -> None:
-        dashboard = await asyncio.get_running_loop().run_in_executor(BUILDER, self._build)
-        if self.closed:  # the browser left while the dashboard was being built
-            if dashboard is not None:
-                dashboard.release()
-            return
-        with set_curdoc(self._doc), pn.io.hold(self._doc), applied_at_once(self._doc, self._marks):
-            self._put_in(dashboard)
+        async with one_page_at_a_time():
+            dashboard = await asyncio.get_running_loop().run_in_executor(BUILDER, self._build)
+            if self.closed:  # the browser left while the dashboard was being built
+                if dashboard is not None:
+                    dashboard.release()
+                BUILDING.discard(self._id)
+                return
+            with (
+                set_curdoc(self._doc),
+                pn.io.hold(self._doc),
+                applied_at_once(self._doc, self._marks),
+            ):
+                self._put_in(dashboard)
 
     def loaded(self) -> None:
-        """The browser has shown the page: send the parts left out of its first view, and
-        ask it which browser fixes it could not install."""
+        """The browser has shown the page: send the parts left out of its first view (while
+        no other page waits to be built), and ask it which browser fixes it could not
+        install."""
         self.fixes_report.placeholder = "report"
         if self.dashboard is not None:
             self.dashboard.show_link()
-            self.dashboard.deferred.fill_all()
+            self._doc.add_next_tick_callback(self._fill_deferred)
+
+    def _fill_deferred(self) -> None:
+        """One deferred part, then the next on a later tick, so that the other sessions'
+        updates are served in between; none while another page is being built: a class
+        opening the page at once gets every first view before any deferred part."""
+        if self.closed or self.dashboard is None:
+            return
+        if BUILDING:
+            self._doc.add_timeout_callback(self._fill_deferred, IDLE_WAIT_MS)
+        elif self.dashboard.deferred.fill_next():
+            self._doc.add_next_tick_callback(self._fill_deferred)
 
     def _fixes_missing(self, event) -> None:
         names = " ".join(str(event.new).split())[:300]  # one line, whatever a browser sends
@@ -198,6 +234,7 @@ class SessionPage:
 
     def close(self, session_context) -> None:
         self.closed = True
+        BUILDING.discard(self._id)
         if self._id in LIVE_SESSIONS:
             LIVE_SESSIONS.discard(self._id)
             if self.dashboard is not None:

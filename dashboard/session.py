@@ -647,7 +647,10 @@ class Dashboard(param.Parameterized):
         """Fill the empty sidebar and main of the page's template (page_template)."""
         self.template = template
         self.sidebar_column = self.sidebar()
-        sidebar.objects = [self.sidebar_column]
-        main.objects = [self.main()]
-        template.header[0].objects = self.header()
+        tabs, header = self.main(), self.header()
+        # styled and arranged before they are put in, so that each part's Bokeh models are
+        # made once, in one walk, not made and then changed
         self.show_look()
+        sidebar.objects = [self.sidebar_column]
+        main.objects = [tabs]
+        template.header[0].objects = header

@@ -117,23 +117,26 @@ _BASE_STROKES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 """Each glyph's own line width or marker size, as made: the looks scale it."""
 
 
-def apply_look(fig, look: Look) -> None:
+def apply_look(fig, look: Look, models: set | None = None) -> None:
     """Put a look's sizes on a figure's Bokeh models (so that its saved images carry them):
     title, axis titles and tick labels, legends, the labels inside it and, times
-    `look.stroke`, the line widths and marker sizes its glyphs were made with."""
+    `look.stroke`, the line widths and marker sizes its glyphs were made with. `models` are
+    the figure's models (`fig.references()`) when the caller has them: the walk over them is
+    most of the cost."""
+    models = fig.references() if models is None else models
     fig.title.text_font_size = f"{look.title}px"
-    for axis in fig.select(type=Axis):
+    for axis in of_type(models, Axis):
         axis.axis_label_text_font_size = f"{look.axis}px"
         axis.major_label_text_font_size = f"{look.tick}px"
     for axis in fig.left:
         if "desired_num_ticks" in axis.ticker.properties():  # not a categorical axis
             axis.ticker.desired_num_ticks = look.y_ticks
-    for legend in fig.select(type=Legend):
+    for legend in of_type(models, Legend):
         legend.update(label_text_font_size=f"{look.legend}px", glyph_height=round(look.legend))
-    for label in fig.select(type=Label):
+    for label in of_type(models, Label):
         label.text_font_size = f"{look.label}px"
-    strokes = [renderer.glyph for renderer in fig.select(type=GlyphRenderer)]
-    for glyph in [*strokes, *fig.select(type=Span)]:
+    strokes = [renderer.glyph for renderer in of_type(models, GlyphRenderer)]
+    for glyph in [*strokes, *of_type(models, Span)]:
         if isinstance(glyph, Text):
             glyph.text_font_size = f"{look.label}px"
             continue
@@ -143,6 +146,12 @@ def apply_look(fig, look: Look) -> None:
                 continue
             base = _BASE_STROKES.setdefault(glyph, {}).setdefault(name, own)
             setattr(glyph, name, base * look.stroke)
+
+
+def of_type(models, kind) -> list:
+    """The models of a Bokeh type among `models` (as `fig.select(type=kind)`, without its
+    walk over the figure's models)."""
+    return [model for model in models if isinstance(model, kind)]
 
 
 def label_glyph(x="x", y="y", **style) -> Text:
@@ -207,11 +216,12 @@ def style_figure(fig) -> None:
     the browser send the new start and end of three of them, three more messages per slider
     step."""
     fig.title.text_font = FONT
-    for axis in fig.select(type=Axis):
+    models = fig.references()
+    for axis in of_type(models, Axis):
         axis.axis_label_text_font = FONT
         axis.axis_label_text_font_style = "normal"
         axis.major_label_text_font = FONT
-    apply_look(fig, NORMAL)
+    apply_look(fig, NORMAL, models)
     fig.grid.grid_line_alpha = 0.4
     for fitted in (fig.x_range, fig.y_range):
         if isinstance(fitted, DataRange1d):

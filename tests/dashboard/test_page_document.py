@@ -89,3 +89,25 @@ def test_components_carry_bootstraps_reboot_not_the_whole_of_bootstrap():
     assert not [sheet.url for sheet in sheets if sheet.url.endswith("bootstrap.min.css")]
     reboots = [sheet for sheet in sheets if sheet.url == LeanBootstrap.reboot]
     assert len(reboots) > 50 and len({id(sheet) for sheet in reboots}) == 1
+
+
+def test_deferred_parts_are_filled_one_at_a_time_and_none_twice():
+    """dashboard/page.py fills a page's deferred parts one per tick after its first view:
+    each `fill_next` puts in one part more, skips a part the user has opened meanwhile,
+    and says when none is left."""
+    dashboard = Dashboard()
+    served(dashboard)
+    advanced = card(dashboard, "Advanced")
+    parts = [dashboard.tabs[1], dashboard.tabs[2], *dashboard.template.sidebar[0].select(pn.Card)]
+    deferred = [part for part in parts if not part.objects]
+    assert len(deferred) >= 4
+    advanced.collapsed = False  # opened by the user before its turn
+    opened = list(advanced.objects)
+    left = sum(not part.objects for part in deferred)
+    filled = []
+    while dashboard.deferred.fill_next():
+        filled.append(sum(bool(part.objects) for part in deferred))
+    filled.append(sum(bool(part.objects) for part in deferred))
+    assert filled == list(range(len(deferred) - left + 1, len(deferred) + 1))
+    assert list(advanced.objects) == opened
+    assert not dashboard.deferred.fill_next()

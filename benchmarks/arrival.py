@@ -1,0 +1,78 @@
+"""A class arriving at once: many sessions opened together, each timed from its arrival to a
+working page.
+
+Each student is a Bokeh-protocol client (benchmarks/protocol_client.py): it loads the page,
+opens the websocket, pulls the document and then moves the slider once. Two times are taken
+from its arrival: the document received, and the slider's first update answered (a working
+page). The same class arrives at the bare Bokeh page (benchmarks/pages/bokeh_floor.py: one
+slider, five plots) in the same run, the baseline of the ratio.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import statistics
+import time
+
+from benchmarks.protocol_client import ProtocolSession
+
+STEP_TIMEOUT = 120.0
+DASHBOARD = ("dashboard/app.py", ["curve", "marker", "body"], "Car mass (kg)")
+FLOOR = ("benchmarks/pages/bokeh_floor.py", [f"s{i}" for i in range(5)], "Impact speed (m/s)")
+"""(app, watched sources, slider title) of the two pages."""
+
+
+async def student(url: str, watched: list[str], slider: str, delay: float) -> dict:
+    """One student arriving after `delay` seconds: the times [s] from arrival to the document
+    and to the first update, the process that served it, or the error."""
+    await asyncio.sleep(delay)
+    arrived = time.monotonic()
+    try:
+        session = await ProtocolSession.open(url, watched, slider)
+        document = time.monotonic() - arrived
+        await session.step(1, STEP_TIMEOUT)
+    except Exception as error:  # counted, not raised: the benchmark reports errors
+        return {"arrived": arrived, "error": f"{type(error).__name__}: {error}"}
+    return {
+        "arrived": arrived,
+        "document": document,
+        "working": time.monotonic() - arrived,
+        "upstream": session.upstream,
+        "session": session,
+    }
+
+
+async def arrive(url: str, watched: list[str], slider: str, students: int, over: float) -> list:
+    """`students` students arriving evenly over `over` seconds (0: all at once)."""
+    return await asyncio.gather(
+        *(student(url, watched, slider, over * i / students) for i in range(students))
+    )
+
+
+def close(results: list[dict]) -> None:
+    for result in results:
+        if "session" in result:
+            result["session"].close()
+
+
+def summary(results: list[dict]) -> dict:
+    """Times [s] over the students that reached a working page: first, median and last of
+    each; and the errors."""
+    done = [r for r in results if "working" in r]
+    out = {"students": len(results), "errors": [r["error"] for r in results if "error" in r]}
+    for key in ("document", "working"):
+        times = sorted(r[key] for r in done) or [float("nan")]
+        out[key] = {"first": times[0], "median": statistics.median(times), "last": times[-1]}
+    return out
+
+
+def at_once(url: str, page: tuple, students: int) -> dict:
+    """`students` arriving together at `url` serving `page` (DASHBOARD or FLOOR)."""
+    _, watched, slider = page
+
+    async def run():
+        results = await arrive(url, watched, slider, students, 0.0)
+        close(results)
+        return summary(results)
+
+    return asyncio.run(run())
