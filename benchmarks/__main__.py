@@ -487,7 +487,7 @@ def arrival_benchmarks(students: int, proxy_students: int, proxy_over: float) ->
             rows[name] = at_once(url, page, students)
             loads.append(load_average())
     floor, ours = rows[BOKEH_FLOOR]["working"]["last"], rows[OURS]["working"]["last"]
-    deployment = Deployment(os.cpu_count() or 1)
+    deployment = Deployment(os.cpu_count() or 1, port=8092, backend_port=5123)
     try:
         proxied = run_arrival(deployment, proxy_students, proxy_over)
     finally:
@@ -658,7 +658,8 @@ def main() -> None:
     if what in ("all", "load"):
         lines += load_benchmarks(sessions=50, changes=20)
     if what in ("all", "arrival"):
-        lines += arrival_benchmarks(int(flag("students", 30)), 60, 10.0)
+        students = int(flag("students", 30))  # on one process; twice as many through the proxy
+        lines += arrival_benchmarks(students, 2 * students, 10.0)
         print("\n".join(lines[-14:]), flush=True)
     if what in ("all", "class"):
         lines += class_benchmarks(int(flag("students", 300)), flag("over", 60.0), 3)

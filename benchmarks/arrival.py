@@ -16,7 +16,9 @@ import time
 
 from benchmarks.protocol_client import ProtocolSession
 
-STEP_TIMEOUT = 120.0
+STEP_TIMEOUT = 600.0
+"""Seconds a student waits for its page, and then for its first update: the benchmark
+measures how long they take, even on a loaded machine."""
 DASHBOARD = ("dashboard/app.py", ["curve", "marker", "body"], "Car mass (kg)")
 FLOOR = ("benchmarks/pages/bokeh_floor.py", [f"s{i}" for i in range(5)], "Impact speed (m/s)")
 """(app, watched sources, slider title) of the two pages."""
@@ -28,7 +30,7 @@ async def student(url: str, watched: list[str], slider: str, delay: float) -> di
     await asyncio.sleep(delay)
     arrived = time.monotonic()
     try:
-        session = await ProtocolSession.open(url, watched, slider)
+        session = await ProtocolSession.open(url, watched, slider, STEP_TIMEOUT)
         document = time.monotonic() - arrived
         await session.step(1, STEP_TIMEOUT)
     except Exception as error:  # counted, not raised: the benchmark reports errors

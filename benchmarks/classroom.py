@@ -39,17 +39,18 @@ NEW_AFTER_KILL = 6
 
 
 class Deployment:
-    """deploy/serve-class.sh with `procs` processes on PORT, as an operator starts it."""
+    """deploy/serve-class.sh with `procs` processes, nginx on `port` and the processes from
+    `backend_port` on, as an operator starts it."""
 
-    def __init__(self, procs: int):
-        self.procs = procs
-        self.url = f"http://127.0.0.1:{PORT}/app"
-        self.log = LOGS / "bench-class.log"
+    def __init__(self, procs: int, port: int = PORT, backend_port: int = BACKEND_PORT):
+        self.procs, self.backend_port = procs, backend_port
+        self.url = f"http://127.0.0.1:{port}/app"
+        self.log = LOGS / f"bench-class-{port}.log"
         env = {
             **os.environ,
             "PROCS": str(procs),
-            "PORT": str(PORT),
-            "BACKEND_PORT": str(BACKEND_PORT),
+            "PORT": str(port),
+            "BACKEND_PORT": str(backend_port),
             "PANEL": str(Path(sys.executable).with_name("panel")),
             "PYTHONPATH": str(ROOT),
         }
@@ -67,12 +68,11 @@ class Deployment:
                 self.stop()
                 raise RuntimeError(f"deploy/serve-class.sh did not start:\n{self.log.read_text()}")
             time.sleep(0.3)
-        self.pids = {self.upstream(i): self._pid(BACKEND_PORT + i) for i in range(procs)}
+        self.pids = {self.upstream(i): self._pid(backend_port + i) for i in range(procs)}
         """pid of each panel process, by its upstream address ("127.0.0.1:port")."""
 
-    @staticmethod
-    def upstream(index: int) -> str:
-        return f"127.0.0.1:{BACKEND_PORT + index}"
+    def upstream(self, index: int) -> str:
+        return f"127.0.0.1:{self.backend_port + index}"
 
     def _pid(self, port: int) -> int:
         out = subprocess.run(

@@ -68,10 +68,15 @@ class ProtocolSession:
         self.reader = asyncio.ensure_future(self._read())
 
     @classmethod
-    async def open(cls, url: str, watched: list[str], slider: str) -> ProtocolSession:
+    async def open(
+        cls, url: str, watched: list[str], slider: str, timeout: float = 60.0
+    ) -> ProtocolSession:
         """Load the page at `url` and connect as its JavaScript would; `watched` are the
-        sources a step waits for, `slider` the title of the slider it moves."""
-        page = await AsyncHTTPClient().fetch(url, request_timeout=60)
+        sources a step waits for, `slider` the title of the slider it moves; `timeout` [s]
+        on the page's request and on the websocket's."""
+        # no queue of its own: every session's request is sent at once, as browsers send them
+        client = AsyncHTTPClient(max_clients=10_000)
+        page = await client.fetch(url, connect_timeout=timeout, request_timeout=timeout)
         token = re.search(r'"token":"([^"]+)"', page.body.decode()).group(1)
         origin = re.match(r"https?://[^/]+", url).group(0)
         headers = {"Origin": origin}
@@ -80,7 +85,12 @@ class ProtocolSession:
         cookies = [c.split(";", 1)[0] for c in page.headers.get_list("Set-Cookie")]
         if cookies:
             headers["Cookie"] = "; ".join(cookies)
-        request = HTTPRequest(re.sub("^http", "ws", url) + "/ws", headers=headers)
+        request = HTTPRequest(
+            re.sub("^http", "ws", url) + "/ws",
+            headers=headers,
+            connect_timeout=timeout,
+            request_timeout=timeout,
+        )
         socket = await websocket_connect(request, subprotocols=["bokeh", token])
         socket.protocol.set_nodelay(True)  # as browsers do: no Nagle delay on small frames
         receiver = Receiver(Protocol())

@@ -7,6 +7,11 @@ the page's document: that request waits for the document lock this step holds. B
 the request, the dashboard kept the browser waiting for the HTML and then the server idle
 while the browser started (docs/performance.md sets the page against one built that way).
 
+When a class opens the page at once, the process builds the pages one at a time, each sent as
+soon as it is in, and fills no page's deferred parts (dashboard/deferred.py) while another
+page waits to be built: pages built side by side shared the core and were all ready late,
+near the last of them.
+
 This relies on one Panel internal, `pn.state._connected` (docs/architecture.md). Without it, or
 with PEDIMPACT_NO_INTERNALS=1 (dashboard/internals.py), the dashboard is built within the
 request, as a plain Panel app builds its page.
