@@ -1,5 +1,5 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|drivers|browser|load|arrival|class``, which rewrites only its
+``python -m benchmarks model|drivers|browser|load|arrival|build|class``, which rewrites only its
 section. ``--students N`` sets the class size of `arrival` and `class` (smaller on a loaded
 machine; the scale used is written with the figures)."""
 
@@ -522,6 +522,36 @@ def arrival_benchmarks(students: int, proxy_students: int, proxy_over: float) ->
     return lines
 
 
+def build_benchmarks() -> list[str]:
+    """Markdown lines: one session's server time, phase by phase, against the bare Bokeh
+    page's (benchmarks/arrival.py `build_cost`)."""
+    from benchmarks.arrival import build_cost
+
+    phases, bare = build_cost()
+    first_view = sum(t for name, t in phases.items() if name != "deferred parts")
+    lines = [
+        "## One session's build",
+        "",
+        "Server time of one session's page in one process, median of 3, phase by phase as",
+        "dashboard/page.py builds it; the bare Bokeh page (one slider, five plots) made and",
+        "serialized in the same run. A class arriving at once waits on this, once per student",
+        "and process.",
+        "",
+        "| phase | time | share of the first view |",
+        "|---|---|---|",
+    ]
+    for name, t in phases.items():
+        share = "after the first view" if name == "deferred parts" else f"{t / first_view:.0%}"
+        lines.append(f"| {name} | {t * 1e3:.0f} ms | {share} |")
+    lines += [
+        "",
+        f"- First view (all but the deferred parts): {first_view * 1e3:.0f} ms, "
+        f"{first_view / bare:.1f}× the bare Bokeh page's {bare * 1e3:.0f} ms; {load_average()}.",
+        "",
+    ]
+    return lines
+
+
 def class_benchmarks(students: int, over: float, pages: int) -> list[str]:
     """Markdown lines: a class through the proxy, and one backend killed
     (benchmarks/classroom.py)."""
@@ -661,6 +691,8 @@ def main() -> None:
         students = int(flag("students", 30))  # on one process; twice as many through the proxy
         lines += arrival_benchmarks(students, 2 * students, 10.0)
         print("\n".join(lines[-14:]), flush=True)
+    if what in ("all", "build"):
+        lines += build_benchmarks()
     if what in ("all", "class"):
         lines += class_benchmarks(int(flag("students", 300)), flag("over", 60.0), 3)
     text = "\n".join(lines) + "\n"
@@ -672,6 +704,7 @@ def main() -> None:
         "browser",
         "load",
         "arrival",
+        "build",
         "class",
     ):  # only its section: keep the other figures
         section = lines[4:]  # from its "## " heading

@@ -11,6 +11,7 @@ slider, five plots) in the same run, the baseline of the ratio.
 from __future__ import annotations
 
 import asyncio
+import itertools
 import statistics
 import time
 
@@ -78,3 +79,57 @@ def at_once(url: str, page: tuple, students: int) -> dict:
         return summary(results)
 
     return asyncio.run(run())
+
+
+BUILD_PHASES = ("template", "dashboard", "put in", "document", "deferred parts")
+
+
+def build_cost(repeats: int = 3) -> tuple[dict[str, float], float]:
+    """Server time of one session's page, in this process [s], median of `repeats`: each
+    phase of dashboard/page.py's build (the empty template sent first, the Dashboard made on
+    the builder thread, put into the template, the document serialized for the browser's
+    pull, the deferred parts filled after the first view); and the bare Bokeh page's, made
+    and serialized."""
+    import panel as pn
+    from bokeh.application import Application
+    from bokeh.application.handlers import ScriptHandler
+    from bokeh.document import Document
+    from panel.io.state import set_curdoc
+
+    import dashboard.app  # noqa: F401  the extension and design, as the server has them
+    from benchmarks.browser import ROOT
+    from dashboard.page import applied_at_once, connected_marks, page_template
+    from dashboard.session import Dashboard
+
+    def ours() -> list[float]:
+        doc, marks, times = Document(), connected_marks(), [time.perf_counter()]
+        with set_curdoc(doc):
+            with doc.models.freeze():
+                template, sidebar, main = page_template()
+                template.server_doc(doc)
+            times.append(time.perf_counter())
+            board = Dashboard(link="")
+            times.append(time.perf_counter())
+            with pn.io.hold(doc), applied_at_once(doc, marks), doc.models.freeze():
+                board.put_in(template, sidebar, main)
+            times.append(time.perf_counter())
+            doc.to_json()
+            times.append(time.perf_counter())
+            with doc.models.freeze():
+                board.deferred.fill_all()
+            times.append(time.perf_counter())
+        board.release()
+        return [b - a for a, b in itertools.pairwise(times)]
+
+    floor = Application(ScriptHandler(filename=str(ROOT / FLOOR[0])))
+
+    def bare() -> float:
+        began, doc = time.perf_counter(), Document()
+        floor.initialize_document(doc)
+        doc.to_json()
+        return time.perf_counter() - began
+
+    ours(), bare()  # imports and first-use caches
+    runs = [ours() for _ in range(repeats)]
+    phases = {name: statistics.median(r[i] for r in runs) for i, name in enumerate(BUILD_PHASES)}
+    return phases, statistics.median(bare() for _ in range(repeats))
