@@ -1,7 +1,7 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|penetration|drivers|browser|load|arrival|build|class``, which rewrites only its
-section. ``--students N`` sets the class size of `arrival` and `class` (smaller on a loaded
-machine; the scale used is written with the figures)."""
+``python -m benchmarks model|penetration|drivers|browser|load|arrival|build|class``, which
+rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
+(smaller on a loaded machine; the scale used is written with the figures)."""
 
 from __future__ import annotations
 
