@@ -13,13 +13,19 @@ os.environ.setdefault("BOKEH_VALIDATE_DOC", "false")
 import panel as pn
 from panel.io.location import Location
 
-from dashboard import animation, car_shape
+from dashboard import animation, car_shape, page
 from dashboard.browser_fixes import js_files
 from dashboard.design import PAGE_DESIGN
 from dashboard.page import SessionPage
 
 pn.extension(
-    notifications=False, js_files={**js_files(), **car_shape.js_files(), **animation.js_files()}
+    notifications=False,
+    js_files={
+        **js_files(),
+        **car_shape.js_files(),
+        **animation.js_files(),
+        **page.js_files(),
+    },
 )
 pn.config.design = PAGE_DESIGN  # every component is made with it (dashboard/design.py)
 

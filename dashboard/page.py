@@ -15,6 +15,7 @@ request, as a plain Panel app builds its page.
 from __future__ import annotations
 
 import asyncio
+import base64
 import contextlib
 from collections.abc import MutableMapping
 from concurrent.futures import ThreadPoolExecutor
@@ -28,6 +29,16 @@ from model.shipped import ASSETS
 from .design import PAGE_DESIGN
 from .internals import allowed, log, not_installed
 
+PHONE_WIDTH = 760
+"""The widest window [CSS px] laid out in one column, its side bar folded away at first (a
+phone, or a window zoomed past 175 %)."""
+
+
+def on_phone(css: str) -> str:
+    """CSS rules that apply only in a window at most PHONE_WIDTH wide."""
+    return f"@media (max-width: {PHONE_WIDTH}px) {{\n{css}\n}}\n"
+
+
 PAGE_CSS = """
 body { font-family: 'DejaVu Sans', 'Liberation Sans', Arial, sans-serif; }
 #header-items { margin-left: auto; flex-shrink: 0; }
@@ -35,9 +46,38 @@ body { font-family: 'DejaVu Sans', 'Liberation Sans', Arial, sans-serif; }
 #header .app-header .title {
   display: block; white-space: nowrap; overflow: hidden; text-overflow: ellipsis;
 }
-"""
+""" + on_phone("""
+#header { flex-wrap: wrap; }
+#header .app-header .title { flex: 1 1 0; min-width: 0; }
+#header-items { flex-basis: 100%; justify-content: flex-end; }
+#content { position: relative; }
+#sidebar.show, #sidebar.collapsing {
+  position: absolute; top: 0; bottom: 0; left: 0; z-index: 1040;
+  width: 100vw; max-width: 100vw !important; background: var(--bs-body-bg);
+}
+#main { overflow-y: auto; }
+""")
 """The page's own CSS, outside the components (whose stylesheet is assets/dashboard.css,
-dashboard/design.py): the font, and the header's controls at its right end."""
+dashboard/design.py): the font, the header's controls at its right end and, in a window
+narrower than PHONE_WIDTH, the side bar a drawer over the main area."""
+FOLD_ON_PHONE_JS = f"""
+document.addEventListener('DOMContentLoaded', () => {{
+  const bar = document.getElementById('sidebar'), toggle = document.getElementById('sidebar-toggle')
+  if (bar && toggle && window.matchMedia('(max-width: {PHONE_WIDTH}px)').matches) {{
+    bar.classList.remove('show')
+    toggle.setAttribute('aria-expanded', 'false')
+  }}
+}})
+"""
+"""Folds the side bar away before the page shows in a narrow window: the ☰ opens it."""
+
+
+def js_files() -> dict[str, str]:
+    """`pn.extension(js_files=...)` entry of FOLD_ON_PHONE_JS (a data URL)."""
+    encoded = base64.b64encode(FOLD_ON_PHONE_JS.encode()).decode()
+    return {"pedimpact-phone-fold": f"data:text/javascript;base64,{encoded}"}
+
+
 ABOUT_HTML = (ASSETS / "about.html").read_text(encoding="utf-8")
 """The About panel: the model in words and equations, plain HTML (rendered offline)."""
 
@@ -82,6 +122,7 @@ def page_template(
         header_background="#0072B2",
         busy_indicator=None,
         raw_css=[PAGE_CSS],
+        meta_viewport="width=device-width, initial-scale=1",
     )
     return template, sidebar, main
 

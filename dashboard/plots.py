@@ -29,6 +29,7 @@ from model import ImpactCurves, ImpactModel, ImpactResult
 from model.solution import CAR_STOPPED, CONTACT, NO_CONTACT, OUTSIDE_MODEL
 from model.uncertainty import Bands
 
+from .describe import curve_description, figure_labels
 from .sources import replace_data
 from .style import (
     CURRENT,
@@ -197,6 +198,30 @@ return best < 0 ? '' : zones.data.text[best]
 """Tick formatter of the zones' axis: each tick (a zone line) named by its zone."""
 
 
+def plot_quantity(spec: PlotSpec, mode: str) -> tuple[str, str]:
+    """What a plot shows, in words for its description, and its unit (the wrap-around plot's
+    by its mode): 'Head contact distance C_h', 'm'."""
+    if spec.key == "wrap" and mode == "ratio":
+        return "Wrap-around ratio WAD / height", ""
+    words = spec.title.split(": ")[-1]
+    return words[0].upper() + words[1:], spec.unit
+
+
+def plot_description(spec: PlotSpec, columns: dict, marker: dict, unit: str, mode: str) -> str:
+    """The description of one plot from its curve's and marker's columns (curve_columns and
+    CurvePlots.show_marker), speeds in the display `unit`."""
+    quantity, y_unit = plot_quantity(spec, mode)
+    return curve_description(
+        quantity,
+        columns["speed"],
+        columns[spec.key],
+        unit,
+        y_unit,
+        max(spec.digits - 1, 2),
+        (marker["speed"][0], marker[spec.key][0]),
+    )
+
+
 class CurvePlots:
     """Four figures sharing one speed axis: the current curve (solid), pinned curves
     (dashed), the current speed (marker and vertical line), and grey bands where there is no
@@ -227,6 +252,7 @@ class CurvePlots:
         self.legends = []
         self._region_strips = {}
         self._reference = None  # the last curves with head contact
+        self._columns = None  # the current curve's columns, for the descriptions
         for spec in PLOTS:
             self.figures[spec.key] = self._figure(spec, height)
 
@@ -341,7 +367,7 @@ class CurvePlots:
     ) -> None:
         """Put a new curve, bands and marker on every plot (call inside pn.io.hold);
         `stature` [m] places the head-test zones in ratio mode."""
-        columns = curve_columns(curves, unit, mode)
+        columns = self._columns = curve_columns(curves, unit, mode)
         replace_data(self.curve, columns)
         replace_data(self.bands, no_contact_bands(curves, unit))
         replace_data(self.regions, region_bands(curves, unit))
@@ -376,6 +402,15 @@ class CurvePlots:
         replace_data(self.marker, data)
         for key, span in zip(KEYS, self.spans, strict=True):
             span.update(location=speed, visible=bool(np.isfinite(data[key][0])))
+        if self._columns is not None:
+            self.describe(data, unit, mode)
+
+    def describe(self, marker: dict, unit: str, mode: str) -> None:
+        """Give every figure's element its accessible name (its title) and a description of
+        its curve and marker (dashboard/describe.py)."""
+        for spec in PLOTS:
+            text = plot_description(spec, self._columns, marker, unit, mode)
+            self.figures[spec.key].html_attributes = figure_labels(spec.title, text)
 
     def show_spread(self, bands: Bands | None, unit: str, mode: str) -> None:
         """Draw the Monte Carlo bands (model.uncertainty.bands, with wrap_distance and

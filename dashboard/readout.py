@@ -37,6 +37,14 @@ def format_value(value: float, kind: str, digits: int, unit: str) -> tuple[str, 
     return f"{value:.{digits}f}", kind
 
 
+READOUT_HEADER = (
+    '<thead role="rowgroup" class="visually-hidden"><tr role="row">'
+    '<th scope="col" role="columnheader">Output</th>'
+    '<th scope="col" role="columnheader">Value</th>'
+    '<th scope="col" role="columnheader">Unit</th></tr></thead>'
+)
+"""The readout's column headers: read by screen readers, not shown (each row says what it
+holds)."""
 WRAP_ROWS = {"distance": "wrap_distance", "ratio": "wrap_ratio"}
 """The wrap-around row the readout shows in each mode of the wrap-around plot."""
 
@@ -47,8 +55,9 @@ def readout_html(result: ImpactResult, unit: str, wrap_mode: str = "distance") -
     speed, _ = format_value(result.impact_speed, "speed", 1, unit)
     hidden = {name for mode, name in WRAP_ROWS.items() if mode != wrap_mode}
     rows = [
-        f'<tr title="{html.escape(OUTPUT_DESCRIPTIONS[name])}"><th scope="row">{label}</th>'
-        f'<td class="num">{number}</td><td>{html.escape(u)}</td></tr>'
+        f'<tr role="row" title="{html.escape(OUTPUT_DESCRIPTIONS[name])}">'
+        f'<th scope="row" role="rowheader">{label}</th>'
+        f'<td role="cell" class="num">{number}</td><td role="cell">{html.escape(u)}</td></tr>'
         for label, name, kind, digits in ROWS
         if name not in hidden
         for number, u in [format_value(getattr(result, name), kind, digits, unit)]
@@ -63,10 +72,12 @@ def readout_html(result: ImpactResult, unit: str, wrap_mode: str = "distance") -
         after_dive = f"{struck}; {html.escape(secant)}<br>{html.escape(after_dive)}"
     else:
         after_dive = html.escape(after_dive)
+    # the roles say what the stylesheet's grid layout of the rows would hide from some
+    # browsers' accessibility trees: a table, its caption, column headers and row headers
     return (
-        f'<div class="readout"><div class="readout-title">At impact speed {speed} '
-        f"{html.escape(unit)}</div>"
-        f"<table>{''.join(rows)}</table>"
+        f'<div class="readout"><table role="table">'
+        f'<caption class="readout-title">At impact speed {speed} {html.escape(unit)}</caption>'
+        f'{READOUT_HEADER}<tbody role="rowgroup">{"".join(rows)}</tbody></table>'
         f'<div class="readout-note">{after_dive}</div></div>'
     )
 

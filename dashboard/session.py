@@ -26,7 +26,9 @@ from .animation import FRAMES, SideView
 from .animation_file import animation_caption, animation_gif
 from .car_shape import SECANT
 from .controls import DEFAULT_PRESET, Controls
+from .data_table import DataTable
 from .deferred import Deferred
+from .describe import figure_labels, side_view_description
 from .drivers import DriversTab
 from .exports import FigureExport, file_name
 from .links import (
@@ -38,7 +40,7 @@ from .links import (
     speed_on_grid,
     write_link,
 )
-from .page import page_template
+from .page import on_phone, page_template
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
@@ -55,6 +57,21 @@ TAB_CSS = (
 )
 """Compact tab headers (they take height from the plots at 1366 × 768), on two lines when
 the three do not fit (a browser zoomed to 150 %)."""
+PHONE_COLUMN_CSS = on_phone(":host { height: auto !important; min-width: 0 !important; }")
+"""In a phone's one column (dashboard/page.py), the tabs and the collision tab as tall as
+what they hold (the page scrolls) rather than the window's height shared among the side
+view, readout and plots, and no wider than the window."""
+PHONE_GRID_CSS = on_phone(
+    ":host { grid-template-columns: 100% !important; grid-template-rows: none !important;"
+    " grid-auto-flow: row !important; grid-auto-rows: 300px !important; height: auto !important; }"
+    " :host > * { grid-row: auto !important; grid-column: auto !important; }"
+)
+"""In a phone's one column, the plots one under another, each the window's width and 300 px
+tall."""
+PHONE_FULL_WIDTH_CSS = on_phone(
+    ":host { width: 100% !important; min-width: 0 !important; flex: 1 1 100% !important; }"
+)
+"""In a phone's one column, the readout's column the window's width, under the side view."""
 ALERT_OVER_READOUT = {
     "position": "absolute",
     "left": "0",
@@ -71,6 +88,9 @@ if (bar && toggle && bar.classList.contains('show') === cb_obj.active) toggle.cl
 """
 """Presenting mode folds the template's sidebar away, and back, with the template's own
 toggle (the header's ☰, which also brings it back in one click)."""
+DATA_TAB = 3
+"""The index of the "Data table" tab."""
+SIDE_VIEW_NAME = "Side view of the collision"
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
 MAX_PINS = len(PIN_COLOURS)
 
@@ -180,6 +200,7 @@ class Dashboard(param.Parameterized):
         self.variability = Variability(self.model, self._draw_bands)
         self.reconstruction = ReconstructionTab(self.model)
         self.drivers = DriversTab(self.model)
+        self.data_table = DataTable(self.model)
         self.readout = pn.pane.HTML(sizing_mode="stretch_width", name="readout")
         self.alert = pn.pane.Alert(
             alert_type="warning", visible=False, sizing_mode="stretch_width", name="warnings"
@@ -275,11 +296,27 @@ class Dashboard(param.Parameterized):
             else:
                 self.plots.show_marker(self.result, unit, mode)
             self.side_view.show(path, model.car(), model.surface())
+            self._describe_side_view()
             self.readout.object = readout_html(self.result, unit, mode)
             self.alert.object = warnings_html(self.result)
             self.alert.visible = bool(self.result.warnings)
             self.drivers.update()
+            self._show_table()
         self._write_link()
+
+    def _show_table(self, *_events) -> None:
+        if self.template is not None and self.tabs.active == DATA_TAB:
+            self.data_table.show(self.speed_unit, self.wrap_mode)
+
+    def _describe_side_view(self) -> None:
+        model = self.model
+        if model.profile is not None:
+            car = f"car of the {short_name(model.profile.name)} profile"
+        else:
+            edge, angle = model.bonnet_height, model.bonnet_angle
+            car = f"car with its bonnet edge {edge:g} m high at {angle:g}°"
+        text = side_view_description(self.result, self.speed_unit, model.pedestrian_height, car)
+        self.side_view.figure.html_attributes = figure_labels(SIDE_VIEW_NAME, text)
 
     # --- actions --------------------------------------------------------------------------
     def pin(self, *_events, label: str | None = None) -> None:
@@ -525,7 +562,8 @@ class Dashboard(param.Parameterized):
             sizing_mode="stretch_both",
             min_height=2 * self.plots.min_height,
             # one column of plots when two do not fit (a browser zoomed to 150 %)
-            styles={"grid-template-columns": "repeat(auto-fit, minmax(330px, 1fr))"},
+            styles={"grid-template-columns": "repeat(auto-fit, minmax(min(330px, 100%), 1fr))"},
+            stylesheets=[PHONE_GRID_CSS],
         )
         # The warning lies over the foot of the readout, never below it: shown only without
         # head contact at the current speed, it hides the head-contact rows, empty then, and
@@ -536,25 +574,30 @@ class Dashboard(param.Parameterized):
             self.readout,
             self.alert,
             styles={"position": "relative"},
+            stylesheets=[PHONE_FULL_WIDTH_CSS],
         )
         self.side = pn.pane.Bokeh(self.side_view.figure, sizing_mode="stretch_both")
         self.plot_grid = plots
-        self.collision = collision = pn.Column(sizing_mode="stretch_both")
+        self.collision = collision = pn.Column(
+            sizing_mode="stretch_both", stylesheets=[PHONE_COLUMN_CSS]
+        )
         reconstruct = pn.Column(sizing_mode="stretch_both")
         drivers = pn.Column(sizing_mode="stretch_both")
         self.tabs = pn.Tabs(
             ("Collision: speed → head strike", collision),
             ("Reconstruct: head strike → speed", reconstruct),
             ("What drives it", drivers),
+            ("Data table", self.data_table.panel),
             sizing_mode="stretch_both",
             dynamic=False,  # True would fetch stylesheets from a CDN when a tab is first shown
             margin=(0, 5),
-            stylesheets=[TAB_CSS],
+            stylesheets=[TAB_CSS, PHONE_COLUMN_CSS],
         )
         tab = (self.tabs, "active")
         self.deferred.part(reconstruct, lambda: [self.reconstruction.panel()], opened_by=tab)
         self.deferred.part(drivers, lambda: [self.drivers.panel()], opened_by=tab)
         self.tabs.param.watch(lambda event: self.drivers.show(event.new == 2), "active")
+        self.tabs.param.watch(self._show_table, "active")
         return self.tabs
 
     def header(self) -> list:
@@ -601,7 +644,12 @@ class Dashboard(param.Parameterized):
         else:  # the row as tall as the taller of the two, the readout under a narrow side view
             self.side.styles = {"height": look.top_height, "flex": "1 1 480px"}
             self.readout_column.styles = {"position": "relative", "height": "auto"}
-            top = pn.Row(self.side, self.readout_column, sizing_mode="stretch_width")
+            top = pn.Row(
+                self.side,
+                self.readout_column,
+                sizing_mode="stretch_width",
+                stylesheets=[PHONE_COLUMN_CSS],
+            )
             top.styles = {
                 "flex-wrap": "wrap",
                 "flex": "0 0 auto",
