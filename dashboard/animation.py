@@ -35,6 +35,7 @@ from model.collision import Collision, DiveCar
 from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
+from .page import PHONE_WRAP_CSS
 from .sources import replace_data
 from .style import (
     CAR_FILL,
@@ -273,7 +274,7 @@ class SideView:
         # the loop and speed beside the slider: the column is no taller than with the slider
         # alone, and the plots below keep their height at 1366 × 768
         self.controls = column(
-            row(self.play, self.pause, self.back, self.forward),
+            row(self.play, self.pause, self.back, self.forward, stylesheets=[PHONE_WRAP_CSS]),
             row(self.loop, self.speed, self.slider, sizing_mode="stretch_width"),
             sizing_mode="stretch_width",
         )

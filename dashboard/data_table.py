@@ -12,6 +12,7 @@ import panel as pn
 
 from model import DEFAULT_SPEEDS, ImpactCurves, ImpactModel
 
+from .page import PHONE_COLUMN_CSS
 from .plots import PLOTS, plot_quantity, wrap_values
 from .units import speed_from, speed_in
 
@@ -61,8 +62,8 @@ def data_table_html(curves: ImpactCurves, unit: str, mode: str) -> str:
         f"for the current inputs ({NO_VALUE}: no head contact at that speed)"
     )
     return (
-        f'<table class="data-table"><caption>{caption}</caption>'
-        f"<thead><tr>{header}</tr></thead><tbody>{''.join(rows)}</tbody></table>"
+        f'<div class="data-table-scroll"><table class="data-table"><caption>{caption}</caption>'
+        f"<thead><tr>{header}</tr></thead><tbody>{''.join(rows)}</tbody></table></div>"
     )
 
 
@@ -72,7 +73,9 @@ class DataTable:
     def __init__(self, model: ImpactModel):
         self.model = model
         self.pane = pn.pane.HTML("", sizing_mode="stretch_width", name="data-table")
-        self.panel = pn.Column(self.pane, sizing_mode="stretch_both", scroll=True)
+        self.panel = pn.Column(
+            self.pane, sizing_mode="stretch_both", scroll=True, stylesheets=[PHONE_COLUMN_CSS]
+        )
         self._drawn = None  # the (inputs, unit, mode) of the table shown
 
     def show(self, unit: str, mode: str) -> None:

@@ -33,6 +33,7 @@ from model.solution import OUTPUT_DESCRIPTIONS, OUTPUT_UNITS
 from model.statures import KMH_PER_MS, PROTOCOL_SPEED, StaturesTable, statures_table
 
 from .jobs import Job
+from .page import phone_grid_css
 from .reconstruction import OUT_OF_DATE
 from .style import OKABE_ITO, add_legend, label_glyph, style_figure
 
@@ -405,4 +406,5 @@ class DriversTab(param.Parameterized):
             ncols=2,
             sizing_mode="stretch_both",
             styles={"grid-template-columns": "repeat(auto-fit, minmax(330px, 1fr))"},
+            stylesheets=[phone_grid_css("minmax(560px, auto)")],
         )

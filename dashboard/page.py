@@ -39,6 +39,22 @@ def on_phone(css: str) -> str:
     return f"@media (max-width: {PHONE_WIDTH}px) {{\n{css}\n}}\n"
 
 
+def phone_grid_css(row_height: str) -> str:
+    """A Panel GridBox's stylesheet that, on a phone, puts its cells one under another, each
+    the window's width and `row_height` (CSS) tall, the grid as tall as they are."""
+    return on_phone(
+        ":host { grid-template-columns: 100% !important; grid-template-rows: none !important;"
+        f" grid-auto-flow: row !important; grid-auto-rows: {row_height} !important;"
+        " height: auto !important; }"
+        " :host > * { grid-row: auto !important; grid-column: auto !important; }"
+    )
+
+
+PHONE_COLUMN_CSS = on_phone(":host { height: auto !important; min-width: 0 !important; }")
+"""In a phone's one column, a layout as tall as what it holds (the page scrolls), not the
+window's height shared among its parts, and no wider than the window."""
+PHONE_WRAP_CSS = on_phone(":host { flex-wrap: wrap !important; }")
+"""On a phone, a row's items on as many lines as they need."""
 PAGE_CSS = """
 body { font-family: 'DejaVu Sans', 'Liberation Sans', Arial, sans-serif; }
 #header-items { margin-left: auto; flex-shrink: 0; }

@@ -40,7 +40,7 @@ from .links import (
     speed_on_grid,
     write_link,
 )
-from .page import on_phone, page_template
+from .page import PHONE_COLUMN_CSS, on_phone, page_template, phone_grid_css
 from .plots import WRAP_MODES, CurvePlots
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
@@ -57,21 +57,16 @@ TAB_CSS = (
 )
 """Compact tab headers (they take height from the plots at 1366 × 768), on two lines when
 the three do not fit (a browser zoomed to 150 %)."""
-PHONE_COLUMN_CSS = on_phone(":host { height: auto !important; min-width: 0 !important; }")
-"""In a phone's one column (dashboard/page.py), the tabs and the collision tab as tall as
-what they hold (the page scrolls) rather than the window's height shared among the side
-view, readout and plots, and no wider than the window."""
-PHONE_GRID_CSS = on_phone(
-    ":host { grid-template-columns: 100% !important; grid-template-rows: none !important;"
-    " grid-auto-flow: row !important; grid-auto-rows: 300px !important; height: auto !important; }"
-    " :host > * { grid-row: auto !important; grid-column: auto !important; }"
-)
+PHONE_GRID_CSS = phone_grid_css("300px")
 """In a phone's one column, the plots one under another, each the window's width and 300 px
 tall."""
 PHONE_FULL_WIDTH_CSS = on_phone(
     ":host { width: 100% !important; min-width: 0 !important; flex: 1 1 100% !important; }"
 )
 """In a phone's one column, the readout's column the window's width, under the side view."""
+PHONE_HIDDEN_TABS_CSS = on_phone('[style*="visibility: hidden"] { display: none !important; }')
+"""On a phone, the tabs not shown out of the layout (Panel only makes them invisible), so that
+their width cannot widen the page's one column."""
 ALERT_OVER_READOUT = {
     "position": "absolute",
     "left": "0",
@@ -591,7 +586,7 @@ class Dashboard(param.Parameterized):
             sizing_mode="stretch_both",
             dynamic=False,  # True would fetch stylesheets from a CDN when a tab is first shown
             margin=(0, 5),
-            stylesheets=[TAB_CSS, PHONE_COLUMN_CSS],
+            stylesheets=[TAB_CSS, PHONE_COLUMN_CSS, PHONE_HIDDEN_TABS_CSS],
         )
         tab = (self.tabs, "active")
         self.deferred.part(reconstruct, lambda: [self.reconstruction.panel()], opened_by=tab)
