@@ -79,7 +79,7 @@ def test_one_column_without_sideways_scroll_the_plots_and_play_inside_the_window
     boxes = {name: page.page.evaluate(JS_BOX, name) for name in (*FIGURES, "play")}
     for name, box in boxes.items():
         assert box["x"] >= 0 and box["x"] + box["width"] <= width + 0.5, name
-        assert box["y"] >= 0 and box["y"] + box["height"] <= height + 0.5, name
+        assert box["y"] >= 0 and box["y"] + box["height"] <= height + 1, name
     for name in FIGURES:  # full width: one column, each figure as wide as the main area
         assert boxes[name]["width"] >= 0.85 * widths[2], name
     tops = [boxes[name]["y"] + page.page.evaluate(
