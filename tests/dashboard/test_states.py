@@ -35,8 +35,11 @@ from hypothesis.stateful import (
 
 from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
+from dashboard.data_table import NO_VALUE
+from dashboard.describe import speed_text
+from dashboard.plots import PLOTS
 from dashboard.scenarios import SCENARIOS
-from dashboard.session import MAX_PINS, Dashboard
+from dashboard.session import DATA_TAB, MAX_PINS, Dashboard
 from model import ImpactModel
 from model.presets import CAR_INPUTS
 
@@ -83,9 +86,10 @@ READOUT = (  # label start, result field, kind; first match wins
     ("V<sub>t</sub>", "V_t", "speed"),
 )
 ROW = re.compile(
-    r'<tr[^>]*><th scope="row">(.*?)</th><td class="num">(.*?)</td><td>(.*?)</td></tr>'
+    r'<tr[^>]*><th scope="row"[^>]*>(.*?)</th>'
+    r'<td[^>]* class="num">(.*?)</td><td[^>]*>(.*?)</td></tr>'
 )
-TITLE = re.compile(r"At impact speed (\S+) (.+?)</div>")
+TITLE = re.compile(r"At impact speed (\S+) (.+?)</caption>")
 EVIDENCE_VALUES = {  # box: what a user may type there
     "wrap_distance": ["", "1.8", "2.3", "0", "-1", "100", "1e20", "abc"],
     "C_h": ["", "0.8", "1.2", "-10", "100", "1e20", "1,2"],
@@ -162,6 +166,8 @@ INVARIANTS = {
     "readout": "the readout shows the library's result in the display unit",
     "readout_wrap": "... and its wrap-around row follows the wrap switch",
     "plots": "the four plots show the library's curves, marker and pins",
+    "described": "every figure is named by its title and its description says the marker",
+    "data_table": "the Data table, when shown, holds the library's values at its speeds",
     "bands": "the Monte Carlo bands are drawn in the display unit and mode, or not at all",
     "animation": "the animation frames are the library's trajectory",
     "evidence": "the evidence boxes hold what the reconstruction uses, or it says why not",
@@ -374,7 +380,8 @@ class DashboardStates(RuleBasedStateMachine):
         self.act(
             f"card {card.title!r} collapsed={collapsed}", setattr, card, "collapsed", collapsed
         )
-        self.set("tab", self.page.tabs, data.draw(st.integers(0, 1), label="tab"))
+        tab = data.draw(st.sampled_from([0, 1, DATA_TAB]), label="tab")
+        self.set("tab", self.page.tabs, tab)
 
     def band_options(self, data):
         if self.board.variability.show and not self.secant:
@@ -466,6 +473,8 @@ class DashboardStates(RuleBasedStateMachine):
         self.check("readout", self.readout_matches, "values")
         self.check("readout_wrap", self.readout_matches, "wrap")
         self.check("plots", self.plots_match)
+        self.check("described", self.figures_described)
+        self.check("data_table", self.data_table_matches)
         self.check("bands", self.bands_match)
         self.check("animation", self.animation_matches)
         self.check("evidence", self.evidence_matches)
@@ -578,6 +587,38 @@ class DashboardStates(RuleBasedStateMachine):
                 step = 10.0 ** -decimals(number)
                 assert close(float(number), value, step), (label, number, value, self.where())
         assert seen == {r[0] for r in READOUT}, (sorted(seen), self.where())
+
+    def figures_described(self):
+        board, unit = self.board, self.board.speed_unit
+        _, _, result, _ = expected_of(board)
+        speed = speed_text(result.impact_speed * TO_UNIT[unit])
+        for spec in PLOTS:
+            labels = board.plots.figures[spec.key].html_attributes
+            assert labels["aria-label"] == spec.title, (spec.key, self.where())
+            assert f"; marker at {speed} {unit}, " in labels["aria-description"], (
+                spec.key,
+                labels["aria-description"],
+                self.where(),
+            )
+        side = board.side_view.figure.html_attributes["aria-description"]
+        assert f"at impact speed {speed} {unit}:" in side, (side, self.where())
+
+    def data_table_matches(self):
+        board = self.board
+        if board.tabs.active != DATA_TAB:
+            return
+        text = board.data_table.pane.object
+        model, unit = expected_of(board)[0], board.speed_unit
+        assert f"Impact speed ({html.escape(unit)})" in text, (unit, self.where())
+        body = text.split("<tbody>")[1]
+        rows = [re.findall(r">([^<]*)</t[hd]>", row) for row in body.split("</tr>")[:-1]]
+        for row in rows[:: max(len(rows) // 3, 1)]:  # a few rows, each solved alone
+            point = model.solve(float(row[0]) / TO_UNIT[unit])
+            shown = row[1]
+            if math.isfinite(point.C_h):
+                assert math.isclose(float(shown), point.C_h, abs_tol=2e-3), (row, self.where())
+            else:
+                assert shown == NO_VALUE, (row, self.where())
 
     def plots_match(self):
         board, unit, mode = self.board, self.board.speed_unit, self.board.wrap_mode
