@@ -45,6 +45,7 @@ from model.trajectory import Trajectory
 
 from .car_drawing import profile_car, secant_car
 from .design import PROJECT_STYLE
+from .page import PHONE_WRAP_CSS
 from .sources import replace_data
 from .style import (
     CAR_FILL,
@@ -302,7 +303,7 @@ class SideView:
         # the loop and speed beside the slider: the column is no taller than with the slider
         # alone, and the plots below keep their height at 1366 × 768
         self.controls = column(
-            row(self.play, self.pause, self.back, self.forward),
+            row(self.play, self.pause, self.back, self.forward, stylesheets=[PHONE_WRAP_CSS]),
             row(self.loop, self.speed, self.slider, sizing_mode="stretch_width"),
             sizing_mode="stretch_width",
         )

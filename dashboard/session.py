@@ -27,7 +27,9 @@ from .animation import FRAMES, SideView
 from .animation_file import animation_caption, animation_gif
 from .car_shape import SECANT
 from .controls import DEFAULT_PRESET, Controls
+from .data_table import DataTable
 from .deferred import Deferred
+from .describe import figure_labels, side_view_description
 from .drivers import DEFAULT_OUTPUT, DriversTab
 from .exports import FigureExport, file_name
 from .links import (
@@ -39,7 +41,7 @@ from .links import (
     speed_on_grid,
     write_link,
 )
-from .page import page_template
+from .page import PHONE_COLUMN_CSS, on_phone, page_template
 from .plots import WRAP_MODES, CurvePlots, zones_hold
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
@@ -97,6 +99,9 @@ PLOTS_CSS = """
 """
 """The four plots: two a row beside the readout, one a row in a narrow tab (COLLISION_CSS),
 each at least the look's plot height."""
+PHONE_HIDDEN_TABS_CSS = on_phone('[style*="visibility: hidden"] { display: none !important; }')
+"""On a phone, the tabs not shown out of the layout (Panel only makes them invisible), so that
+their width cannot widen the page's one column."""
 ALERT_OVER_READOUT = {
     "position": "absolute",
     "left": "0",
@@ -118,6 +123,9 @@ RESET_HELP = (
     "stay as they are: they set the view, not the inputs."
 )
 """The help of Reset all: a lecturer who resets mid-lecture keeps presenting."""
+DATA_TAB = 3
+"""The index of the "Data table" tab."""
+SIDE_VIEW_NAME = "Side view of the collision"
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
 MAX_PINS = len(PIN_COLOURS)
 
@@ -232,6 +240,7 @@ class Dashboard(param.Parameterized):
         self.variability = Variability(self.model, self._draw_bands)
         self.reconstruction = ReconstructionTab(self.model)
         self.drivers = DriversTab(self.model)
+        self.data_table = DataTable(self.model)
         self.readout = pn.pane.HTML(sizing_mode="stretch_width", name="readout")
         self.alert = pn.pane.Alert(
             alert_type="warning", visible=False, sizing_mode="stretch_width", name="warnings"
@@ -342,11 +351,27 @@ class Dashboard(param.Parameterized):
             else:
                 self.plots.show_marker(self.result, unit, mode, at)
             self.side_view.show(path, model.car(), model.surface())
+            self._describe_side_view()
             self.readout.object = readout_html(self.result, unit, mode)
             self.alert.object = warnings_html(self.result)
             self.alert.visible = bool(self.result.warnings)
             self.drivers.update()
+            self._show_table()
         self._write_link()
+
+    def _show_table(self, *_events) -> None:
+        if self.template is not None and self.tabs.active == DATA_TAB:
+            self.data_table.show(self.speed_unit, self.wrap_mode)
+
+    def _describe_side_view(self) -> None:
+        model = self.model
+        if model.profile is not None:
+            car = f"car of the {short_name(model.profile.name)} profile"
+        else:
+            edge, angle = model.bonnet_height, model.bonnet_angle
+            car = f"car with its bonnet edge {edge:g} m high at {angle:g}°"
+        text = side_view_description(self.result, self.speed_unit, model.pedestrian_height, car)
+        self.side_view.figure.html_attributes = figure_labels(SIDE_VIEW_NAME, text)
 
     # --- actions --------------------------------------------------------------------------
     def pin(self, *_events, label: str | None = None) -> None:
@@ -709,15 +734,17 @@ class Dashboard(param.Parameterized):
             ("Collision: speed → head strike", collision),
             ("Reconstruct: head strike → speed", reconstruct),
             ("What drives it", drivers),
+            ("Data table", self.data_table.panel),
             sizing_mode="stretch_both",
             dynamic=False,  # True would fetch stylesheets from a CDN when a tab is first shown
             margin=(0, 5),
-            stylesheets=[TAB_CSS],
+            stylesheets=[TAB_CSS, PHONE_COLUMN_CSS, PHONE_HIDDEN_TABS_CSS],
         )
         tab = (self.tabs, "active")
         self.deferred.part(reconstruct, lambda: [self.reconstruction.panel()], opened_by=tab)
         self.deferred.part(drivers, lambda: [self.drivers.panel()], opened_by=tab)
         self.tabs.param.watch(lambda event: self.drivers.show(event.new == 2), "active")
+        self.tabs.param.watch(self._show_table, "active")
         return self.tabs
 
     def header(self) -> list:
