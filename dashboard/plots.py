@@ -257,18 +257,22 @@ def plot_quantity(spec: PlotSpec, mode: str) -> tuple[str, str]:
     return words[0].upper() + words[1:], spec.unit
 
 
-def plot_description(spec: PlotSpec, columns: dict, marker: dict, unit: str, mode: str) -> str:
+def plot_description(
+    spec: PlotSpec, columns: dict, marker: dict, unit: str, mode: str, axis: str = SPEED_AXIS
+) -> str:
     """The description of one plot from its curve's and marker's columns (curve_columns and
-    CurvePlots.show_marker), speeds in the display `unit`."""
+    CurvePlots.show_marker; their "speed" column holds the x input `axis`), speeds in the
+    display `unit`."""
     quantity, y_unit = plot_quantity(spec, mode)
     return curve_description(
         quantity,
         columns["speed"],
         columns[spec.key],
-        unit,
+        x_unit(axis, unit),
         y_unit,
         max(spec.digits - 1, 2),
         (marker["speed"][0], marker[spec.key][0]),
+        X_AXES[axis].lower(),
     )
 
 
@@ -492,7 +496,7 @@ class CurvePlots:
         """Give every figure's element its accessible name (its title) and a description of
         its curve and marker (dashboard/describe.py)."""
         for spec in PLOTS:
-            text = plot_description(spec, self._columns, marker, unit, mode)
+            text = plot_description(spec, self._columns, marker, unit, mode, self.axis)
             self.figures[spec.key].html_attributes = figure_labels(spec.title, text)
 
     def show_spread(self, bands: Bands | None, unit: str, mode: str) -> None:

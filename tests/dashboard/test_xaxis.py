@@ -177,3 +177,15 @@ def test_the_head_test_zones_leave_wad_per_height_against_height(board):
     assert board.plots.zones.data["y"] == pytest.approx(
         [wad / board.model.pedestrian_height for wad in (1.0, 1.5, 1.7, 2.1)]
     )
+
+
+def test_the_figures_descriptions_name_the_chosen_input_and_its_unit(board):
+    """Regression: the plots' descriptions said 'against impact speed … m/s' whatever the
+    x-axis was."""
+    board.x_axis = "car_mass"
+    low, high = ImpactModel.param["car_mass"].get_soft_bounds()
+    for fig in board.plots.figures.values():
+        text = fig.html_attributes["aria-description"]
+        assert "against car mass" in text and "impact speed" not in text, text
+        assert f"{low:g}–{high:g} kg" in text, text
+        assert f"marker at {board.model.car_mass:g} kg" in text, text
