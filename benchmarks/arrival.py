@@ -98,8 +98,8 @@ def build_cost(repeats: int = 3) -> tuple[dict[str, float], float]:
 
     import dashboard.app  # noqa: F401  the extension and design, as the server has them
     from benchmarks.browser import ROOT
+    from dashboard.dashboard import Dashboard
     from dashboard.page import applied_at_once, connected_marks, page_template
-    from dashboard.session import Dashboard
 
     def ours() -> list[float]:
         doc, marks, times = Document(), connected_marks(), [time.perf_counter()]

@@ -20,7 +20,7 @@ def first_contact_loop(c: Collision, speeds) -> np.ndarray:
     """θ of first head contact per speed: scan F(θ) on a grid, then brentq in the first
     interval where it changes sign."""
     grid = np.linspace(0.0, MAX_ANGLE, SCAN_POINTS)
-    numerator = eq.contact_numerator(grid, c.h, c.lift_arm, c.half_width, c.head_arm, c.tan_alpha)
+    numerator = eq.contact_numerator(grid, c.h, c.lift_arm, c.cg_offset, c.head_arm, c.tan_alpha)
     g_line = eq.effective_gravity(c.braking, c.tan_alpha)
     out = []
     for speed in speeds:
@@ -33,7 +33,7 @@ def first_contact_loop(c: Collision, speeds) -> np.ndarray:
         j = below[0]
 
         def f(theta, curvature=curvature):
-            n = eq.contact_numerator(theta, c.h, c.lift_arm, c.half_width, c.head_arm, c.tan_alpha)
+            n = eq.contact_numerator(theta, c.h, c.lift_arm, c.cg_offset, c.head_arm, c.tan_alpha)
             return n - curvature * theta**2
 
         out.append(brentq(f, grid[j - 1], grid[j], xtol=1e-15, rtol=1e-15))
@@ -51,7 +51,7 @@ class FlightLoopSurface(ProfileSurface):
         theta = np.full(speeds.shape, np.nan)
         pitch = c.alpha - np.radians(self.profile.nominal_angle)
         points = self.profile.placed(pitch).tolist()
-        start = (-c.half_width, c.h + c.head_arm)  # head centre at θ = 0
+        start = (-c.cg_offset, c.h + c.head_arm)  # head centre at θ = 0
         inside = profile_gap(points, *start, self.radius(c)) <= 0
         for i, speed in enumerate(speeds):
             if not inside:

@@ -8,7 +8,7 @@ import statistics
 import time
 
 from model import ImpactModel
-from model.impact import DEFAULT_SPEEDS
+from model.impact_model import DEFAULT_SPEEDS
 from model.profile_io import load_profile
 from model.solution import evaluate
 

@@ -1,5 +1,5 @@
 """The control panel: widgets built from the model's params, so bounds, units and docs live
-in one place (model/impact.py)."""
+in one place (model/impact_model.py)."""
 
 from __future__ import annotations
 
@@ -42,7 +42,7 @@ PRESET_HELP = (
 
 
 def help_text(name: str) -> str:
-    """A control's short help: the doc of the model input it sets (model/impact.py)."""
+    """A control's short help: the doc of the model input it sets (model/impact_model.py)."""
     return ImpactModel.param[name].doc
 
 

@@ -21,7 +21,7 @@ from bokeh.plotting import figure
 
 from model import ImpactModel
 from model.export import sensitivity_to_csv, statures_to_csv
-from model.impact import INPUT_UNITS
+from model.impact_model import INPUT_UNITS
 from model.sensitivity import (
     RELATIVE_SPAN,
     SENSITIVITY_OUTPUTS,

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from urllib.parse import parse_qsl, urlencode
 
 from model import ImpactModel
-from model.impact import INPUT_UNITS, Quantity
+from model.impact_model import INPUT_UNITS, Quantity
 from model.presets import car_presets, preset_inputs
 from model.sensitivity import SENSITIVITY_OUTPUTS
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from model import ImpactCurves, ImpactModel
-from model.impact import INPUT_UNITS
+from model.impact_model import INPUT_UNITS
 from model.sweep import PROFILE_SET, Sweep, sweep
 
 from .steps import slider_range

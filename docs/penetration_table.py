@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from model.impact import ImpactModel
+from model.impact_model import ImpactModel
 from model.penetration import WARNING_DEPTH
 from model.presets import car_presets, preset_inputs, preset_profile
 from model.profile_io import load_profile

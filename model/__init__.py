@@ -5,7 +5,7 @@ Public API: `ImpactModel` (inputs as params; `solve()`, `curves()`), its results
 """
 
 from .equations import G
-from .impact import DEFAULT_SPEEDS, INPUT_UNITS, ImpactModel
+from .impact_model import DEFAULT_SPEEDS, INPUT_UNITS, ImpactModel
 from .solution import OUTPUT_DESCRIPTIONS, OUTPUT_UNITS, ImpactCurves, ImpactResult
 
 __all__ = [

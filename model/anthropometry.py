@@ -45,7 +45,7 @@ class Pedestrian:
     """The body quantities the model uses, all in SI units.
 
     stature P_h [m], mass M_p [kg], cg_height [m above ground], gyration k [m] about the
-    axis of rotation for this orientation, half_width b_w [m] (contact point to c.g.,
+    axis of rotation for this orientation, cg_offset b_w [m] (contact point to c.g.,
     horizontally), head_radius h_w [m].
     """
 
@@ -53,7 +53,7 @@ class Pedestrian:
     mass: float
     cg_height: float
     gyration: float
-    half_width: float
+    cg_offset: float
     head_radius: float
 
     @property
@@ -108,7 +108,7 @@ def pedestrian_from_stature(
         mass=auto_body_size("pedestrian_mass", stature) if mass is None else mass,
         cg_height=cg_ratio * stature,
         gyration=gyration,
-        half_width=auto_body_size(arm_name, stature) if arm is None else arm,
+        cg_offset=auto_body_size(arm_name, stature) if arm is None else arm,
         head_radius=(
             auto_body_size("head_radius", stature) if head_radius is None else head_radius
         ),

@@ -13,7 +13,7 @@ import numpy as np
 from .anthropometry import pedestrian_from_stature
 from .collision import Collision, DiveCar, build_collision
 from .contact import first_contact_scan
-from .impact import ImpactModel, check_profile, check_speeds
+from .impact_model import ImpactModel, check_profile, check_speeds
 from .profile_contact import ProfileSurface
 from .solution import CONTACT, PER_SPEED, evaluate
 

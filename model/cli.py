@@ -18,7 +18,7 @@ import numpy as np
 import param
 
 from .export import curves_to_csv, sweep_to_csv, to_json_value
-from .impact import INPUT_UNITS, ImpactModel, Quantity, check_speeds
+from .impact_model import INPUT_UNITS, ImpactModel, Quantity, check_speeds
 from .profile import REGIONS, ProfileError
 from .profile_io import load_profile, shipped_profiles, shown
 from .reconstruct import (

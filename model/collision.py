@@ -54,7 +54,7 @@ DEFAULT_DIVE_CAR = DiveCar()
 class Collision:
     """Everything eqs 1–11 need, SI units, after the dive.
 
-    h: c.g. height above P0; half_width b_w; head_arm d_c; gyration k of the body about
+    h: c.g. height above P0; cg_offset b_w; head_arm d_c; gyration k of the body about
     its c.g.; alpha: secant angle [rad]; bonnet_height d_b; braking μ_c g [m/s²]; stature P_h;
     impact_assumption, one of IMPACT_ASSUMPTIONS; head_radius h_w (used by a car profile's
     surface contact); pitch: the dive's Δα [rad], already in alpha.
@@ -64,7 +64,7 @@ class Collision:
     car_mass: float
     gyration: float
     h: float
-    half_width: float
+    cg_offset: float
     head_arm: float
     alpha: float
     bonnet_height: float
@@ -78,13 +78,13 @@ class Collision:
     def impact_gyration(self) -> float:
         """The k of eqs 1–3 and 6: k, or √(k² + b_w²) for the sticking assumption [m]."""
         if self.impact_assumption == "sticking":
-            return np.hypot(self.gyration, self.half_width)
+            return np.hypot(self.gyration, self.cg_offset)
         return self.gyration
 
     @property
     def lift_arm(self) -> float:
         """b of eq 4 and the flight: b_w, or 0 for the frictionless assumption [m]."""
-        return 0.0 if self.impact_assumption == "frictionless" else self.half_width
+        return 0.0 if self.impact_assumption == "frictionless" else self.cg_offset
 
     @cached_property
     def tan_alpha(self) -> float:
@@ -156,7 +156,7 @@ def build_collision(
         car_mass=car_mass,
         gyration=pedestrian.gyration,
         h=pedestrian.cg_height - bonnet_height,
-        half_width=pedestrian.half_width,
+        cg_offset=pedestrian.cg_offset,
         head_arm=pedestrian.head_arm,
         alpha=bonnet_angle + d_alpha,
         bonnet_height=bonnet_height,

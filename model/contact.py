@@ -28,7 +28,7 @@ _GRID_SIN_COS = (np.sin(_GRID), np.cos(_GRID))
 def _numerator(collision: Collision, theta, sin_cos=None):
     c = collision
     return eq.contact_numerator(
-        theta, c.h, c.lift_arm, c.half_width, c.head_arm, c.tan_alpha, sin_cos
+        theta, c.h, c.lift_arm, c.cg_offset, c.head_arm, c.tan_alpha, sin_cos
     )
 
 
@@ -88,7 +88,7 @@ def _residual_weights(c: Collision, speeds) -> np.ndarray:
     speeds = np.asarray(speeds, dtype=float)
     tan_a, d_c, h = c.tan_alpha, c.head_arm, c.h
     columns = (
-        h + c.half_width * tan_a,
+        h + c.cg_offset * tan_a,
         c.lift_arm - h * tan_a,
         -d_c * tan_a,
         d_c,

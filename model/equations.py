@@ -58,13 +58,13 @@ def car_speed_after_impact(impact_speed, pedestrian_horizontal_speed, car_mass, 
     return impact_speed - pedestrian_mass * pedestrian_horizontal_speed / car_mass
 
 
-def flight_cg(time, closing, rise, h, half_width, braking):
+def flight_cg(time, closing, rise, h, cg_offset, braking):
     """C.g. position after impact in the car frame [m] (docs/model.md, free flight):
     X_G = −b_w + V_r t − ½ μ_c g t², Y_G = h + V_pv t − ½ g t².
 
     closing V_r and rise V_pv [m/s] from eqs 2 and 4; time t [s]; braking μ_c g [m/s²].
     """
-    x = -half_width + closing * time - 0.5 * braking * time**2
+    x = -cg_offset + closing * time - 0.5 * braking * time**2
     y = h + rise * time - 0.5 * G * time**2
     return x, y
 
@@ -74,7 +74,7 @@ def head_centre(cg_x, cg_y, theta, head_arm):
     return cg_x + head_arm * np.sin(theta), cg_y + head_arm * np.cos(theta)
 
 
-def contact_numerator(theta, h, lift_arm, half_width, head_arm, tan_alpha, sin_cos=None):
+def contact_numerator(theta, h, lift_arm, cg_offset, head_arm, tan_alpha, sin_cos=None):
     """N(θ) = (b − h tanα)θ + h + b_w tanα − d_c tanα sinθ + d_c cosθ [m] (numerator of eq 5).
 
     It is the height of the head centre above the secant line Y = X tanα at rotation θ,
@@ -84,7 +84,7 @@ def contact_numerator(theta, h, lift_arm, half_width, head_arm, tan_alpha, sin_c
     sin_theta, cos_theta = (np.sin(theta), np.cos(theta)) if sin_cos is None else sin_cos
     return (
         (lift_arm - h * tan_alpha) * theta
-        + (h + half_width * tan_alpha)
+        + (h + cg_offset * tan_alpha)
         + head_arm * (cos_theta - tan_alpha * sin_theta)
     )
 
@@ -114,9 +114,9 @@ def impact_speed_from_angle(theta, contact_time, k, h, car_mass, pedestrian_mass
         return theta * D / (car_mass * h * contact_time)
 
 
-def head_contact_distance(theta, contact_time, h, half_width, head_arm, braking):
+def head_contact_distance(theta, contact_time, h, cg_offset, head_arm, braking):
     """Eq 7: C_h = hθ + d_c sinθ − ½ μ_c g t_hc² − b_w, P0 to head centre, horizontally [m]."""
-    return h * theta + head_arm * np.sin(theta) - 0.5 * braking * contact_time**2 - half_width
+    return h * theta + head_arm * np.sin(theta) - 0.5 * braking * contact_time**2 - cg_offset
 
 
 def wrap_around_distance(contact_distance, bonnet_height, alpha):

@@ -10,7 +10,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 import numpy as np
 
-from .impact import INPUT_UNITS
+from .impact_model import INPUT_UNITS
 from .profile import CarProfile
 from .solution import OUTPUT_UNITS, PER_SPEED, ImpactCurves
 

@@ -90,7 +90,7 @@ def flight_rows(c: Collision, speeds) -> dict[str, np.ndarray]:
     values = {
         "omega": omega,
         "h": c.h,
-        "half_width": c.half_width,
+        "cg_offset": c.cg_offset,
         "lift_arm": c.lift_arm,
         "pull": 0.5 * c.braking / omega**2,
         "fall": 0.5 * G / omega**2,
@@ -115,7 +115,7 @@ def _column(rows: dict) -> dict:
 def body_point(rows: dict, theta, s):
     """(X, Y) [m], car frame after the dive, of the point at distance s [m] from the c.g.
     along the body (towards the head) at rotation θ [rad]."""
-    x = -rows["half_width"] + rows["h"] * theta - rows["pull"] * theta**2 + s * np.sin(theta)
+    x = -rows["cg_offset"] + rows["h"] * theta - rows["pull"] * theta**2 + s * np.sin(theta)
     y = rows["h"] + rows["lift_arm"] * theta - rows["fall"] * theta**2 + s * np.cos(theta)
     return x, y
 

@@ -149,7 +149,7 @@ class ProfileSurface:
         omega = c.omega_per_speed * speeds
         values = {
             "h": c.h,
-            "half_width": c.half_width,
+            "cg_offset": c.cg_offset,
             "lift_arm": c.lift_arm,
             "head_arm": c.head_arm,
             "pull": 0.5 * c.braking / omega**2,
@@ -162,7 +162,7 @@ class ProfileSurface:
     def head_in_profile_frame(self, rows: dict, theta) -> np.ndarray:
         """Head centre (…, 2) at θ in the undived profile's frame, origin P0 [m]."""
         r = rows
-        x = -r["half_width"] + r["h"] * theta - r["pull"] * theta**2 + r["head_arm"] * np.sin(theta)
+        x = -r["cg_offset"] + r["h"] * theta - r["pull"] * theta**2 + r["head_arm"] * np.sin(theta)
         y = r["h"] + r["lift_arm"] * theta - r["fall"] * theta**2 + r["head_arm"] * np.cos(theta)
         return rotate(np.stack([x, y], axis=-1), -r["pitch"])
 

@@ -15,7 +15,7 @@ from functools import cache
 from pathlib import Path
 
 from .export import csv_safe
-from .impact import check_profile
+from .impact_model import check_profile
 from .profile import REGIONS, CarProfile, ProfileError
 from .shipped import PROFILES
 from .wheels import Wheels

@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from .impact import check_speeds
+from .impact_model import check_speeds
 from .profile import REGIONS
 from .solution import OUTPUT_UNITS, PER_SPEED
 from .uncertainty import DEFAULT_SAMPLES, InputDistributions, sample_outputs

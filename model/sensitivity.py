@@ -22,7 +22,7 @@ import numpy as np
 
 from .anthropometry import pedestrian_from_stature
 from .batch import solve_batch
-from .impact import ImpactModel
+from .impact_model import ImpactModel
 from .solution import PER_SPEED
 from .sweep import PROFILE_SET, SWEEPABLE
 from .uncertainty import run_steps
@@ -104,7 +104,7 @@ def current_value(model: ImpactModel, name: str) -> float:
     scaled = {
         "pedestrian_mass": pedestrian.mass,
         "head_radius": pedestrian.head_radius,
-        BREADTH_INPUT[model.orientation]: pedestrian.half_width,
+        BREADTH_INPUT[model.orientation]: pedestrian.cg_offset,
     }
     return float(scaled[name])
 
@@ -196,7 +196,7 @@ def _columns(model: ImpactModel, names: list[str], points: np.ndarray) -> dict:
     for name, value in (
         ("pedestrian_mass", scaled.mass),
         ("head_radius", scaled.head_radius),
-        (BREADTH_INPUT[model.orientation], scaled.half_width),
+        (BREADTH_INPUT[model.orientation], scaled.cg_offset),
     ):
         if getattr(model, name) is None:  # follows the stature, except in its own rows
             columns[name] = np.where(group == names.index(name), columns[name], value)

@@ -49,7 +49,7 @@ def primary_impulse(c: Collision, impact_speed: float) -> Impulse:
     the body turning towards the car is a positive ω. All assumptions are plastic in x
     (P0's forward speed after impact equals the car's).
     """
-    M_p, M_c, k, h, b_w = c.pedestrian_mass, c.car_mass, c.gyration, c.h, c.half_width
+    M_p, M_c, k, h, b_w = c.pedestrian_mass, c.car_mass, c.gyration, c.h, c.cg_offset
     torque_from_jy = -b_w
     vertical = [0.0, 1.0, -b_w, 0.0, 0.0, 0.0]  # no slip vertically: v_y = b_w ω
     if c.impact_assumption == "frictionless":
@@ -145,7 +145,7 @@ def simulate_flight(
     above_line.terminal, above_line.direction = True, -1
     end = max_angle / omega
     state = [
-        -c.half_width,
+        -c.cg_offset,
         c.h,
         impulse.car_speed - impulse.pedestrian_forward,
         impulse.pedestrian_up,
@@ -231,7 +231,7 @@ def flight_penetration(
         return [y[2], y[3], -(c.braking if t < stop_time else 0.0), -G]
 
     start = [
-        -c.half_width,
+        -c.cg_offset,
         c.h,
         impulse.car_speed - impulse.pedestrian_forward,
         impulse.pedestrian_up,

@@ -162,7 +162,7 @@ def in_model(c: Collision, surface: ProfileSurface | None = None):
 
 def _evaluate(c: Collision, speeds, first_contact, surface, names):
     """evaluate() for collisions taken as inside the model (`in_model`)."""
-    k, h, b_w, b, d_c = c.impact_gyration, c.h, c.half_width, c.lift_arm, c.head_arm
+    k, h, b_w, b, d_c = c.impact_gyration, c.h, c.cg_offset, c.lift_arm, c.head_arm
     V_ph = eq.pedestrian_horizontal_velocity(speeds, k, h, *c.masses)
     omega = eq.angular_velocity(speeds, k, h, *c.masses)
     out = {
@@ -412,7 +412,7 @@ def solve_curves(
 ) -> ImpactCurves:
     """Evaluate the collision over the given impact speeds [m/s] (on a car profile's
     `surface` when given, else on the secant line); the callers check the speeds
-    (`model.impact.check_speeds`)."""
+    (`model.impact_model.check_speeds`)."""
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
     out, status = evaluate(c, speeds, first_contact, surface)
     penetration = out.pop("penetration")

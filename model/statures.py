@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .batch import solve_batch
-from .impact import ImpactModel
+from .impact_model import ImpactModel
 
 KMH_PER_MS = 3.6
 """km/h in one m/s."""

@@ -13,7 +13,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from .batch import batch_collision, solve_batch
-from .impact import INPUT_UNITS, ImpactModel
+from .impact_model import INPUT_UNITS, ImpactModel
 from .profile_contact import ProfileSurface
 from .solution import CONTACT, PER_SPEED, ImpactCurves, explain
 

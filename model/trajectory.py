@@ -44,7 +44,7 @@ def flight_trajectory(
         end = result.t_hc if result.head_contact else NO_CONTACT_DURATION
         time = np.linspace(0.0, end, frames)
         closing, rise, omega = result.V_r, result.V_pv, result.omega
-    cg_x, cg_y = eq.flight_cg(time, closing, rise, c.h, c.half_width, c.braking)
+    cg_x, cg_y = eq.flight_cg(time, closing, rise, c.h, c.cg_offset, c.braking)
     theta = omega * time
     head_x, head_y = eq.head_centre(cg_x, cg_y, theta, c.head_arm)
     return Trajectory(time, cg_x, cg_y, theta, head_x, head_y, result, pedestrian, c)

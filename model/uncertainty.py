@@ -19,7 +19,7 @@ import numpy as np
 
 from .anthropometry import BODY_MASS_INDEX, auto_body_size
 from .batch import solve_batch
-from .impact import ImpactModel, check_speeds
+from .impact_model import ImpactModel, check_speeds
 
 LEVELS = (0.05, 0.25, 0.5, 0.75, 0.95)
 """Quantile levels of the bands: the 5–95 % and 25–75 % bands and the median."""

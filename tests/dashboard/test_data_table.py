@@ -6,8 +6,8 @@ import re
 import numpy as np
 import pytest
 
+from dashboard.dashboard import DATA_TAB
 from dashboard.data_table import NO_VALUE, data_table_html, row_speeds
-from dashboard.session import DATA_TAB
 from model import DEFAULT_SPEEDS, ImpactModel
 
 LOW, HIGH = DEFAULT_SPEEDS[0], DEFAULT_SPEEDS[-1]

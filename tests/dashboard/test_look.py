@@ -5,10 +5,10 @@ import pytest
 from bokeh.models import Axis, GlyphRenderer, Legend, Text
 
 from dashboard.animation import SideView
+from dashboard.dashboard import Dashboard
 from dashboard.links import read_link, write_link
 from dashboard.page import presenting_link
 from dashboard.plots import CurvePlots
-from dashboard.session import Dashboard
 from dashboard.style import NORMAL, PRESENTING, TEXT_STEPS, apply_look, look_for
 
 STEPS = range(len(TEXT_STEPS))

@@ -6,8 +6,8 @@ import panel as pn
 from bokeh.core.validation import check_integrity
 from bokeh.document import Document
 
+from dashboard.dashboard import Dashboard
 from dashboard.design import LeanBootstrap
-from dashboard.session import Dashboard
 
 
 def served(dashboard: Dashboard) -> Document:

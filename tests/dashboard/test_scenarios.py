@@ -6,10 +6,10 @@ import re
 import numpy as np
 import pytest
 
+from dashboard.dashboard import Dashboard
 from dashboard.links import read_link
 from dashboard.plots import HEAD_TEST_ZONES
 from dashboard.scenarios import SCENARIOS, Setting
-from dashboard.session import Dashboard
 from model import ImpactModel
 from model.simulate import primary_impulse
 
@@ -73,7 +73,7 @@ def test_braked_claims():
 def test_front_impact_claims():
     (side,), front = pinned_and_current("front")
     model_side, model_front = SCENARIOS["front"].pins[0].model(), ImpactModel(orientation="front")
-    assert model_front.pedestrian().half_width < model_side.pedestrian().half_width  # b_w
+    assert model_front.pedestrian().cg_offset < model_side.pedestrian().cg_offset  # b_w
     lift = [primary_impulse(m.collision(), 10.0).pedestrian_up for m in (model_front, model_side)]
     assert lift[0] < lift[1], "eq 4: the bumper strike lifts it less"
     assert (front.t_hc < side.t_hc).all() and (front.C_h > side.C_h).all()

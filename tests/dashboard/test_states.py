@@ -35,11 +35,11 @@ from hypothesis.stateful import (
 
 from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
+from dashboard.dashboard import DATA_TAB, MAX_PINS, Dashboard
 from dashboard.data_table import NO_VALUE
 from dashboard.describe import speed_text
 from dashboard.plots import PLOTS
 from dashboard.scenarios import SCENARIOS
-from dashboard.session import DATA_TAB, MAX_PINS, Dashboard
 from dashboard.xaxis import X_POINTS
 from model import ImpactModel
 from model.presets import CAR_INPUTS
@@ -69,8 +69,8 @@ URL_SPEED_DECIMALS = 4
 BODY_FIELDS = {  # model input: (orientation it is used in, Pedestrian field)
     "pedestrian_mass": ("side", "mass"),
     "head_radius": ("side", "head_radius"),
-    "half_width": ("side", "half_width"),
-    "half_depth": ("front", "half_width"),
+    "half_width": ("side", "cg_offset"),
+    "half_depth": ("front", "cg_offset"),
 }
 BONNET = {"bonnet_height": "bonnet_height", "bonnet_angle": "nominal_angle"}
 """Bonnet sliders a profile overrides, and the profile attribute they show."""

@@ -45,14 +45,14 @@ def test_slow_impact_the_head_falls_without_rotating():
     c = model.collision()
     theta = first_contact_angle(c, np.array([0.1]))
     t_hc = eq.head_contact_time(
-        eq.contact_numerator(theta, c.h, c.lift_arm, c.half_width, c.head_arm, c.tan_alpha),
+        eq.contact_numerator(theta, c.h, c.lift_arm, c.cg_offset, c.head_arm, c.tan_alpha),
         c.braking,
         c.tan_alpha,
     )
-    drop = c.h + c.half_width * c.tan_alpha + c.head_arm
+    drop = c.h + c.cg_offset * c.tan_alpha + c.head_arm
     assert t_hc[0] == pytest.approx(math.sqrt(2 * drop / G), rel=2e-3)
     omega = eq.angular_velocity(0.1, c.gyration, c.h, *c.masses)
-    first_order = -c.half_width + (c.h + c.head_arm) * omega * t_hc[0]
+    first_order = -c.cg_offset + (c.h + c.head_arm) * omega * t_hc[0]
     assert first_order < 0 and theta[0] < 0.05
     result = model.solve()
     assert result.status == "head_in_front" and not result.head_contact
@@ -66,7 +66,7 @@ def test_unbraked_car_has_no_braking_terms():
     r = model.solve(8.0)
     assert r.V_rh == pytest.approx(r.omega * (c.h + c.head_arm * math.cos(r.theta)), rel=1e-12)
     assert r.V_rv == pytest.approx(
-        r.omega * (c.head_arm * math.sin(r.theta) - c.half_width) + G * r.t_hc, rel=1e-12
+        r.omega * (c.head_arm * math.sin(r.theta) - c.cg_offset) + G * r.t_hc, rel=1e-12
     )
     assert r.t_hc == pytest.approx(r.theta / r.omega, rel=1e-10)
 
@@ -99,10 +99,10 @@ def test_anthropometry_defaults_and_scaling():
     adult = pedestrian_from_stature(1.67, "side")
     assert adult.mass == pytest.approx(65.0)
     assert adult.gyration == pytest.approx(0.227 * 1.67 / 0.935)
-    assert adult.half_width == pytest.approx(0.17)
+    assert adult.cg_offset == pytest.approx(0.17)
     assert adult.head_arm == pytest.approx(1.67 * 0.43 - 0.10)
     front = pedestrian_from_stature(1.67, "front")
-    assert front.gyration == pytest.approx(0.227 * 1.67) and front.half_width == 0.11
+    assert front.gyration == pytest.approx(0.227 * 1.67) and front.cg_offset == 0.11
     tall = pedestrian_from_stature(1.90, "side")
     assert tall.mass == pytest.approx(BODY_MASS_INDEX * 1.9**2)
     assert tall.head_radius == pytest.approx(0.10 * 1.9 / 1.67)
@@ -118,7 +118,7 @@ def test_auto_body_sizes_scale_the_papers_adult_with_stature(stature):
         assert auto_body_size(name, stature) == pytest.approx(at_paper * ratio)
     for orientation, arm in (("side", "half_width"), ("front", "half_depth")):
         body = pedestrian_from_stature(stature, orientation)
-        assert body.half_width == auto_body_size(arm, stature)
+        assert body.cg_offset == auto_body_size(arm, stature)
         assert body.mass == auto_body_size("pedestrian_mass", stature)
         assert body.head_radius == auto_body_size("head_radius", stature)
 
@@ -194,7 +194,7 @@ def test_trajectory_ends_at_the_head_contact():
     assert path.head_x[-1] == pytest.approx(result.C_h, rel=1e-12)
     line_height = path.head_x[-1] * math.tan(math.radians(result.bonnet_angle))
     assert path.head_y[-1] == pytest.approx(line_height, abs=1e-12)
-    assert path.cg_x[0] == pytest.approx(-model.collision().half_width)
+    assert path.cg_x[0] == pytest.approx(-model.collision().cg_offset)
     above = path.head_y[:-1] - path.head_x[:-1] * math.tan(math.radians(result.bonnet_angle))
     assert np.all(above > 0), "the head stays above the line until contact"
 

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from model.batch import solve_batch
-from model.impact import ImpactModel
+from model.impact_model import ImpactModel
 from model.penetration import (
     BODY_PARTS,
     HIP_BAND,

@@ -1,7 +1,7 @@
 import pytest
 
 from model import ImpactModel
-from model.impact import DEFAULT_SPEEDS
+from model.impact_model import DEFAULT_SPEEDS
 from model.presets import car_presets, preset_inputs, preset_profile
 from model.profile_io import shipped_profiles
 

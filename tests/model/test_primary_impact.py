@@ -36,7 +36,7 @@ def angular_momentum_about_contact(c, result):
     """Pedestrian's angular momentum about P0 just after impact (zero before); x forward,
     y up, the c.g. at (b_w, h) from P0, rotation towards the car counter-clockwise."""
     moment_of_inertia = c.pedestrian_mass * c.gyration**2
-    lever = c.half_width * result.V_pv - c.h * result.V_ph
+    lever = c.cg_offset * result.V_pv - c.h * result.V_ph
     return moment_of_inertia * result.omega + c.pedestrian_mass * lever
 
 
@@ -54,7 +54,7 @@ def test_paper_assumption_adds_the_moment_of_its_vertical_velocity():
     model = ImpactModel(impact_assumption="paper")
     c = model.collision()
     result = model.solve(10.0)
-    expected = c.pedestrian_mass * c.half_width * result.V_pv
+    expected = c.pedestrian_mass * c.cg_offset * result.V_pv
     assert angular_momentum_about_contact(c, result) == pytest.approx(expected, rel=1e-12)
 
 

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from model import ImpactModel
 from model.batch import SCALAR_INPUTS, solve_batch
 from model.export import to_json_value
-from model.impact import Quantity
+from model.impact_model import Quantity
 from model.profile_io import shipped_profiles
 from model.simulate import simulate_flight
 from model.solution import CONTACT, OUTSIDE_MODEL, PER_SPEED, STATUSES, Status

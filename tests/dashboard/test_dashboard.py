@@ -9,7 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from dashboard.animation import FRAMES, SEGMENT_POINTS
-from dashboard.session import PIN_LABEL_CHARS, Dashboard, pin_label
+from dashboard.dashboard import PIN_LABEL_CHARS, Dashboard, pin_label
 from model import ImpactModel
 from model.presets import preset_inputs
 
@@ -216,7 +216,7 @@ def test_body_sizes_follow_height_until_unticked(board):
     sizes.follow.value = False
     sizes.sliders["half_width"].value = 0.2
     assert board.model.half_width == 0.2
-    assert board.model.collision().half_width == 0.2
+    assert board.model.collision().cg_offset == 0.2
     sizes.follow.value = True
     assert board.model.half_width is None
 

@@ -18,7 +18,7 @@ import param
 
 from model import ImpactCurves, ImpactModel
 from model.export import curves_to_csv, sweep_to_csv
-from model.impact import INPUT_UNITS
+from model.impact_model import INPUT_UNITS
 from model.presets import preset_inputs
 from model.profile import CarProfile
 from model.sweep import Sweep
