@@ -98,7 +98,7 @@ def build_cost(repeats: int = 3) -> tuple[dict[str, float], float]:
 
     import dashboard.app  # noqa: F401  the extension and design, as the server has them
     from benchmarks.browser import ROOT
-    from dashboard.dashboard import Dashboard
+    from dashboard.board import Dashboard
     from dashboard.page import applied_at_once, connected_marks, page_template
 
     def ours() -> list[float]:

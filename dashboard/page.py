@@ -171,7 +171,7 @@ def page_template(
 def new_dashboard(link: str):
     """A Dashboard with its own model, in the state of the page's link (on the builder thread,
     which also takes the ~0.1 s of importing the dashboard's modules off the first request)."""
-    from .dashboard import Dashboard
+    from .board import Dashboard
 
     return Dashboard(link=link)
 

@@ -410,7 +410,7 @@ class CurvePlots:
         legend = add_legend(
             fig,
             [
-                ("current", line),  # the pins' key is a list in the side bar (dashboard.py)
+                ("current", line),  # the pins' key is a list in the side bar (board.py)
                 ("no head contact", strips),
                 (INSIDE_LABEL, inside),
                 ({"field": "label"}, regions),

@@ -96,7 +96,7 @@ class Look:
 
     def layout_css(self) -> dict[str, str]:
         """The CSS custom properties the collision tab's grid is sized by (COLLISION_CSS in
-        dashboard/dashboard.py)."""
+        dashboard/board.py)."""
         return {
             "--pi-side-height": f"{self.side_height}px",
             "--pi-plot-height": f"{self.plot_height}px",

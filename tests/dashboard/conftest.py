@@ -11,7 +11,7 @@ from panel.io.state import set_curdoc
 from tornado.httputil import HTTPHeaders, HTTPServerRequest, RequestStartLine
 from tornado.ioloop import IOLoop
 
-from dashboard.dashboard import Dashboard
+from dashboard.board import Dashboard
 
 
 @pytest.fixture

@@ -6,7 +6,7 @@ import re
 import numpy as np
 import pytest
 
-from dashboard.dashboard import DATA_TAB
+from dashboard.board import DATA_TAB
 from dashboard.data_table import NO_VALUE, data_table_html, row_speeds
 from model import DEFAULT_SPEEDS, ImpactModel
 

@@ -8,8 +8,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from dashboard.board import Dashboard
 from dashboard.car_shape import SECANT
-from dashboard.dashboard import Dashboard
 from dashboard.links import LinkState, read_link, write_link
 from dashboard.steps import INPUT_STEPS, slider_range
 from dashboard.style import TEXT_STEPS

@@ -5,7 +5,7 @@ import pytest
 from bokeh.models import Axis, GlyphRenderer, Legend, Text
 
 from dashboard.animation import SideView
-from dashboard.dashboard import Dashboard
+from dashboard.board import Dashboard
 from dashboard.links import read_link, write_link
 from dashboard.page import presenting_link
 from dashboard.plots import CurvePlots

@@ -6,7 +6,7 @@ import panel as pn
 from bokeh.core.validation import check_integrity
 from bokeh.document import Document
 
-from dashboard.dashboard import Dashboard
+from dashboard.board import Dashboard
 from dashboard.design import LeanBootstrap
 
 

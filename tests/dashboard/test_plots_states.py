@@ -77,7 +77,7 @@ def test_an_empty_plot_keeps_axes_on_the_last_good_ranges_and_says_why(board, in
 
 
 def test_a_page_opened_outside_the_model_takes_the_default_inputs_ranges():
-    from dashboard.dashboard import Dashboard
+    from dashboard.board import Dashboard
 
     board = Dashboard(ImpactModel(pedestrian_height=0.9))
     default = ImpactModel().curves()

@@ -6,7 +6,7 @@ import re
 import numpy as np
 import pytest
 
-from dashboard.dashboard import Dashboard
+from dashboard.board import Dashboard
 from dashboard.links import read_link
 from dashboard.plots import HEAD_TEST_ZONES
 from dashboard.scenarios import SCENARIOS, Setting

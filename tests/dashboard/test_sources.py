@@ -4,7 +4,7 @@ import numpy as np
 from bokeh.document import Document
 from bokeh.models import ColumnDataSource
 
-from dashboard.dashboard import Dashboard
+from dashboard.board import Dashboard
 from dashboard.sources import replace_data, same_column
 
 

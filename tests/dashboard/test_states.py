@@ -33,9 +33,9 @@ from hypothesis.stateful import (
     run_state_machine_as_test,
 )
 
+from dashboard.board import DATA_TAB, MAX_PINS, Dashboard
 from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
-from dashboard.dashboard import DATA_TAB, MAX_PINS, Dashboard
 from dashboard.data_table import NO_VALUE
 from dashboard.describe import speed_text
 from dashboard.plots import PLOTS

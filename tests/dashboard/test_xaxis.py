@@ -7,7 +7,7 @@ import io
 import numpy as np
 import pytest
 
-from dashboard.dashboard import Dashboard
+from dashboard.board import Dashboard
 from dashboard.xaxis import X_AXES, X_POINTS
 from model import ImpactModel
 from model.profile_io import shipped_profiles

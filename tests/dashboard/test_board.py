@@ -9,7 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from dashboard.animation import FRAMES, SEGMENT_POINTS
-from dashboard.dashboard import PIN_LABEL_CHARS, Dashboard, pin_label
+from dashboard.board import PIN_LABEL_CHARS, Dashboard, pin_label
 from model import ImpactModel
 from model.presets import preset_inputs
 
