@@ -570,7 +570,7 @@ def secant_scene(result, d_b: float, tan_a: float) -> dict[str, dict]:
     if not result.head_contact:
         return scene | NO_CONTACT_SCENE
     contact_y = d_b + result.C_h * tan_a
-    label = f"head contact: C_h {result.C_h:.2f} m, WAD {result.wrap_distance:.2f} m"
+    label = f"contact: C_h {result.C_h:.2f} m, WAD {result.wrap_distance:.2f} m"
     return scene | {
         "wrap": {"x": [0.0, 0.0, result.C_h], "y": [0.0, d_b, contact_y]},
         "contact": contact_label(result.C_h, contact_y, label),

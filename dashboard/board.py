@@ -65,7 +65,9 @@ COLLISION_CSS = """
   grid-template-areas: "side" "readout" "plots"; gap: 0 10px;
 }
 .pi-side { grid-area: side; height: max(var(--pi-side-height), 40vh) !important; }
-.pi-readout { grid-area: readout; width: auto !important; height: auto !important; }
+.pi-readout {
+  grid-area: readout; width: auto !important; height: auto !important; min-height: 27em;
+}
 .pi-plots { grid-area: plots; }
 @container collision (min-width: 860px) {
   :host {
@@ -81,7 +83,8 @@ COLLISION_CSS = """
 """
 """The collision tab's grid: the side view over the four plots and the readout in a column
 at their right, the plots getting what the side view's smallest height leaves; in a narrow
-tab (a zoomed browser) the three under one another. Sized by the look's CSS properties
+tab (a zoomed browser, a phone) the three under one another, the readout at least 27 em tall
+(its panes measure no height of their own there, so without it the row was 0 px). Sized by the look's CSS properties
 (dashboard/style.py, Look.layout_css)."""
 COLLISION_CONTAINER = {"container-type": "inline-size", "container-name": "collision"}
 """The collision tab's box, whose width COLLISION_CSS queries."""
