@@ -84,8 +84,8 @@ COLLISION_CSS = """
 """The collision tab's grid: the side view over the four plots and the readout in a column
 at their right, the plots getting what the side view's smallest height leaves; in a narrow
 tab (a zoomed browser, a phone) the three under one another, the readout at least 27 em tall
-(its panes measure no height of their own there, so without it the row was 0 px). Sized by the look's CSS properties
-(dashboard/style.py, Look.layout_css)."""
+(its panes measure no height of their own there, so without it the row was 0 px). Sized by
+the look's CSS properties (dashboard/style.py, Look.layout_css)."""
 COLLISION_CONTAINER = {"container-type": "inline-size", "container-name": "collision"}
 """The collision tab's box, whose width COLLISION_CSS queries."""
 PLOTS_CSS = """

@@ -161,7 +161,8 @@ JS_FIXES_INSTALLED = """() => [
 ].map((method) => method.__pedimpact_fixed === true)"""
 JS_LEGEND_ITEMS = """() => {
   const plot = window.__pedimpactModel("plot-V_t_ratio")
-  const view = Bokeh.index.find_one(plot.center.find((m) => m.type === "Legend" && m.visible))
+  const panels = [...plot.center, ...plot.above, ...plot.right, ...plot.below, ...plot.left]
+  const view = Bokeh.index.find_one(panels.find((m) => m.type === "Legend" && m.visible))
   return view.entries.map(({el, label_el}) => {
     const seen = el.dataset.seen === "1"
     el.dataset.seen = "1"

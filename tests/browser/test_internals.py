@@ -22,7 +22,8 @@ JS_FIXES_INSTALLED = """() => [
 ].map((method) => method.__pedimpact_fixed === true || method.__pedimpact_limited === true)"""
 JS_LEGEND = """(() => {
   const plot = window.__pedimpactModel("plot-V_t_ratio")
-  return plot.center.find((m) => m.type === "Legend" && m.visible)
+  const panels = [...plot.center, ...plot.above, ...plot.right, ...plot.below, ...plot.left]
+  return panels.find((m) => m.type === "Legend" && m.visible)  // the key sits above the frame
 })()"""
 JS_SWATCH = f"""(label) => {{
   const view = Bokeh.index.find_one({JS_LEGEND})

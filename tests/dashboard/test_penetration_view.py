@@ -1,6 +1,8 @@
 """The body inside the car, in the page: the side view's colour and deepest point, the
 plots' hatched speeds and the readout's row."""
 
+import re
+
 import numpy as np
 
 from dashboard.animation import frame_data
@@ -53,7 +55,7 @@ def test_the_readout_shows_the_depth_with_its_unit():
     result = ImpactModel(impact_speed=3.0).solve()
     html = readout_html(result, "m/s")
     assert "body inside the car" in html
-    assert f"{result.body_penetration:.2f}</td><td>m</td>" in html
+    assert re.search(rf">{result.body_penetration:.2f}</td><td[^>]*>m</td>", html), html
 
 
 def test_the_side_view_marks_it_on_a_profile(board):
