@@ -130,7 +130,7 @@ def tornado_title(ranked: Sensitivity, speed_unit: str = DEFAULT_UNIT) -> str:
         shown_value(ranked.value, output_unit, speed_unit),
     )
     now = "no head contact" if math.isnan(value) else f"{value:.4g} {unit}"
-    return f"{ranked.output} = {now} now"
+    return f"{ranked.output} = {now} now, inputs ±{SPAN}"
 
 
 def protocol_speed(speed_unit: str) -> str:
@@ -307,7 +307,7 @@ class DriversTab(param.Parameterized):
         self.tornado.data = columns
         unit = shown_unit(OUTPUT_UNITS[ranked.output], self.unit)
         fig.title.text = tornado_title(ranked, self.unit)
-        fig.xaxis.axis_label = f"change of {ranked.output} ({unit}), inputs ±{SPAN}"
+        fig.xaxis.axis_label = f"change of {ranked.output} ({unit})"  # the span is in the title
         self.tornado_pane.styles = UP_TO_DATE
         self.status.object = (
             f"Bars: the output's change as each input moves {SPAN} below (light) and above "

@@ -98,7 +98,9 @@ def test_the_tab_shows_speeds_in_the_side_bars_unit(board):
     expected = sensitivity(board.model.inputs(), "V_t")
     high = [(row.output_at_high - expected.value) * KMH for row in expected.rows[::-1]]
     assert np.allclose(tab.tornado.data["high"], high, rtol=1e-12)
-    assert tab.tornado_figure.title.text == f"V_t = {expected.value * KMH:.4g} km/h now"
+    assert (
+        tab.tornado_figure.title.text == f"V_t = {expected.value * KMH:.4g} km/h now, inputs ±10 %"
+    )
     assert tab.tornado_figure.xaxis[0].axis_label.startswith("change of V_t (km/h)")
     speed_row = next(r for r in expected.rows if r.input == "impact_speed")
     ends = tab.tornado.data["ends"][expected.rows[::-1].index(speed_row)]
@@ -109,7 +111,7 @@ def test_the_tab_shows_speeds_in_the_side_bars_unit(board):
     board.speed_unit = "m/s"
     assert tab.statures_figure.title.text == "t_hc against WAD at 11.1 m/s"
     assert "Struck at 11.11 m/s by" in tab.statures.object
-    assert tab.tornado_figure.title.text == f"V_t = {expected.value:.4g} m/s now"
+    assert tab.tornado_figure.title.text == f"V_t = {expected.value:.4g} m/s now, inputs ±10 %"
     board.drivers.output = "C_h"  # not a speed: the same in any unit
     metres = list(tab.tornado.data["high"])
     board.speed_unit = "mph"
