@@ -346,7 +346,10 @@ def _local(rows: dict, surface: ProfileSurface, theta, s, depth):
     to_piece, _ = _distances(point, starts, steps, np.empty((0, 2)))
     order = np.argsort(to_piece, axis=-1)
     near = order[:, :NEAREST]
-    rest = np.take_along_axis(to_piece, order[:, NEAREST : NEAREST + 1], -1)[:, 0]
+    if order.shape[-1] > NEAREST:
+        rest = np.take_along_axis(to_piece, order[:, NEAREST : NEAREST + 1], -1)[:, 0]
+    else:  # a boundary of NEAREST pieces or fewer: all are local, none other can be nearer
+        rest = np.full(point.shape[0], np.inf)
     rows_index = np.arange(point.shape[0])[:, None]
     local_starts, local_steps = starts[rows_index, near], steps[rows_index, near]
     if corners.shape[0] > REFLEX:

@@ -117,16 +117,21 @@ def _profile(points, segments, **labels) -> CarProfile:
 
 def _json_points(points) -> list[tuple[float, float]]:
     """The "points" of a JSON profile as (x, y) [m]; ProfileError naming the first bad point."""
-    if not isinstance(points, list):
-        raise ProfileError('"points" must be a list of [x, y] pairs in metres')
+    return _json_pairs(points, '"points"', "point", _json_number)
+
+
+def _json_pairs(values, field: str, item: str, read) -> list[tuple[float, float]]:
+    """A JSON list of [x, y] pairs [m], each number read by `read(value, what)`;
+    ProfileError naming the `field` or the first bad `item` (counted from 1)."""
+    if not isinstance(values, list):
+        raise ProfileError(f"{field} must be a list of [x, y] pairs in metres")
     pairs = []
-    for number, point in enumerate(points, start=1):
-        if not (isinstance(point, list) and len(point) == 2):
-            raise ProfileError(f"point {number} is not an [x, y] pair of numbers in metres")
+    for number, pair in enumerate(values, start=1):
+        if not (isinstance(pair, list) and len(pair) == 2):
+            raise ProfileError(f"{item} {number} is not an [x, y] pair of numbers in metres")
         pairs.append(
-            tuple(_json_number(v, f"point {number}, {axis}") for v, axis in
-                  zip(point, "xy", strict=True))
-        )  # fmt: skip
+            tuple(read(v, f"{item} {number}, {axis}") for v, axis in zip(pair, "xy", strict=True))
+        )
     return pairs
 
 
@@ -155,17 +160,7 @@ def _json_wheels(document: dict) -> Wheels | None:
         return None
     if not all(given):
         raise ProfileError('give both "wheel_centres" and "wheel_radius" (metres), or neither')
-    centres = document["wheel_centres"]
-    if not isinstance(centres, list):
-        raise ProfileError('"wheel_centres" must be a list of [x, y] pairs in metres')
-    pairs = []
-    for number, centre in enumerate(centres, start=1):
-        if not (isinstance(centre, list) and len(centre) == 2):
-            raise ProfileError(f"wheel centre {number} is not an [x, y] pair of numbers in metres")
-        pairs.append(
-            tuple(_wheel_number(v, f"wheel centre {number}, {axis}") for v, axis in
-                  zip(centre, "xy", strict=True))
-        )  # fmt: skip
+    pairs = _json_pairs(document["wheel_centres"], '"wheel_centres"', "wheel centre", _wheel_number)
     return Wheels(tuple(pairs), _wheel_number(document["wheel_radius"], '"wheel_radius"'))
 
 

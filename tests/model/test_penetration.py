@@ -240,3 +240,13 @@ def test_pose_depth_is_the_densely_sampled_depth_where_inside(car):
     assert np.all(exact[inside] >= sampled[inside] - 1e-12)
     assert np.all(exact[inside] <= sampled[inside] + spacing)
     assert np.max(exact) <= result.body_penetration + 1e-9, "the frames sample the flight"
+
+
+def test_a_profile_of_fewer_pieces_than_the_local_search_takes_agrees_with_the_flight():
+    """Regression: a two-point outline (one piece behind P0, fewer than the NEAREST pieces
+    the search keeps) raised IndexError in solve()."""
+    from model.profile import CarProfile
+
+    model, speeds = ImpactModel(profile=CarProfile([(0.0, 0.7), (1.0, 0.8)])), [2.0, 4.0, 10.0]
+    assert (model.curves(speeds).status == CONTACT).all()  # so every speed is compared
+    assert_agrees(model, speeds)
