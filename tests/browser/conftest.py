@@ -127,9 +127,13 @@ class Page:
         self.page.goto(self.base_url + query)
         self.page.wait_for_function("() => window.Bokeh && Bokeh.documents.length > 0")
         self.wait_for_source("curve")
-        # the parts sent after the first view (dashboard/deferred.py): a test starts once the
-        # browser has built them, so that building them does not slow what it measures
-        self.page.wait_for_function("() => window.__pedimpactModel('reconstruct-plots')")
+        # the parts sent after the first view (dashboard/deferred.py), one at a time: a test
+        # starts once the browser has built them all (the What-drives-it tab comes last), so
+        # that building them neither slows what it measures nor resizes the page under it
+        self.page.wait_for_function(
+            "() => window.__pedimpactModel('reconstruct-plots')"
+            " && window.__pedimpactModel('tornado-figure')"
+        )
         self.settle()
         return self
 

@@ -181,9 +181,10 @@ JS_PIN_KEY = """
   const walk = (root) => {
     for (const el of root.querySelectorAll('*')) {
       if (el.shadowRoot) walk(el.shadowRoot)
-      if (el.tagName === 'SPAN' && el.style.borderTopStyle === 'dashed') {
+      const line = el.tagName === 'svg' && el.querySelector('line[stroke-dasharray]')
+      if (line) {  // the swatch: the pin's line as the plots draw it, colour and dashes
         const entry = el.parentElement
-        out.push({text: entry.textContent.trim(), colour: el.style.borderTopColor,
+        out.push({text: entry.textContent.trim(), colour: line.getAttribute('stroke'),
                   box: entry.getBoundingClientRect().toJSON()})
       }
     }
@@ -211,8 +212,7 @@ def test_a_scenario_from_its_link_pins_and_keys_its_states(browser, server, size
     assert [entry["text"] for entry in key["entries"]] == ["1: 15 m/s", "2: 25 m/s"]
     colours = page.source("pins")["colour"]
     for entry, colour in zip(key["entries"], colours, strict=True):
-        rgb = tuple(int(colour[i : i + 2], 16) for i in (1, 3, 5))
-        assert entry["colour"] == f"rgb{rgb}".replace(",", ", ").replace(",  ", ", ")
+        assert entry["colour"].lower() == colour.lower()
         box, bar = entry["box"], key["sidebar"]
         assert bar["left"] <= box["left"] and box["right"] <= bar["right"], "inside the side bar"
     # no legend shown holds a pin: the key is off the plots, never over a curve (each

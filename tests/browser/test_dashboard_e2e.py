@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from playwright.sync_api import expect
 
+from dashboard.plots import INSIDE_LABEL
 from model import ImpactModel
 from model.reconstruct import reconstruct
 from model.uncertainty import bands
@@ -177,7 +178,8 @@ def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
     URL once they rest (dashboard/address_bar.js) instead of adding a history entry each."""
     page = dashboard.open()
     assert page.page.evaluate(JS_FIXES_INSTALLED) == [True] * 3
-    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", False]]  # no grey band
+    # the default car: no grey band, the hatched speeds where the body enters the bonnet
+    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", False], [INSIDE_LABEL, False]]
     history = page.page.evaluate("() => history.length")
     for _ in range(3):
         marker = page.source("marker")["C_h"]
@@ -185,11 +187,13 @@ def test_browser_fixes_keep_the_legend_and_the_address_bar_right(dashboard):
         page.wait_for_change("marker", "C_h", marker)
     page.page.wait_for_function("() => location.search.includes('car_mass=1130')")
     assert page.page.evaluate("() => history.length") == history
-    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", True]]
+    assert page.page.evaluate(JS_LEGEND_ITEMS) == [["current", True], [INSIDE_LABEL, True]]
     page.press("Bonnet angle (deg)", "Home")  # a flat bonnet: no head contact at some speeds
-    page.page.wait_for_function(f"() => ({JS_LEGEND_ITEMS})().length === 2")
+    page.page.wait_for_function(
+        f"() => ({JS_LEGEND_ITEMS})().some(([label]) => label === 'no head contact')"
+    )
     labels = [label for label, _ in page.page.evaluate(JS_LEGEND_ITEMS)]
-    assert labels == ["current", "no head contact"]
+    assert labels[:2] == ["current", "no head contact"]
     assert dashboard.console_errors == []
 
 

@@ -7,6 +7,7 @@ import pytest
 
 from dashboard.describe import speed_text
 from dashboard.plots import PLOTS
+from dashboard.readout import ROWS
 
 from .conftest import Page
 
@@ -99,7 +100,7 @@ def test_one_column_without_sideways_scroll_the_plots_and_play_inside_the_window
 def test_the_readout_is_a_readable_table_with_header_cells(phone):
     page, viewport = phone
     table = page.page.locator(".readout table").first
-    assert table.locator("th[scope=row]").count() == 10
+    assert table.locator("th[scope=row]").count() == len(ROWS) - 1  # one of the two WAD rows
     assert table.locator("th[scope=col]").count() == 3
     tree = table.aria_snapshot()
     assert "- table" in tree and "- rowheader" in tree and "- columnheader" in tree

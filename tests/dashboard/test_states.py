@@ -653,10 +653,16 @@ class DashboardStates(RuleBasedStateMachine):
         board, unit = self.board, self.board.speed_unit
         _, _, result, _ = expected_of(board)
         speed = speed_text(result.impact_speed * TO_UNIT[unit])
+        axis = self.axis()  # the plots' marker sits at the x input's value, in its unit
+        marked = (
+            f"{speed} {unit}"
+            if axis == "impact_speed"
+            else f"{speed_text(getattr(board.model, axis))} {ImpactModel.param[axis].unit}"
+        )
         for spec in PLOTS:
             labels = board.plots.figures[spec.key].html_attributes
             assert labels["aria-label"] == spec.title, (spec.key, self.where())
-            assert f"; marker at {speed} {unit}, " in labels["aria-description"], (
+            assert f"; marker at {marked}, " in labels["aria-description"], (
                 spec.key,
                 labels["aria-description"],
                 self.where(),
