@@ -58,6 +58,8 @@ BODY_STEPS = 14
 """Points along the body of the grid on a profile (on the secant line the grid takes the
 deepest point along the body exactly)."""
 GOLDEN_STEPS = 30
+PROFILE_STARTS = 3
+"""On a profile, how many of the grid's best poses are refined (the deepest kept)."""
 """Golden-section steps in θ about the best grid pose: the bracket shrinks by 0.618 each."""
 NEAREST, REFLEX = 4, 1
 """Pieces of a profile's boundary, and reflex corners, the refinement works with."""
@@ -393,6 +395,33 @@ def _golden_max(value, low, high, steps):
     return candidates[pick, columns], values[pick, columns]
 
 
+def _refine(near: dict, surface, grid, grid_s, values, pick, d_theta, end):
+    """(depth, θ, s) of the deepest point found by a golden-section search in θ over the
+    grid cells either side of the pose `pick` of each row; depth 0 where it is outside."""
+    rows_index = np.arange(pick.size)
+    theta0, s0 = grid[rows_index, pick], grid_s[rows_index, pick]
+    if surface is None:
+
+        def deepest_at(theta):
+            return _deepest_along_line(near, theta)
+
+    else:
+        local = _local(near, surface, theta0, s0, values[rows_index, pick])
+        column = _column(near)
+
+        def deepest_at(theta):
+            s, value = _deepest_along(column, theta[:, None], *local)
+            return s[:, 0], value[:, 0]
+
+    low = np.maximum(0.0, theta0 - d_theta)
+    high = np.minimum(end, theta0 + d_theta)
+    theta, _ = _golden_max(lambda theta: deepest_at(theta)[1], low, high, GOLDEN_STEPS)
+    s, _ = deepest_at(theta)
+    # the depth found, against the whole boundary
+    value = car_depth(near, surface, *body_point(near, theta, s))
+    return np.where(value > TOUCH, value, 0.0), theta, s
+
+
 def body_penetration(
     c: Collision, speeds, theta_hc, surface: ProfileSurface | None = None
 ) -> Penetration:
@@ -421,29 +450,24 @@ def body_penetration(
     row = np.nonzero(top > -slack)[0]
     if row.size:
         near = _take(rows, row)
-        pick = best[row]
-        theta0, s0 = grid[row, pick], grid_s[row, pick]
-        if surface is None:
-
-            def deepest_at(theta):
-                return _deepest_along_line(near, theta)
-
-        else:
-            local, column = _local(near, surface, theta0, s0, top[row]), _column(near)
-
-            def deepest_at(theta):
-                s, value = _deepest_along(column, theta[:, None], *local)
-                return s[:, 0], value[:, 0]
-
-        low = np.maximum(0.0, theta0 - d_theta[row])
-        high = np.minimum(end[row], theta0 + d_theta[row])
-        theta, _ = _golden_max(lambda theta: deepest_at(theta)[1], low, high, GOLDEN_STEPS)
-        s, _ = deepest_at(theta)
-        # the depth found, against the whole boundary
-        value = car_depth(near, surface, *body_point(near, theta, s))
-        inside = value > TOUCH
-        deepest[row[inside]] = value[inside]
-        at_theta[row[inside]], at_s[row[inside]] = theta[inside], s[inside]
+        # the grid's best poses, each refined: one on the secant line (exact along the
+        # body), PROFILE_STARTS on a profile, where the grid along the body can rank the
+        # poses wrongly
+        order = np.argsort(-values[row], axis=-1)
+        for start in range(1 if surface is None else PROFILE_STARTS):
+            found, theta, s = _refine(
+                near,
+                surface,
+                grid[row],
+                grid_s[row],
+                values[row],
+                order[:, start],
+                d_theta[row],
+                end[row],
+            )
+            better = found > deepest[row]
+            deepest[row[better]] = found[better]
+            at_theta[row[better]], at_s[row[better]] = theta[better], s[better]
     depth[contact] = deepest
     time[contact] = at_theta / rows["omega"]
     height[contact] = at_s - rows["feet"]
