@@ -416,7 +416,13 @@ def _refine(near: dict, surface, grid, grid_s, values, pick, d_theta, end):
     low = np.maximum(0.0, theta0 - d_theta)
     high = np.minimum(end, theta0 + d_theta)
     theta, _ = _golden_max(lambda theta: deepest_at(theta)[1], low, high, GOLDEN_STEPS)
-    s, _ = deepest_at(theta)
+    if surface is None:
+        s, _ = deepest_at(theta)
+    else:  # the deepest point along the body at that θ, against every piece and corner
+        starts, steps, corners = _pieces(near, surface)
+        every = np.broadcast_to(corners, (pick.size, 1, *corners.shape))
+        s, _ = _deepest_along(_column(near), theta[:, None], starts[:, None], steps[:, None], every)
+        s = s[:, 0]
     # the depth found, against the whole boundary
     value = car_depth(near, surface, *body_point(near, theta, s))
     return np.where(value > TOUCH, value, 0.0), theta, s
