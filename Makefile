@@ -7,6 +7,8 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 PORT ?= 5006
 PROCS ?= $(shell nproc 2>/dev/null || echo 1)
+# pytest-xdist: one worker per core; tests that share fixed ports are in one group
+PARALLEL ?= -n auto --dist loadgroup
 
 .PHONY: serve serve-class test test-fast test-long test-latest lock snapshots bench clean
 
@@ -35,11 +37,11 @@ test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 	@$(BIN)/python -m benchmarks.chromium --ensure >/dev/null
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest $(PARALLEL)
 
 # everything but the browser and snapshot tests (marked slow)
 test-fast: $(STAMP)
-	$(BIN)/python -m pytest -m "not slow"
+	$(BIN)/python -m pytest -m "not slow" $(PARALLEL)
 
 # the library, dashboard and fuzz tests with fresh random draws and many more examples and steps
 test-long: $(STAMP)

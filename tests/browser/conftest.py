@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import os
 import socket
 import subprocess
 import sys
@@ -14,8 +15,11 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 VIEWPORT = {"width": 1366, "height": 768}
-SERVER_LOG = (ROOT / ".pytest_cache" / "panel-serve.log").resolve()
-"""The output of the `server` fixture's `panel serve`."""
+SERVER_LOG = (
+    ROOT / ".pytest_cache" / f"panel-serve-{os.environ.get('PYTEST_XDIST_WORKER', 'main')}.log"
+).resolve()
+"""The output of the `server` fixture's `panel serve`: one per pytest-xdist worker, each of
+which serves its own."""
 
 
 def pytest_collection_modifyitems(items):

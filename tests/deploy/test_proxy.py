@@ -29,6 +29,7 @@ NGINX = shutil.which("nginx") or ("/usr/sbin/nginx" if os.path.exists("/usr/sbin
 
 pytestmark = [
     pytest.mark.slow,
+    pytest.mark.xdist_group("fixed-ports"),  # one pytest-xdist worker runs them, in turn
     pytest.mark.skipif(
         NGINX is None, reason="nginx is not installed (Debian: apt-get install nginx)"
     ),
