@@ -731,8 +731,8 @@ class Dashboard(param.Parameterized):
             stylesheets=[COLLISION_CSS],
         )
         collision = pn.Column(grid, sizing_mode="stretch_both", styles=COLLISION_CONTAINER)
-        reconstruct = pn.Column(sizing_mode="stretch_both")
-        drivers = pn.Column(sizing_mode="stretch_both")
+        reconstruct = pn.Column(sizing_mode="stretch_both", stylesheets=[PHONE_COLUMN_CSS])
+        drivers = pn.Column(sizing_mode="stretch_both", stylesheets=[PHONE_COLUMN_CSS])
         self.tabs = pn.Tabs(
             ("Collision: speed → head strike", collision),
             ("Reconstruct: head strike → speed", reconstruct),

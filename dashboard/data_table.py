@@ -62,9 +62,17 @@ def data_table_html(curves: ImpactCurves, unit: str, mode: str) -> str:
         f"for the current inputs ({NO_VALUE}: no head contact at that speed)"
     )
     return (
-        f'<div class="data-table-scroll"><table class="data-table"><caption>{caption}</caption>'
+        f'{scroll_box("The four curves")}<table class="data-table"><caption>{caption}</caption>'
         f"<thead><tr>{header}</tr></thead><tbody>{''.join(rows)}</tbody></table></div>"
     )
+
+
+def scroll_box(name: str) -> str:
+    """The opening tag of a box that scrolls a wide table sideways inside itself, in a window
+    narrower than the table (a phone), not the page (WCAG 1.4.10): a named region that the
+    keyboard reaches, so that its arrow keys scroll it (WCAG 2.1.1)."""
+    label = html.escape(name)
+    return f'<div class="data-table-scroll" tabindex="0" role="region" aria-label="{label}">'
 
 
 class DataTable:

@@ -16,7 +16,14 @@ import math
 import numpy as np
 import panel as pn
 import param
-from bokeh.models import ColumnDataSource, FactorRange, HoverTool, Range1d, Span
+from bokeh.models import (
+    ColumnDataSource,
+    CustomJSTickFormatter,
+    FactorRange,
+    HoverTool,
+    Range1d,
+    Span,
+)
 from bokeh.plotting import figure
 
 from model import ImpactModel
@@ -32,8 +39,9 @@ from model.sensitivity import (
 from model.solution import OUTPUT_DESCRIPTIONS, OUTPUT_UNITS
 from model.statures import PROTOCOL_SPEED, StaturesTable, statures_table
 
+from .data_table import scroll_box
 from .jobs import Job
-from .page import phone_grid_css
+from .page import PHONE_COLUMN_CSS, PHONE_WIDTH, on_phone, phone_height_css, phone_stack_css
 from .reconstruction import OUT_OF_DATE
 from .style import OKABE_ITO, add_legend, label_glyph, style_figure
 from .units import DEFAULT_UNIT, SPEED_UNITS, speed_in
@@ -79,6 +87,18 @@ table.statures th, table.statures td { padding: 1px 4px; text-align: right; whit
 table.statures th:first-child, table.statures td:first-child { text-align: left; }
 table.statures tr.none td { color: #666; }
 """
+
+
+PHONE_TICK_JS = f"""
+const phone = window.matchMedia('(max-width: {PHONE_WIDTH}px)').matches
+return phone ? tick.replace(/ +e = /, '\\ne = ') : tick
+"""
+"""The tornado's tick labels, "Pedestrian height   e = 2.8", on two lines on a phone (the input,
+then its elasticity): on one line they took all but 30 px of a 390 px wide plot."""
+
+PHONE_TEXT_CSS = on_phone(":host, :host > div { height: auto !important; flex: none; }")
+"""On a phone, an HTML pane as tall as its text, which takes more lines there (a pane's height
+is on its box and on the box's content)."""
 
 
 def input_label(name: str) -> str:
@@ -176,7 +196,8 @@ def statures_html(table: StaturesTable, speed_unit: str = DEFAULT_UNIT) -> str:
     note = html.escape(table.note)
     return (
         f"<div style='font-size: 14px'>{caption}</div>"
-        f"<table class='statures'>{head}{''.join(rows)}</table>"
+        f"{scroll_box('The test-protocol statures table')}"
+        f"<table class='statures'>{head}{''.join(rows)}</table></div>"
         f"<div style='font-size: 14px; margin-top: 2px'>{line}</div>"
         f"<div style='font-size: 13px'>{warnings}</div>"
         f"<div class='model-note' style='font-size: 13px; margin-top: 4px; padding: 3px 6px; "
@@ -239,11 +260,12 @@ class DriversTab(param.Parameterized):
         self.fit_line = ColumnDataSource({"x": [], "y": []}, name="statures-fit")
         self.status = pn.pane.HTML(  # of fixed height: its text changing moves no plot
             "", css_classes=["note"], margin=(0, 10), height=72, sizing_mode="stretch_width",
-            name="drivers-status",
+            name="drivers-status", stylesheets=[PHONE_TEXT_CSS],
         )  # fmt: skip
         self.statures = pn.pane.HTML(
-            "", stylesheets=[TABLE_CSS], sizing_mode="stretch_width", name="statures-table"
-        )
+            "", stylesheets=[TABLE_CSS, PHONE_TEXT_CSS], sizing_mode="stretch_width",
+            name="statures-table",
+        )  # fmt: skip
         self.tornado_figure = self._tornado_figure()
         self.tornado_pane = pn.pane.Bokeh(self.tornado_figure, sizing_mode="stretch_both")
         self.statures_figure = self._statures_figure()
@@ -358,6 +380,7 @@ class DriversTab(param.Parameterized):
             tools="save",
             toolbar_location="right",
             name="tornado-figure",
+            stylesheets=[phone_height_css("36em")],  # eleven rows of two-line labels
         )
         low = fig.hbar(
             y="label", left="zero", right="low", height=0.7, source=self.tornado,
@@ -381,6 +404,7 @@ class DriversTab(param.Parameterized):
         add_legend(fig, [(f"input {SPAN} lower", low), (f"input {SPAN} higher", high)], "below")
         fig.legend.orientation = "horizontal"
         fig.ygrid.grid_line_color = None
+        fig.yaxis.formatter = CustomJSTickFormatter(code=PHONE_TICK_JS)
         fig.xaxis.ticker.desired_num_ticks = 4  # the plot is narrow at 1366 × 768
         style_figure(fig)
         return fig
@@ -400,6 +424,7 @@ class DriversTab(param.Parameterized):
             x_axis_label="WAD (m)",
             y_axis_label="t_hc (ms)",
             name="statures-figure",
+            stylesheets=[phone_height_css("var(--pi-plot-height)")],
         )
         line = fig.line("x", "y", source=self.fit_line, line_color=OKABE_ITO["blue"], line_width=2)
         dots = fig.scatter(
@@ -436,11 +461,12 @@ class DriversTab(param.Parameterized):
             ),
         }
         tornado = pn.Column(
-            pn.Row(choose, downloads["sensitivity"]),
+            pn.Row(choose, downloads["sensitivity"], stylesheets=[phone_stack_css()]),
             self.job.progress,
             self.tornado_pane,
             self.status,
             sizing_mode="stretch_both",
+            stylesheets=[PHONE_COLUMN_CSS],
         )
         statures = pn.Column(
             pn.FlexBox(pn.pane.HTML("<b>Test-protocol statures</b>", margin=(12, 10)),
@@ -449,6 +475,7 @@ class DriversTab(param.Parameterized):
             pn.pane.Bokeh(self.statures_figure, sizing_mode="stretch_both", min_height=230),
             sizing_mode="stretch_both",
             max_width=620,
+            stylesheets=[PHONE_COLUMN_CSS],
         )  # fmt: skip
         # side by side, or the statures under the tornado when two columns do not fit
         return pn.GridBox(
@@ -457,5 +484,5 @@ class DriversTab(param.Parameterized):
             ncols=2,
             sizing_mode="stretch_both",
             styles={"grid-template-columns": "repeat(auto-fit, minmax(330px, 1fr))"},
-            stylesheets=[phone_grid_css("minmax(560px, auto)")],
+            stylesheets=[phone_stack_css()],
         )

@@ -45,18 +45,32 @@ def on_phone(css: str) -> str:
     return f"@media (max-width: {PHONE_WIDTH}px) {{\n{css}\n}}\n"
 
 
-def phone_grid_css(row_height: str) -> str:
-    """A Panel GridBox's stylesheet that, on a phone, puts its cells one under another, each
-    the window's width and `row_height` (CSS) tall, the grid as tall as they are."""
+def phone_stack_css(item_height: str | None = None) -> str:
+    """A Panel Row's or GridBox's stylesheet that, on a phone, puts its items one under
+    another, each the window's width (whatever width it has elsewhere) and, if given,
+    `item_height` (CSS) tall, the layout as tall as they are."""
+    height = f" height: {item_height} !important;" if item_height else ""
     return on_phone(
-        ":host { grid-template-columns: 100% !important; grid-template-rows: none !important;"
-        f" grid-auto-flow: row !important; grid-auto-rows: {row_height} !important;"
-        " height: auto !important; }"
-        " :host > * { grid-row: auto !important; grid-column: auto !important; }"
+        ":host { display: flex !important; flex-direction: column !important;"
+        " flex-wrap: nowrap !important; flex: none !important; height: auto !important;"
+        " max-height: none !important; min-width: 0 !important; }"
+        " :host > * { width: auto !important; min-width: 0 !important; max-width: 100% !important;"
+        " max-height: none !important;"
+        " align-self: stretch !important; flex: 0 0 auto !important; grid-row: auto !important;"
+        f" grid-column: auto !important;{height} }}"
     )
 
 
-PHONE_COLUMN_CSS = on_phone(":host { height: auto !important; min-width: 0 !important; }")
+def phone_height_css(height: str) -> str:
+    """A component's stylesheet that, on a phone, makes it `height` (CSS) tall in the page's
+    one column, whatever its parent's height."""
+    return on_phone(f":host {{ height: {height} !important; flex: none !important; }}")
+
+
+PHONE_COLUMN_CSS = on_phone(
+    ":host { height: auto !important; max-height: none !important; min-width: 0 !important;"
+    " flex: none !important; }"
+)
 """In a phone's one column, a layout as tall as what it holds (the page scrolls), not the
 window's height shared among its parts, and no wider than the window."""
 PHONE_WRAP_CSS = on_phone(":host { flex-wrap: wrap !important; }")

@@ -39,6 +39,7 @@ from model.uncertainty import (
 
 from .fields import SEED, NumberField, NumberRule
 from .jobs import Job
+from .page import phone_stack_css
 from .style import CURRENT, MARKER, NORMAL, OKABE_ITO, Look, add_legend, apply_look, style_figure
 from .units import speed_from, speed_in
 
@@ -233,9 +234,10 @@ class ReconstructionTab(param.Parameterized):
         self.evidence_figure = self.density_figure = None  # made for the first answer
         self.look = NORMAL  # the page's look (dashboard/style.py), put on the plots once made
         self.titles: dict = {}  # figure → its title while the answer shown is current
-        self.plots = pn.Row(
-            sizing_mode="stretch_both", min_height=260, visible=False, name="reconstruct-plots"
-        )
+        self.plots = pn.Row(  # on a phone, one under the other, each the collision plots' height
+            sizing_mode="stretch_both", min_height=260, visible=False, name="reconstruct-plots",
+            stylesheets=[phone_stack_css("var(--pi-plot-height)")],
+        )  # fmt: skip
 
     def _place_plots(self) -> None:
         """Put the two plots on the tab, once they hold the first answer: an empty plot's data
@@ -538,8 +540,9 @@ class ReconstructionTab(param.Parameterized):
         right = pn.Column(
             intro, self.status, self.answer, self.message, self.plots, sizing_mode="stretch_both"
         )
-        # the answer under the form in a narrow window (least width: the form's, not both)
+        # the answer under the form in a narrow window (least width: the form's, not both);
+        # on a phone the form, the answer and each plot the window's width
         return pn.Row(
             form, right, sizing_mode="stretch_both", min_width=form.width,
-            styles={"flex-wrap": "wrap"},
+            styles={"flex-wrap": "wrap"}, stylesheets=[phone_stack_css()],
         )  # fmt: skip
