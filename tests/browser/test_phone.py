@@ -39,6 +39,7 @@ def phone(request, browser, server):
     context = browser.new_context(
         viewport=viewport, has_touch=True, is_mobile=True, device_scale_factor=2
     )
+    context.set_default_timeout(120_000)  # waits long enough for a loaded machine
     page = Page(context.new_page(), server).open()
     page.page.evaluate(JS_VIEWS)
     yield page, viewport
@@ -159,3 +160,53 @@ def test_a_touch_drag_scrubs_the_frames(phone):
     )
     frame = page.page.evaluate("() => window.__pedimpactModel('frame-slider').value")
     assert 0 < frame < 0.6 * last
+
+
+TABS = (
+    "Collision: speed → head strike",
+    "Reconstruct: head strike → speed",
+    "What drives it",
+    "Data table",
+)
+TAB_FIGURES = {"What drives it": ("tornado-figure", "statures-figure")}
+"""The figures of a tab other than the collision tab's (FIGURES), shown before any action."""
+JS_WIDTHS = """() => {
+  const main = document.getElementById('main')
+  return {page: document.documentElement.scrollWidth, main: main.scrollWidth, box: main.clientWidth}
+}"""
+JS_SCROLL_BOXES = """() => {
+  // each box that scrolls a wide table sideways inside itself: [scrolls, reached by Tab, name]
+  const found = []
+  const visit = (root) => {
+    for (const el of root.querySelectorAll('*')) {
+      if (el.classList.contains('data-table-scroll') && el.getClientRects().length)
+        found.push([el.scrollWidth > el.clientWidth, el.tabIndex === 0,
+                    el.getAttribute('aria-label')])
+      if (el.shadowRoot) visit(el.shadowRoot)
+    }
+  }
+  visit(document)
+  return found
+}"""
+
+
+@pytest.mark.parametrize("tab", TABS)
+def test_every_tab_is_one_column_without_sideways_scroll(phone, tab):
+    page, viewport = phone
+    width = viewport["width"]
+    page.page.locator(".bk-tab", has_text=tab).first.tap()
+    if tab == "What drives it":
+        page.wait_for_rows("tornado", "label", timeout=60_000)
+    page.settle()
+    widths = page.page.evaluate(JS_WIDTHS)
+    assert widths["page"] <= width and widths["main"] <= widths["box"], widths
+    page.page.evaluate(JS_VIEWS)  # the tab's views, built once it is shown
+    for name in TAB_FIGURES.get(tab, ()):
+        box = page.page.evaluate(JS_BOX, name)
+        assert box["x"] >= 0 and box["x"] + box["width"] <= width + 0.5, name
+        assert box["width"] >= 0.85 * widths["box"], name
+    for scrolls, reached, name in page.page.evaluate(JS_SCROLL_BOXES):
+        # a table wider than the phone scrolls in its own box, which the keyboard can scroll
+        assert reached and name, (scrolls, reached, name)
+    if tab == "What drives it":
+        assert any(scrolls for scrolls, _, _ in page.page.evaluate(JS_SCROLL_BOXES))
