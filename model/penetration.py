@@ -57,6 +57,8 @@ TIME_STEPS = 24
 BODY_STEPS = 14
 """Points along the body of the grid on a profile (on the secant line the grid takes the
 deepest point along the body exactly)."""
+BODY_INTERVALS = 32
+"""Intervals along the body of the exact search against a profile's whole boundary."""
 GOLDEN_STEPS = 30
 PROFILE_STARTS = 3
 """On a profile, how many of the grid's best poses are refined (the deepest kept)."""
@@ -219,7 +221,11 @@ def _signed_depth(point, starts, steps, corners):
     """Depth [m] of points (..., 2) inside the car bounded by these pieces and corners (own
     frame), negative outside: the distance to the nearest, inside when the nearest point is
     within a piece on the car's side or a reflex corner (convex corners face outwards)."""
-    distance, inside = _distances(point, starts, steps, corners)
+    return _signed(*_distances(point, starts, steps, corners))
+
+
+def _signed(distance, inside):
+    """`_signed_depth` from the distances to each piece and corner and their inside flags."""
     nearest = distance.min(-1)
     tied = distance <= nearest[..., None] * (1.0 + 1e-12) + 1e-15
     return np.where(np.any(tied & inside, -1), nearest, -nearest)
@@ -273,16 +279,107 @@ def _deepest_along(rows: dict, theta, starts, steps, corners, ball=None):
         low, high = np.maximum(low, middle - half), np.minimum(high, middle + half)
         missed |= low > high
         high = np.maximum(low, high)
+    s, depth = _best_candidate(a, u, starts, steps, corners, low, high)
+    if ball is not None:
+        depth = np.where(missed, -np.inf, depth)
+    return s, depth
+
+
+def _best_candidate(a, u, starts, steps, corners, low, high):
+    """(s, depth) of the deepest of `_candidates` on the body a + s u, s in [low, high],
+    against these pieces and corners (the candidates' axis next to the pieces' axis)."""
     s = _candidates(a, u, starts, steps, corners, low, high)
     points = a[..., None, :] + s[..., None] * u[..., None, :]
     depth = _signed_depth(
         points, starts[..., None, :, :], steps[..., None, :, :], corners[..., None, :, :]
     )
     best = depth.argmax(-1)[..., None]
-    s, depth = np.take_along_axis(s, best, -1)[..., 0], np.take_along_axis(depth, best, -1)[..., 0]
-    if ball is not None:
-        depth = np.where(missed, -np.inf, depth)
-    return s, depth
+    return np.take_along_axis(s, best, -1)[..., 0], np.take_along_axis(depth, best, -1)[..., 0]
+
+
+def _deepest_whole(rows: dict, surface: ProfileSurface, theta):
+    """(s [m], depth [m]) of the deepest point along the body at θ [rad] (rows,) against
+    the whole boundary of a profile, exactly where the body is inside the car (where it is
+    outside, a depth ≤ 0 at one of the points the body is cut at).
+
+    The body is cut into BODY_INTERVALS equal intervals. The distance to a piece or a
+    corner is convex along the body and changes by at most 1 per metre along it, so on an
+    interval the nearest distance is at most the least over pieces and corners of the
+    larger of its two end values, the depth at most the mean of its end values plus half
+    the interval (U the lesser of the two), and the distance to any one piece or corner at
+    least the mean of its end values less half the interval. Only intervals whose U exceeds
+    the depth already found at the ends of the intervals (and 0) can hold a deeper point;
+    in those, the pieces and corners whose lower bound reaches U are the only ones that can
+    be nearest: the NEAREST lowest pieces and REFLEX lowest corners when the next ones are
+    above U (proven per interval, else all of them), and `_candidates` among those give the
+    deepest point of the interval exactly.
+    """
+    starts, steps, corners = _pieces(rows, surface)
+    a = np.stack(_undived(rows, *body_point(rows, theta, 0.0)), -1)
+    turned = theta + rows["pitch"]  # the body direction (sinθ, cosθ) turned by −Δα
+    u = np.stack([np.sin(turned), np.cos(turned)], -1)
+    ends = rows["feet"][:, None] + np.outer(
+        rows["head"] - rows["feet"], np.linspace(0.0, 1.0, BODY_INTERVALS + 1)
+    )
+    distance, inside = _distances(
+        a[:, None, :] + ends[..., None] * u[:, None, :], starts[:, None], steps[:, None], corners
+    )
+    at_ends = _signed(distance, inside)
+    best = at_ends.argmax(-1)
+    row_index = np.arange(theta.shape[0])
+    s, depth = ends[row_index, best], at_ends[row_index, best]
+    half = 0.5 * (ends[:, 1] - ends[:, 0])[:, None]
+    # the signed depth changes by at most 1 per metre too: at most its ends' mean + half
+    upper = np.minimum(
+        np.maximum(distance[:, :-1], distance[:, 1:]).min(-1),
+        0.5 * (at_ends[:, :-1] + at_ends[:, 1:]) + half,
+    )
+    lower = 0.5 * (distance[:, :-1] + distance[:, 1:]) - half[..., None]
+    row, interval = np.nonzero(upper > np.maximum(depth, 0.0)[:, None])
+    if row.size == 0:
+        return s, depth
+    bound, lower = upper[row, interval], lower[row, interval]
+    pieces = starts.shape[1]
+    near_piece, proven = _lowest(lower[:, :pieces], NEAREST, bound)
+    near_corner, corner_proven = _lowest(lower[:, pieces:], REFLEX, bound)
+    proven &= corner_proven
+    found_s, found = np.empty(row.size), np.empty(row.size)
+    for chosen in (proven, ~proven):  # the proven intervals with their few, the rest with all
+        if not chosen.any():
+            continue
+        which = row[chosen]
+        if chosen is proven:
+            local_starts = starts[which[:, None], near_piece[chosen]]
+            local_steps = steps[which[:, None], near_piece[chosen]]
+            local_corners = corners[near_corner[chosen]]
+        else:
+            local_starts, local_steps = starts[which], steps[which]
+            local_corners = np.broadcast_to(corners, (which.size, *corners.shape))
+        found_s[chosen], found[chosen] = _best_candidate(
+            a[which],
+            u[which],
+            local_starts,
+            local_steps,
+            local_corners,
+            ends[which, interval[chosen]],
+            ends[which, interval[chosen] + 1],
+        )
+    deepest = depth.copy()
+    np.maximum.at(deepest, row, found)
+    better = found > depth[row]
+    winner = better & (found == deepest[row])
+    s[row[winner]] = found_s[winner]
+    return s, deepest
+
+
+def _lowest(lower, count, bound):
+    """Indices of the `count` lowest of `lower` (items, elements) per item, and whether
+    every other element's lower bound is above `bound` (items,)."""
+    if lower.shape[-1] <= count:
+        return np.broadcast_to(np.arange(lower.shape[-1]), lower.shape), np.ones(len(lower), bool)
+    order = np.argsort(lower, axis=-1)
+    rest = np.take_along_axis(lower, order[:, count : count + 1], -1)[:, 0]
+    return order[:, :count], rest > bound
 
 
 def _deepest_along_line(rows: dict, theta):
@@ -419,10 +516,7 @@ def _refine(near: dict, surface, grid, grid_s, values, pick, d_theta, end):
     if surface is None:
         s, _ = deepest_at(theta)
     else:  # the deepest point along the body at that θ, against every piece and corner
-        starts, steps, corners = _pieces(near, surface)
-        every = np.broadcast_to(corners, (pick.size, 1, *corners.shape))
-        s, _ = _deepest_along(_column(near), theta[:, None], starts[:, None], steps[:, None], every)
-        s = s[:, 0]
+        s, _ = _deepest_whole(near, surface, theta)
     # the depth found, against the whole boundary
     value = car_depth(near, surface, *body_point(near, theta, s))
     return np.where(value > TOUCH, value, 0.0), theta, s
@@ -490,14 +584,11 @@ def body_part(height, stature) -> np.ndarray:
 
 def pose_depth(c: Collision, speed: float, theta, surface: ProfileSurface | None = None):
     """How deep the body is inside the car in each pose θ [rad] of one flight at `speed`
-    [m/s]: the depth [m] of its deepest point along the body, exactly (negative when it is
-    outside), against the whole boundary (for drawing each frame; `body_penetration` is the
-    search over the whole flight)."""
+    [m/s]: the depth [m] of its deepest point along the body, exactly where it is inside
+    (≤ 0 when it is outside), against the whole boundary (for drawing each frame;
+    `body_penetration` is the search over the whole flight)."""
     theta = np.atleast_1d(np.asarray(theta, float))
     rows = flight_rows(c, np.full(theta.shape, float(speed)))
     if surface is None:
         return _deepest_along_line(rows, theta)[1]
-    starts, steps, corners = _pieces(rows, surface)
-    every = np.broadcast_to(corners, (theta.size, 1, *corners.shape))
-    column = _column(rows)
-    return _deepest_along(column, theta[:, None], starts[:, None], steps[:, None], every)[1][:, 0]
+    return _deepest_whole(rows, surface, theta)[1]
