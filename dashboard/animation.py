@@ -530,6 +530,8 @@ def inside_car(path: Trajectory, surface: ProfileSurface | None) -> tuple[list[s
         return [CURRENT] * path.time.size, none
     depth = pose_depth(c, result.impact_speed, path.theta, surface)
     colours = np.where(depth > TOUCH, INSIDE_CAR, CURRENT).tolist()
+    if not result.body_penetration > 0:  # the result's own search: no deepest point
+        return colours, none
     speed = np.array([result.impact_speed])
     deepest = body_penetration(c, speed, np.array([result.theta]), surface)
     if not deepest.depth[0] > 0:

@@ -32,6 +32,7 @@ from .deferred import Deferred
 from .describe import figure_labels, side_view_description
 from .drivers import DEFAULT_OUTPUT, DriversTab
 from .exports import FigureExport, file_name
+from .late_penetration import LatePenetration, found_later
 from .links import (
     BAND_OPTIONS,
     BONNET_INPUTS,
@@ -241,6 +242,7 @@ class Dashboard(param.Parameterized):
         )
         self.controls = Controls(self.model, self.speed_unit)
         self.variability = Variability(self.model, self._draw_bands)
+        self.late_penetration = LatePenetration(self._draw_penetration)
         self.reconstruction = ReconstructionTab(self.model)
         self.drivers = DriversTab(self.model)
         self.data_table = DataTable(self.model)
@@ -323,6 +325,13 @@ class Dashboard(param.Parameterized):
         self.plots.show_spread(bands if against_speed else None, self.speed_unit, self.wrap_mode)
         self._show_x_note()
 
+    def _draw_penetration(self, curves: ImpactCurves) -> None:
+        """The curves shown, now with their `body_penetration` (dashboard/late_penetration.py)."""
+        self.curves = curves
+        with pn.io.hold():
+            self.plots.show_penetration(curves, self.speed_unit)
+            self._show_table()
+
     def _show_unit(self) -> None:
         self.controls.speed.set_unit(self.speed_unit)
         self.reconstruction.show(self.speed_unit)
@@ -337,8 +346,12 @@ class Dashboard(param.Parameterized):
         # against another input, the curves are at the current speed: they follow it too
         curve_inputs = (model.curve_inputs() if axis == SPEED_AXIS else inputs, axis)
         new_curves = curve_inputs != self._curve_inputs
+        later = axis == SPEED_AXIS and found_later(model)
         if new_curves:
-            self.curves = model.curves() if axis == SPEED_AXIS else axis_curves(inputs, axis)
+            if axis == SPEED_AXIS:
+                self.curves = model.curves(penetration=not later)
+            else:
+                self.curves = axis_curves(inputs, axis)
         path = model.trajectory(frames=FRAMES)
         self.result = path.result
         at = x_value(inputs, axis, unit)
@@ -350,6 +363,10 @@ class Dashboard(param.Parameterized):
                 self.variability.update(delay_ms=SETTLE_MS)
                 self.reconstruction.inputs_changed()
                 self._curve_inputs = curve_inputs
+                if later:  # hatched when the worker has found it
+                    self.late_penetration.start(model, self.curves)
+                else:
+                    self.late_penetration.cancel()
                 self._show_x_note()
             else:
                 self.plots.show_marker(self.result, unit, mode, at)
@@ -682,7 +699,12 @@ class Dashboard(param.Parameterized):
         )
         self.x_axis_select = x_axis
         controls = self.controls.panel(
-            unit_switch, wrap_switch, [x_axis, self.x_note], bands, buttons, self.deferred
+            unit_switch,
+            wrap_switch,
+            [x_axis, self.x_note, self.late_penetration.job.progress],
+            bands,
+            buttons,
+            self.deferred,
         )
         return pn.Column(
             self.link_note,

@@ -435,6 +435,11 @@ class CurvePlots:
             self.legends.append(self.spread_legend)
         return fig
 
+    def show_penetration(self, curves: ImpactCurves, unit: str) -> None:
+        """Hatch the speeds where the body passes into the car (none where `curves` leave
+        `body_penetration` NaN)."""
+        replace_data(self.inside, penetration_bands(curves, unit))
+
     def show(
         self,
         curves: ImpactCurves,
@@ -452,7 +457,7 @@ class CurvePlots:
         columns = self._columns = curve_columns(curves, unit, mode)
         replace_data(self.curve, columns)
         replace_data(self.bands, no_contact_bands(curves, unit))
-        replace_data(self.inside, penetration_bands(curves, unit))
+        self.show_penetration(curves, unit)
         replace_data(self.regions, region_bands(curves, unit))
         if curves.head_contact.any():
             self._reference = curves

@@ -307,11 +307,15 @@ class ImpactModel(param.Parameterized):
         speed = self.impact_speed if speed is None else float(check_speeds(speed)[0])
         return solve_point(self.collision(), speed, surface=self.surface())
 
-    def curves(self, speeds=None) -> ImpactCurves:
+    def curves(self, speeds=None, penetration: bool = True) -> ImpactCurves:
         """Outputs over many impact speeds [m/s] (default: 2–25 m/s); ValueError for any
-        speed outside the `impact_speed` bounds."""
+        speed outside the `impact_speed` bounds. Unless `penetration`, `body_penetration`
+        (the costliest output on a car profile) is left NaN, to be found later by
+        `model.penetration.penetration_steps`."""
         speeds = DEFAULT_SPEEDS if speeds is None else check_speeds(speeds)
-        return solve_curves(self.collision(), speeds, surface=self.surface())
+        return solve_curves(
+            self.collision(), speeds, surface=self.surface(), penetration=penetration
+        )
 
     def sweep(self, name: str, values):
         """Every output (the names of `curves()`) over the given values of the numeric input

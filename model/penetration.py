@@ -549,29 +549,48 @@ def body_penetration(
     at_theta, at_s = np.full(end.size, np.nan), np.full(end.size, np.nan)
     row = np.nonzero(top > -slack)[0]
     if row.size:
-        near = _take(rows, row)
         # the grid's best poses, each refined: one on the secant line (exact along the
         # body), PROFILE_STARTS on a profile, where the grid along the body can rank the
-        # poses wrongly
-        order = np.argsort(-values[row], axis=-1)
-        for start in range(1 if surface is None else PROFILE_STARTS):
-            found, theta, s = _refine(
-                near,
+        # poses wrongly; all in one search, each row once per start
+        starts = 1 if surface is None else PROFILE_STARTS
+        order = np.argsort(-values[row], axis=-1)[:, :starts]
+        each = np.repeat(row, starts)
+        found, theta, s = (
+            part.reshape(row.size, starts)
+            for part in _refine(
+                _take(rows, each),
                 surface,
-                grid[row],
-                grid_s[row],
-                values[row],
-                order[:, start],
-                d_theta[row],
-                end[row],
+                grid[each],
+                grid_s[each],
+                values[each],
+                order.ravel(),
+                d_theta[each],
+                end[each],
             )
-            better = found > deepest[row]
-            deepest[row[better]] = found[better]
-            at_theta[row[better]], at_s[row[better]] = theta[better], s[better]
+        )
+        index = np.arange(row.size)
+        pick = found.argmax(-1)
+        found, theta, s = found[index, pick], theta[index, pick], s[index, pick]
+        inside = found > 0
+        deepest[row[inside]] = found[inside]
+        at_theta[row[inside]], at_s[row[inside]] = theta[inside], s[inside]
     depth[contact] = deepest
     time[contact] = at_theta / rows["omega"]
     height[contact] = at_s - rows["feet"]
     return Penetration(depth, time, height)
+
+
+def penetration_steps(c: Collision, speeds, theta_hc, surface=None, chunks: int = 4):
+    """`body_penetration` as a step generator (for a worker thread, dashboard/jobs.py): the
+    speeds in `chunks` parts, yielding the share done (0–1) after each; returns the depths
+    [m] (`Penetration.depth`), the same as one call over every speed."""
+    speeds, theta_hc = np.asarray(speeds, float), np.asarray(theta_hc, float)
+    depth = np.full(speeds.shape, np.nan)
+    parts = np.array_split(np.arange(speeds.size), chunks)
+    for done, part in enumerate(parts, 1):
+        depth[part] = body_penetration(c, speeds[part], theta_hc[part], surface).depth
+        yield done / len(parts)
+    return depth
 
 
 def body_part(height, stature) -> np.ndarray:

@@ -409,13 +409,18 @@ def solve_curves(
     speeds,
     first_contact=first_contact_angle,
     surface: ProfileSurface | None = None,
+    penetration: bool = True,
 ) -> ImpactCurves:
     """Evaluate the collision over the given impact speeds [m/s] (on a car profile's
     `surface` when given, else on the secant line); the callers check the speeds
-    (`model.impact_model.check_speeds`)."""
+    (`model.impact_model.check_speeds`). Unless `penetration`, `body_penetration` is left
+    NaN and its warning out (a caller that finds it later, `penetration_steps`)."""
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
-    out, status = evaluate(c, speeds, first_contact, surface)
-    penetration = out.pop("penetration")
+    out, status = evaluate(c, speeds, first_contact, surface, penetration)
+    if penetration:
+        penetration = out.pop("penetration")
+    else:
+        penetration, out["body_penetration"] = None, np.full(speeds.shape, np.nan)
     return ImpactCurves(
         impact_speed=speeds,
         **out,
