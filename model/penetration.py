@@ -27,8 +27,9 @@ Over time the depth is taken on a grid of TIME_STEPS poses, then refined by a
 golden-section search in θ about the best pose, for the rows whose grid maximum could be
 inside the car. On a profile, the refinement uses the NEAREST pieces of the boundary to the
 grid's deepest point and, where the car turns back on itself, its nearest REFLEX corners,
-within the ball about that point in which no other piece can be nearer; the depth found is
-recomputed against the whole boundary.
+within the ball about that point in which no other piece can be nearer; at the θ found, the
+deepest point along the body is taken against the whole boundary (`_deepest_whole`), and its
+depth recomputed there.
 """
 
 from __future__ import annotations

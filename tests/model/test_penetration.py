@@ -250,3 +250,25 @@ def test_a_profile_of_fewer_pieces_than_the_local_search_takes_agrees_with_the_f
     model, speeds = ImpactModel(profile=CarProfile([(0.0, 0.7), (1.0, 0.8)])), [2.0, 4.0, 10.0]
     assert (model.curves(speeds).status == CONTACT).all()  # so every speed is compared
     assert_agrees(model, speeds)
+
+
+def test_the_steps_give_the_curves_own_depths_and_curves_can_leave_it_out():
+    from model.penetration import penetration_steps
+
+    model = ImpactModel(profile=load_profile("suv"))
+    speeds = np.linspace(2.0, 25.0, 13)
+    full, without = model.curves(speeds), model.curves(speeds, penetration=False)
+    assert np.isnan(without.body_penetration).all()
+    assert not any("into the car" in w for w in without.warnings)
+    np.testing.assert_array_equal(without.theta, full.theta)
+    theta = np.where(without.head_contact, without.theta, np.nan)
+    steps = penetration_steps(model.collision(), speeds, theta, model.surface(), chunks=3)
+    shares = []
+    while True:
+        try:
+            shares.append(next(steps))
+        except StopIteration as stop:
+            depth = stop.value
+            break
+    assert shares == [1 / 3, 2 / 3, 1.0]
+    np.testing.assert_array_equal(depth, full.body_penetration)
