@@ -242,8 +242,9 @@ def _candidates(a, u, starts, steps, corners, low, high):
     alpha = (rel * normal).sum(-1)  # signed distance to each line, α + β s
     beta = (u[..., None, :] * normal).sum(-1)
     i, j = np.triu_indices(alpha.shape[-1], 1)
+    span = np.maximum(np.abs(low), np.abs(high))[..., None]
+    found = [_crossing(alpha[..., j] - alpha[..., i], beta[..., i] - beta[..., j], span)]
     with np.errstate(divide="ignore", invalid="ignore"):
-        found = [(alpha[..., j] - alpha[..., i]) / (beta[..., i] - beta[..., j])]
         if corners.shape[-2]:
             w = a[..., None, :] - corners  # (..., corners, 2)
             uw = (u[..., None, :] * w).sum(-1)
@@ -256,10 +257,21 @@ def _candidates(a, u, starts, steps, corners, low, high):
                 ((-half - root) / quad).reshape(*alpha.shape[:-1], -1),
             ]
             k, m = np.triu_indices(corners.shape[-2], 1)
-            found.append((ww[..., m] - ww[..., k]) / (2.0 * (uw[..., k] - uw[..., m])))
+            found.append(_crossing(ww[..., m] - ww[..., k], 2.0 * (uw[..., k] - uw[..., m]), span))
     s = np.concatenate([low[..., None], high[..., None], *found], -1)
     s = np.where(np.isfinite(s), s, low[..., None])
     return np.clip(s, low[..., None], high[..., None])
+
+
+def _crossing(numerator, denominator, span):
+    """numerator / denominator where it lies within ±span [m], NaN elsewhere (beyond the
+    body's ends, to which the candidates are clipped anyway): never an overflow, as when
+    the body's direction is turned by a subnormal dive angle and two nearly parallel lines
+    differ by a subnormal slope."""
+    numerator, denominator, span = np.broadcast_arrays(numerator, denominator, span)
+    out = np.full(numerator.shape, np.nan)
+    np.divide(numerator, denominator, out=out, where=np.abs(numerator) < np.abs(denominator) * span)
+    return out
 
 
 def _deepest_along(rows: dict, theta, starts, steps, corners, ball=None):
@@ -396,10 +408,10 @@ def _deepest_along_line(rows: dict, theta):
     slopes = [sin_t * cos_p + cos_t * sin_p, sin_t * sin_a - cos_t * cos_a, cos_t]
     low, high = np.broadcast_arrays(rows["feet"], rows["head"], theta)[:2]
     candidates = [low, high]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for i, j in ((0, 1), (0, 2), (1, 2)):
-            equal = (offsets[j] - offsets[i]) / (slopes[i] - slopes[j])
-            candidates.append(np.clip(np.nan_to_num(equal, nan=0.0), low, high))
+    span = np.maximum(np.abs(low), np.abs(high))
+    for i, j in ((0, 1), (0, 2), (1, 2)):
+        equal = _crossing(offsets[j] - offsets[i], slopes[i] - slopes[j], span)
+        candidates.append(np.clip(np.nan_to_num(equal, nan=0.0), low, high))
     s = np.stack(candidates)
     values = np.minimum(
         np.minimum(offsets[0] + slopes[0] * s, offsets[1] + slopes[1] * s),

@@ -16,6 +16,8 @@ from model.penetration import (
     HIP_BAND,
     HIP_JOINT,
     WARNING_DEPTH,
+    _deepest_along,
+    _pieces,
     body_part,
     body_point,
     car_depth,
@@ -272,3 +274,35 @@ def test_the_steps_give_the_curves_own_depths_and_curves_can_leave_it_out():
             break
     assert shares == [1 / 3, 2 / 3, 1.0]
     np.testing.assert_array_equal(depth, full.body_penetration)
+
+
+@pytest.mark.parametrize("car", [None, "suv", "saloon_1980s"])
+def test_a_subnormal_dive_overflows_nothing_and_changes_nothing(car):
+    """Regression: braking 1e-310 m/s² dives the car by a subnormal angle, which turned the
+    upright body at θ = 0 so that the two vertical rays' lines differed by a subnormal slope
+    along it, and their crossing overflowed (RuntimeWarning in the page's first frame). The
+    depths are those of the car that does not dive at all."""
+    import warnings
+
+    profile = car and load_profile(car)
+    theta = np.linspace(0.0, 0.5, 6)
+    still = ImpactModel(profile=profile, braking=0.0, impact_speed=5.0, dive=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        model = ImpactModel(profile=profile, braking=1e-310, impact_speed=5.0)
+        assert 0.0 < abs(model.collision().pitch) < 1e-300
+        depth = pose_depth(model.collision(), 5.0, theta, model.surface())
+        curves = model.curves(np.array([3.0, 5.0, 12.0]))
+        if car is not None:  # the candidates against every piece, as the frames took them
+            rows = flight_rows(model.collision(), np.full(theta.size, 5.0))
+            starts, steps, corners = _pieces(rows, model.surface())
+            every = np.broadcast_to(corners, (theta.size, 1, *corners.shape))
+            column = {name: value[:, None] for name, value in rows.items()}
+            pieces = (starts[:, None], steps[:, None], every)
+            along = _deepest_along(column, theta[:, None], *pieces)[1][:, 0]
+            inside = along > 0
+            np.testing.assert_allclose(along[inside], depth[inside], atol=1e-12)
+    expected = pose_depth(still.collision(), 5.0, theta, still.surface())
+    np.testing.assert_allclose(depth, expected, atol=1e-12)
+    flat = still.curves(np.array([3.0, 5.0, 12.0]))
+    np.testing.assert_allclose(curves.body_penetration, flat.body_penetration, atol=1e-9)
