@@ -437,8 +437,9 @@ class CurvePlots:
 
     def show_penetration(self, curves: ImpactCurves, unit: str) -> None:
         """Hatch the speeds where the body passes into the car (none where `curves` leave
-        `body_penetration` NaN)."""
+        `body_penetration` NaN), and key them only where drawn."""
         replace_data(self.inside, penetration_bands(curves, unit))
+        self._show_legend_items()
 
     def show(
         self,

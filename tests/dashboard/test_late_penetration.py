@@ -4,7 +4,7 @@ only for the curves it was found for."""
 import numpy as np
 
 from dashboard.late_penetration import LatePenetration
-from dashboard.plots import penetration_bands
+from dashboard.plots import INSIDE_LABEL, penetration_bands
 from model.profile_io import shipped_profiles
 
 
@@ -16,6 +16,12 @@ def hold_jobs(board, monkeypatch) -> list:
         job, "start", lambda steps, finished, failed: held.append((steps, finished))
     )
     return held
+
+
+def keyed_inside(board) -> bool:
+    """Whether a plot's key shows the hatching's entry."""
+    items = [item for legend in board.plots.legends for item in legend.items]
+    return any(item.visible and INSIDE_LABEL in str(item.label) for item in items)
 
 
 def run(steps):
@@ -30,6 +36,7 @@ def test_a_profile_hatches_once_the_worker_has_found_it(board, monkeypatch):
     held = hold_jobs(board, monkeypatch)
     board.model.param.update(profile=shipped_profiles()["suv"])
     assert board.plots.inside.data["x0"] == [], "no hatching before it is found"
+    assert not keyed_inside(board)
     assert np.isnan(board.curves.body_penetration).all()
     steps, finished = held[-1]
     finished(run(steps))
@@ -37,6 +44,7 @@ def test_a_profile_hatches_once_the_worker_has_found_it(board, monkeypatch):
     np.testing.assert_allclose(board.curves.body_penetration, expected.body_penetration)
     assert dict(board.plots.inside.data) == penetration_bands(expected, board.speed_unit)
     assert board.plots.inside.data["x0"], "the SUV's body enters it at some speeds"
+    assert keyed_inside(board), "the hatching's key entry comes with it"
 
 
 def test_a_result_for_earlier_inputs_is_never_drawn(board, monkeypatch):
