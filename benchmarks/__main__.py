@@ -135,11 +135,11 @@ def monte_carlo_benchmarks() -> list[tuple[str, float, float, str]]:
     on a few hundred sets and scaled."""
     many = sample_inputs(n=MC_SAMPLES)
     rows = sample_rows(many, LOOP_SAMPLES)
-    at_10 = sample_outputs(speeds=[10.0], n=MC_SAMPLES)
+    at_10 = sample_outputs(values=[10.0], n=MC_SAMPLES)
     looped = np.array([ImpactModel(**row).solve(10.0).C_h for row in rows])
     assert np.allclose(looped, at_10["C_h"][:LOOP_SAMPLES, 0], rtol=1e-10, equal_nan=True)
     one_speed = median_time(
-        lambda: sample_outputs(speeds=[10.0], n=MC_SAMPLES), repeats=7, warmup=1
+        lambda: sample_outputs(values=[10.0], n=MC_SAMPLES), repeats=7, warmup=1
     )
     one_speed_loop = median_time(
         lambda: [ImpactModel(**row).solve(10.0) for row in rows], repeats=3, warmup=1

@@ -3,8 +3,10 @@
 Pedestrians vary, and a car is measured only to a tolerance. `InputDistributions` says how
 each uncertain input is drawn (adult defaults below, each overridable or fixable);
 `sample_inputs` draws n input sets, seeded and reproducible; `sample_outputs` evaluates them
-over impact speeds with the vectorised batch (model/batch.py); `bands` gives the 5/25/50/75/95 %
-quantiles of the outputs per speed, over the samples that have head contact.
+over the values of one input, the axis (impact speed by default; any numeric input, like
+`ImpactModel.sweep`), with the vectorised batch (model/batch.py); `bands` gives the
+5/25/50/75/95 % quantiles of the outputs at each value, over the samples that have head
+contact.
 
 Each distributed input has its own random stream spawned from the seed, so changing one
 distribution (say the braking range) leaves the draws of every other input unchanged.
@@ -20,6 +22,7 @@ import numpy as np
 from .anthropometry import BODY_MASS_INDEX, auto_body_size
 from .batch import solve_batch
 from .impact_model import ImpactModel, check_speeds
+from .sweep import check_sweep, sweep
 
 LEVELS = (0.05, 0.25, 0.5, 0.75, 0.95)
 """Quantile levels of the bands: the 5–95 % and 25–75 % bands and the median."""
@@ -27,11 +30,14 @@ BAND_OUTPUTS = ("C_h", "t_hc", "V_t_ratio", "wrap_distance")
 """Outputs `bands` summarises by default: the dashboard's four plots."""
 BAND_SPEEDS = np.linspace(2.0, 25.0, 47)
 """Impact speeds of `bands` when none are given: 2–25 m/s in steps of 0.5 m/s."""
+SPEED_AXIS = "impact_speed"
+"""The default axis of `bands`: the outputs against impact speed."""
 DEFAULT_SAMPLES = 2000
 BODY_MASS_INDEX_BOUNDS = (15.0, 50.0)
 """Adult body-mass indices drawn [kg/m²]: below 15 is life-threatening underweight."""
 CHUNK_ROWS = 100_000
-"""Rows (sample × speed) per call of solve_batch in `sample_outputs`: bounds the memory."""
+"""Rows (sample × axis value) per call of solve_batch in `sample_outputs`: bounds the
+memory."""
 
 
 def _check_spread(name: str, value: float) -> None:
@@ -39,11 +45,13 @@ def _check_spread(name: str, value: float) -> None:
         raise ValueError(f"{name} must be a finite number ≥ 0, not {value!r}")
 
 
-def truncated_normal(rng, n: int, mean, sd: float, low, high) -> np.ndarray:
-    """n draws of N(mean, sd) restricted to [low, high] by inverse CDF (redrawn inside the
-    bounds, not piled up at them); sd = 0 gives the mean (clipped). Arrays broadcast."""
+def truncated_normal(rng, n, mean, sd: float, low, high) -> np.ndarray:
+    """n draws (n a count, or an array shape) of N(mean, sd) restricted to [low, high] by
+    inverse CDF (redrawn inside the bounds, not piled up at them); sd = 0 gives the mean
+    (clipped). Arrays broadcast."""
     if sd == 0:
-        return np.clip(np.broadcast_to(mean, (n,)), low, high).astype(float)
+        shape = tuple(int(size) for size in np.atleast_1d(n))
+        return np.clip(np.broadcast_to(mean, shape), low, high).astype(float)
     # imported here, not at the top: scipy.special takes ~0.15 s to import, and importing
     # this module (the dashboard and the CLI do) should not cost that before any sampling
     from scipy.special import ndtr, ndtri
@@ -215,9 +223,52 @@ def sample_inputs(
 ) -> dict:
     """n input sets for `solve_batch`: every ImpactModel input, the distributed ones as
     arrays of n values (SI units, angles in degrees), the others their nominal values."""
+    _check_samples(n)
+    values = nominal_inputs_of(nominal_inputs)
+    return _draw(values, distributions, (n,), seed)
+
+
+def axis_samples(
+    nominal_inputs: dict | None,
+    over: str,
+    values,
+    distributions: InputDistributions | None = None,
+    n: int = DEFAULT_SAMPLES,
+    seed: int = 0,
+) -> dict:
+    """n input sets at each of the `values` of input `over`, for `solve_batch`: `over` as a
+    row of shape (1, len(values)), each distributed input as a column of shape (n, 1), or
+    (n, len(values)) where its draw depends on `over` (body sizes and mass follow a swept
+    stature), the others their nominal values.
+
+    `over` is held at each value (its own distribution is dropped); the other inputs are
+    drawn as `sample_inputs` draws them, from the same random streams, so sample i at value j
+    is ``sample_inputs({**nominal_inputs, over: values[j]}, distributions.fixing([over]), n,
+    seed)``'s sample i. ValueError (one line) for a bad axis or value (`check_axis`)."""
+    _check_samples(n)
+    nominal = nominal_inputs_of(nominal_inputs)
+    values = check_axis(over, values, nominal.get("profile"))
+    distributions = InputDistributions() if distributions is None else distributions
+    nominal[over] = values[None, :]
+    return _draw(nominal, distributions.fixing([over]), (n, 1), seed)
+
+
+def check_axis(over: str, values, profile=None) -> np.ndarray:
+    """The values of the axis input `over` as a float array: impact speeds checked by
+    `check_speeds`, any other numeric input by `model.sweep.check_sweep`."""
+    if over == SPEED_AXIS:
+        return check_speeds(values)
+    return check_sweep(over, values, profile)
+
+
+def _check_samples(n) -> None:
     if not (isinstance(n, int | np.integer) and n > 0):
         raise ValueError(f"the number of samples must be a whole number > 0, not {n!r}")
-    values = nominal_inputs_of(nominal_inputs)
+
+
+def _draw(values: dict, distributions: InputDistributions | None, shape: tuple, seed: int):
+    """`values` with each distributed input drawn in an array of `shape` (broadcast with a
+    nominal value that is itself an array), in DISTRIBUTED order, one random stream each."""
     distributions = InputDistributions() if distributions is None else distributions
     distributions = distributions.applying_to(values)
     streams = np.random.SeedSequence(seed).spawn(len(DISTRIBUTED))
@@ -227,7 +278,7 @@ def sample_inputs(
             continue
         nominal, low, high = _nominal_and_bounds(name, values)
         try:
-            drawn = distribution.sample(np.random.default_rng(stream), n, nominal, low, high)
+            drawn = distribution.sample(np.random.default_rng(stream), shape, nominal, low, high)
         except ValueError as error:
             raise ValueError(f"{name}: {error}") from None
         if name == "body_mass_index":
@@ -239,26 +290,31 @@ def sample_inputs(
 
 def sample_output_steps(
     nominal_inputs: dict | None = None,
-    speeds=BAND_SPEEDS,
+    values=None,
     n: int = DEFAULT_SAMPLES,
     seed: int = 0,
     distributions: InputDistributions | None = None,
     rows: int = CHUNK_ROWS,
+    over: str = SPEED_AXIS,
 ):
-    """`sample_outputs` one chunk of about `rows` rows (sample × speed) at a time: a generator
-    that yields the share of samples done (0–1] after each chunk and returns the outputs, so
-    a caller can show progress or stop early (the dashboard). Chunking does not change them."""
-    speeds = check_speeds(speeds)
-    samples = sample_inputs(nominal_inputs, distributions, n, seed)
-    step = max(1, rows // speeds.size)
+    """`sample_outputs` one chunk of about `rows` rows (sample × value) at a time: a
+    generator that yields the share of samples done (0–1] after each chunk and returns the
+    outputs, so a caller can show progress or stop early (the dashboard). Chunking does not
+    change them."""
+    if values is None and over != SPEED_AXIS:
+        raise ValueError(f"give the values of {str(over)[:60]!r} the samples are evaluated at")
+    values = BAND_SPEEDS if values is None else values
+    samples = axis_samples(nominal_inputs, over, values, distributions, n, seed)
+    shape = (n, samples[over].size)  # every array as one value per sample and axis value
+    step = max(1, rows // shape[1])
     parts = []
     for start in range(0, n, step):
         chunk_rows = slice(start, min(start + step, n))
         chunk = {
-            name: value[chunk_rows, None] if np.ndim(value) else value
+            name: np.broadcast_to(value, shape)[chunk_rows] if np.ndim(value) else value
             for name, value in samples.items()
         }
-        parts.append(solve_batch(False, **{**chunk, "impact_speed": speeds[None, :]}))
+        parts.append(solve_batch(False, **chunk))
         yield chunk_rows.stop / n
     return {
         name: np.concatenate([part[name] for part in parts])
@@ -277,12 +333,13 @@ def run_steps(steps):
             return stop.value
 
 
-def sample_outputs(nominal_inputs: dict | None = None, speeds=BAND_SPEEDS, **options):
-    """Every output of `solve_batch` (PER_SPEED but `body_penetration`, `status`, ...) for n sampled
-    input sets at each speed [m/s]: arrays of shape (n, len(speeds)), NaN where there is no
-    head contact. The same input sets are used at every speed: each row is one curve.
-    `options` (n, seed, distributions) as `sample_output_steps`."""
-    return run_steps(sample_output_steps(nominal_inputs, speeds, **options))
+def sample_outputs(nominal_inputs: dict | None = None, values=None, **options):
+    """Every output of `solve_batch` (PER_SPEED but `body_penetration`, `status`, ...) for n
+    sampled input sets at each of the `values` of the input `over` (default: impact speeds
+    [m/s], BAND_SPEEDS; another input at the nominal impact speed, drawn as `axis_samples`):
+    arrays of shape (n, len(values)), NaN where there is no head contact. Each row is one
+    sample's curve. `options` (n, seed, distributions, over) as `sample_output_steps`."""
+    return run_steps(sample_output_steps(nominal_inputs, values, **options))
 
 
 def nan_quantiles(values: np.ndarray, levels=LEVELS) -> np.ndarray:
@@ -302,15 +359,18 @@ def nan_quantiles(values: np.ndarray, levels=LEVELS) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Bands:
-    """Monte Carlo bands per impact speed.
+    """Monte Carlo bands over the values of one input.
 
-    speeds [m/s]; quantiles[output] has shape (len(levels), len(speeds)) in the output's
-    unit (OUTPUT_UNITS), over the samples with head contact at that speed (NaN where none);
-    nominal[output] is the curve of the nominal inputs; contact_fraction is the share of
-    samples with head contact at each speed; samples and seed say what was drawn.
+    over is the input (impact speed, or another numeric input held at each value, at the
+    nominal impact speed); values [its unit, INPUT_UNITS]; quantiles[output] has shape
+    (len(levels), len(values)) in the output's unit (OUTPUT_UNITS), over the samples with
+    head contact at that value (NaN where none); nominal[output] is the curve of the nominal
+    inputs; contact_fraction is the share of samples with head contact at each value;
+    samples and seed say what was drawn.
     """
 
-    speeds: np.ndarray
+    over: str
+    values: np.ndarray
     levels: tuple[float, ...]
     quantiles: dict[str, np.ndarray]
     nominal: dict[str, np.ndarray]
@@ -325,21 +385,29 @@ class Bands:
 
 def band_steps(
     nominal_inputs: dict | None = None,
-    speeds=BAND_SPEEDS,
+    values=None,
     n: int = DEFAULT_SAMPLES,
     seed: int = 0,
     distributions: InputDistributions | None = None,
     outputs=BAND_OUTPUTS,
     levels=LEVELS,
     rows: int = CHUNK_ROWS,
+    over: str = SPEED_AXIS,
 ):
     """`bands` as a step generator (see `sample_output_steps`): yields the share done,
     returns the Bands."""
-    speeds = check_speeds(speeds)
-    sampled = yield from sample_output_steps(nominal_inputs, speeds, n, seed, distributions, rows)
-    curves = ImpactModel(**nominal_inputs_of(nominal_inputs)).curves(speeds)
+    sampled = yield from sample_output_steps(
+        nominal_inputs, values, n, seed, distributions, rows, over
+    )
+    inputs = nominal_inputs_of(nominal_inputs)
+    values = check_axis(over, BAND_SPEEDS if values is None else values, inputs["profile"])
+    if over == SPEED_AXIS:
+        curves = ImpactModel(**inputs).curves(values)
+    else:
+        curves = sweep(inputs, over, values)
     return Bands(
-        speeds=speeds,
+        over=over,
+        values=values,
         levels=tuple(levels),
         quantiles={name: nan_quantiles(sampled[name], levels) for name in outputs},
         nominal={name: getattr(curves, name) for name in outputs},
@@ -349,8 +417,36 @@ def band_steps(
     )
 
 
-def bands(nominal_inputs: dict | None = None, speeds=BAND_SPEEDS, **options) -> Bands:
-    """The LEVELS quantiles of `outputs` at each speed [m/s] over n sampled input sets
-    (see InputDistributions), with the nominal curve and the share with head contact.
-    `options` (n, seed, distributions, outputs, levels) as `band_steps`."""
-    return run_steps(band_steps(nominal_inputs, speeds, **options))
+def bands(nominal_inputs: dict | None = None, values=None, **options) -> Bands:
+    """The LEVELS quantiles of outputs at each value of one input, over n sampled input sets.
+
+    Parameters
+    ----------
+    nominal_inputs : dict, optional
+        ImpactModel inputs replacing the defaults: the nominal case the samples spread around.
+    values : array_like, optional
+        The values of the axis input `over` [its unit]; default BAND_SPEEDS [m/s] when `over`
+        is the impact speed (required otherwise).
+    **options
+        n (samples, default DEFAULT_SAMPLES), seed, distributions (InputDistributions,
+        default: an unknown adult and a car measured to a tolerance), outputs (default
+        BAND_OUTPUTS), levels (default LEVELS), over (default "impact_speed": any numeric
+        input of ImpactModel, as `ImpactModel.sweep` takes).
+
+    Returns
+    -------
+    Bands
+        At each value j, the quantiles over the samples with head contact of the outputs of
+        sample i with `over` held at values[j] (at the nominal impact speed, unless `over` is
+        the speed); every other distributed input is drawn once per sample and kept across
+        the values (`axis_samples`: a size or mass that follows the stature follows a swept
+        stature). Against impact speed each row is one sampled case's curve, as in the
+        paper's per-speed outputs; the nominal curve is `ImpactModel.curves`, or
+        `ImpactModel.sweep` over another input.
+
+    Raises
+    ------
+    ValueError
+        One line, for a bad input, axis, value, sample count or distribution.
+    """
+    return run_steps(band_steps(nominal_inputs, values, **options))

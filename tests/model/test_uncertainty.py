@@ -1,11 +1,16 @@
 """Monte Carlo input distributions and bands (model/uncertainty.py)."""
 
+import warnings
+
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from model import ImpactModel
 from model import uncertainty as mc
 from model.anthropometry import BODY_MASS_INDEX
+from model.profile_io import shipped_profiles
 from model.uncertainty import (
     BODY_MASS_INDEX_BOUNDS,
     DISTRIBUTED,
@@ -126,7 +131,7 @@ def test_fixing_keeps_the_nominal_value():
             lambda: sample_inputs(distributions=InputDistributions(braking=Uniform(0, 20)), n=9),
             "braking: range 0 to 20 goes outside the model's bounds 0 to 12",
         ),
-        (lambda: bands(speeds=[5.0, -1.0], n=10), r"from 0\.1 to 60 m/s, not -1"),
+        (lambda: bands(values=[5.0, -1.0], n=10), r"from 0\.1 to 60 m/s, not -1"),
     ],
 )
 def test_bad_distributions_and_inputs_raise_a_clear_value_error(make, says):
@@ -151,7 +156,7 @@ def test_zero_spread_reproduces_the_nominal_curve(nominal, distributions):
 
 def test_bands_are_ordered_and_contain_the_nominal_curve():
     result = bands(n=2000, seed=4)
-    smooth = (result.speeds >= 3.0) & (result.contact_fraction > 0.9)
+    smooth = (result.values >= 3.0) & (result.contact_fraction > 0.9)
     assert smooth.sum() > 30
     for name in mc.BAND_OUTPUTS:
         q = result.quantiles[name][:, smooth]
@@ -211,8 +216,6 @@ def test_nan_quantiles_match_numpy():
 
 
 def test_a_car_profile_sets_the_bonnet_so_its_tolerance_is_dropped():
-    from model.profile_io import shipped_profiles
-
     nominal = {"profile": shipped_profiles()["saloon_1980s"]}
     samples = sample_inputs(nominal, n=100, seed=0)
     assert np.ndim(samples["bonnet_height"]) == 0 and np.ndim(samples["bonnet_angle"]) == 0
@@ -221,3 +224,145 @@ def test_a_car_profile_sets_the_bonnet_so_its_tolerance_is_dropped():
     assert "bonnet_height" not in applied.sampled() and "cg_ratio" in applied.sampled()
     outputs = sample_outputs(nominal, [5.0, 10.0], n=100, seed=0)
     assert outputs["region"].shape == (100, 2) and outputs["status"].shape == (100, 2)
+
+
+# --- bands against another input (the axis `over`) ----------------------------------------
+
+
+def brute_quantiles(columns: list[np.ndarray]) -> np.ndarray:
+    """numpy's NaN-ignoring quantiles of each column of outputs (one array per axis value)."""
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # an all-NaN column
+        return np.nanquantile(np.column_stack(columns), mc.LEVELS, axis=0)
+
+
+def rows_of(samples: dict, n: int) -> list[dict]:
+    """The n input sets of `sample_inputs`, one dict of plain values each."""
+    return [{k: float(v[i]) if np.ndim(v) else v for k, v in samples.items()} for i in range(n)]
+
+
+def test_bands_over_car_mass_equal_a_loop_of_sweeps_of_each_sample():
+    """Brute force: each sampled input set swept over the car masses by `ImpactModel.sweep`,
+    numpy's quantiles per mass (nothing drawn depends on the car's mass, so the samples are
+    `sample_inputs`' own)."""
+    nominal, grid, n = {"impact_speed": 9.0}, np.array([700.0, 1100.0, 1600.0, 2400.0]), 40
+    result = bands(nominal, grid, n=n, seed=3, over="car_mass")
+    rows = rows_of(sample_inputs(nominal, n=n, seed=3), n)
+    swept = [ImpactModel(**row).sweep("car_mass", grid) for row in rows]
+    assert result.over == "car_mass" and np.array_equal(result.values, grid)
+    for name in mc.BAND_OUTPUTS:
+        expected = brute_quantiles(list(np.array([getattr(s, name) for s in swept]).T))
+        assert np.allclose(result.quantiles[name], expected, rtol=1e-9, equal_nan=True), name
+    contact = np.array([s.head_contact for s in swept])
+    assert np.array_equal(result.contact_fraction, contact.mean(axis=0))
+    nominal_sweep = ImpactModel(**nominal).sweep("car_mass", grid)
+    assert np.array_equal(result.nominal["C_h"], nominal_sweep.C_h, equal_nan=True)
+
+
+@pytest.mark.parametrize("car", [None, "saloon_1980s"])
+def test_bands_over_stature_equal_a_loop_of_solves_at_each_stature(car):
+    """Brute force: at each stature, the samples drawn around that stature (which is held,
+    the body's sizes and mass following it), each solved by `ImpactModel.solve()`."""
+    profile = None if car is None else shipped_profiles()[car]
+    nominal = {"impact_speed": 11.0, "profile": profile}
+    grid, n = np.array([1.1, 1.5, 1.8, 2.0]), 12 if car else 30
+    result = bands(nominal, grid, n=n, seed=5, over="pedestrian_height")
+    known = InputDistributions().fixing(["pedestrian_height"])
+    columns = {name: [] for name in mc.BAND_OUTPUTS}
+    for stature in grid:
+        samples = sample_inputs({**nominal, "pedestrian_height": stature}, known, n, seed=5)
+        solved = [ImpactModel(**row).solve() for row in rows_of(samples, n)]
+        for name in columns:
+            columns[name].append(np.array([getattr(r, name) for r in solved], float))
+    for name, values in columns.items():
+        expected = brute_quantiles(values)
+        assert np.allclose(result.quantiles[name], expected, rtol=1e-9, equal_nan=True), name
+    assert np.isfinite(result.quantiles["t_hc"]).any()
+
+
+@pytest.mark.parametrize("distributions", [ZERO_SPREAD, InputDistributions.fixed()])
+@pytest.mark.parametrize(
+    ("over", "grid"),
+    [
+        ("pedestrian_height", np.linspace(1.0, 2.1, 12)),
+        ("car_mass", np.linspace(600.0, 3000.0, 9)),
+        ("bonnet_angle", np.linspace(0.0, 40.0, 9)),
+        ("braking", np.linspace(0.0, 9.0, 7)),
+    ],
+)
+def test_zero_spread_collapses_bands_over_any_input_onto_its_sweep(over, grid, distributions):
+    """The limit case: with no spread every band over any input is the nominal sweep."""
+    nominal = {"impact_speed": 10.0, "braking": 3.0, "dive": True}
+    result = bands(nominal, grid, n=15, seed=0, distributions=distributions, over=over)
+    swept = ImpactModel(**nominal).sweep(over, grid)
+    for name in mc.BAND_OUTPUTS:
+        expected = getattr(swept, name)
+        assert np.array_equal(result.nominal[name], expected, equal_nan=True)
+        for row in result.quantiles[name]:
+            assert row == pytest.approx(expected, rel=1e-9, nan_ok=True), (over, name)
+    assert np.array_equal(result.contact_fraction, swept.head_contact.astype(float))
+
+
+SALOON = shipped_profiles()["saloon_1980s"]
+AXES = ("pedestrian_height", "car_mass", "bonnet_height", "bonnet_angle", "braking", "cg_ratio")
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    over=st.sampled_from(AXES),
+    shares=st.lists(st.floats(0.0, 1.0), min_size=1, max_size=3),
+    seed=st.integers(0, 50),
+    speed=st.floats(3.0, 20.0),
+)
+def test_the_band_at_each_value_is_the_speed_band_of_that_value_held(over, shares, seed, speed):
+    """Speed is one case of the axis: the band over `over` at value x is the band against
+    speed, at the nominal speed, of the inputs with `over` = x and known."""
+    low, high = ImpactModel.param[over].get_soft_bounds()
+    grid = np.array([low + share * (high - low) for share in shares])
+    nominal = {"impact_speed": speed}
+    result = bands(nominal, grid, n=25, seed=seed, over=over)
+    known = InputDistributions().fixing([over])
+    for j, value in enumerate(grid):
+        held = bands({**nominal, over: value}, [speed], n=25, seed=seed, distributions=known)
+        assert held.over == "impact_speed"
+        for name in mc.BAND_OUTPUTS:
+            got, expected = result.quantiles[name][:, j], held.quantiles[name][:, 0]
+            assert got == pytest.approx(expected, rel=1e-12, nan_ok=True), (over, value, name)
+        assert result.contact_fraction[j] == held.contact_fraction[0]
+
+
+def test_chunked_evaluation_over_another_input_equals_one_batch():
+    grid = np.linspace(1.2, 2.0, 5)
+    whole = sample_outputs(None, grid, n=30, seed=2, over="pedestrian_height")
+    steps = mc.sample_output_steps(None, grid, n=30, seed=2, rows=10, over="pedestrian_height")
+    chunked = mc.run_steps(steps)
+    assert whole["C_h"].shape == (30, 5)
+    for name, values in whole.items():
+        assert np.array_equal(values, chunked[name], equal_nan=values.dtype.kind == "f"), name
+
+
+def test_sizes_follow_a_swept_stature_and_the_swept_input_is_held():
+    samples = mc.axis_samples({}, "pedestrian_height", [1.2, 1.9], n=200, seed=1)
+    assert samples["pedestrian_height"].shape == (1, 2)
+    assert samples["half_width"].shape == (200, 2) and samples["cg_ratio"].shape == (200, 1)
+    ratio = samples["half_width"] / samples["pedestrian_height"]  # the same draw at each
+    assert np.allclose(ratio[:, 0], ratio[:, 1], rtol=1e-12)
+    bmi = samples["pedestrian_mass"] / samples["pedestrian_height"] ** 2
+    assert np.allclose(bmi[:, 0], bmi[:, 1], rtol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("make", "says"),
+    [
+        (lambda: bands(over="pedestrian_height", n=5), "give the values of 'pedestrian_height'"),
+        (lambda: bands(values=[1.0], over="no_such", n=5), "cannot sweep 'no_such'"),
+        (lambda: bands(values=[9.0], over="car_mass", n=5), "from 300 to 5000 kg, not 9"),
+        (
+            lambda: bands({"profile": SALOON}, [0.7], over="bonnet_height", n=5),
+            "cannot sweep bonnet_height with a car profile",
+        ),
+    ],
+)
+def test_a_bad_axis_or_value_raises_one_clear_line(make, says):
+    with pytest.raises(ValueError, match=says):
+        make()
