@@ -319,8 +319,7 @@ class Dashboard(param.Parameterized):
         self.refresh()
 
     def _draw_bands(self, bands) -> None:
-        against_speed = self.plots.axis == SPEED_AXIS  # sampled over speeds only
-        self.plots.show_spread(bands if against_speed else None, self.speed_unit, self.wrap_mode)
+        self.plots.show_spread(bands, self.speed_unit, self.wrap_mode)
         self._show_x_note()
 
     def _show_unit(self) -> None:
@@ -347,7 +346,7 @@ class Dashboard(param.Parameterized):
                 stature = model.pedestrian_height
                 self.plots.show(self.curves, self.result, unit, mode, stature, axis, at)
                 self.plots.show_pins(self._pin_triples(), unit, mode)
-                self.variability.update(delay_ms=SETTLE_MS)
+                self.variability.update(axis, delay_ms=SETTLE_MS)
                 self.reconstruction.inputs_changed()
                 self._curve_inputs = curve_inputs
                 self._show_x_note()
@@ -469,7 +468,8 @@ class Dashboard(param.Parameterized):
 
     def _show_x_note(self) -> None:
         """Say what of the chosen x-axis the plots cannot show: the axis a car profile sets,
-        the bands (sampled over speeds only), pins a car profile keeps off it."""
+        pins a car profile keeps off it; and that curves (and bands) against another input
+        are at the impact speed set."""
         chosen, axis = self.x_axis, self.plots.axis
         notes = []
         if axis != chosen:
@@ -480,12 +480,8 @@ class Dashboard(param.Parameterized):
         if axis != SPEED_AXIS:
             unit = self.speed_unit
             speed = f"{float(speed_in(self.model.impact_speed, unit)):.1f} {unit}"
-            notes.append(f"Curves at the impact speed set ({speed}); each pin at its own.")
-            if self.variability.show:
-                notes.append(
-                    "No bands: they are sampled over impact speeds only (choose the impact "
-                    "speed axis to see them)."
-                )
+            curves = "Curves and bands" if self.variability.show else "Curves"
+            notes.append(f"{curves} at the impact speed set ({speed}); each pin at its own.")
         if not zones_hold(axis, self.wrap_mode):
             notes.append("No head-test zones on WAD / height: each height has its own.")
         hidden = [

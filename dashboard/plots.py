@@ -48,7 +48,7 @@ from .style import (
     style_figure,
 )
 from .units import speed_in
-from .xaxis import SPEED_AXIS, STATURE_AXIS, X_AXES, x_title, x_unit, x_values
+from .xaxis import SPEED_AXIS, STATURE_AXIS, X_AXES, x_in, x_title, x_unit, x_values
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
 HEAD_TEST_ZONES = (1.0, 1.5, 1.7, 2.1)
@@ -111,8 +111,9 @@ def spread_column(key: str, level: float) -> str:
 
 
 def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
-    """Columns of the Monte Carlo band source: speed in the display unit and, per plot, the
-    SPREADS quantile curves; all empty when there are no bands."""
+    """Columns of the Monte Carlo band source: the x (the bands' input: speed in the display
+    unit, another input in its own) and, per plot, the SPREADS quantile curves; all empty
+    when there are no bands."""
     levels = sorted({level for low, high, *_ in SPREADS for level in (low, high)})
     if bands is None:
         return {"speed": [], **{spread_column(k, q): [] for k in KEYS for q in levels}}
@@ -121,7 +122,7 @@ def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
         "wrap": "wrap_distance" if mode == "distance" else "wrap_ratio"
     }
     return {
-        "speed": speed_in(bands.speeds, unit),
+        "speed": x_in(bands.over, bands.values, unit),
         **{
             spread_column(key, level): bands.quantile(output, level)
             for key, output in outputs.items()

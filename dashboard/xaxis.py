@@ -12,6 +12,7 @@ import numpy as np
 from model import ImpactCurves, ImpactModel
 from model.impact_model import INPUT_UNITS
 from model.sweep import PROFILE_SET, Sweep, sweep
+from model.uncertainty import BAND_SPEEDS
 
 from .steps import slider_range
 from .units import speed_in
@@ -31,6 +32,9 @@ X_AXES = {name: ImpactModel.param[name].label.rsplit(" (", 1)[0] for name in AXI
 without their units)."""
 X_POINTS = 241
 """Values of a swept input across its slider's range: a smooth curve, a sweep of ~1 ms."""
+BAND_POINTS = BAND_SPEEDS.size
+"""Values of a swept input the Monte Carlo bands are sampled at: as many as the speeds of
+the bands against speed (coarser than the curve: each value costs a batch of samples)."""
 
 
 def plotted_axis(axis: str, inputs: dict) -> str:
@@ -42,6 +46,14 @@ def plotted_axis(axis: str, inputs: dict) -> str:
 def axis_grid(axis: str) -> np.ndarray:
     """The values [input unit] a swept input is drawn at: X_POINTS across its slider."""
     return np.linspace(*slider_range(axis), X_POINTS)
+
+
+def band_grid(axis: str) -> np.ndarray:
+    """The values [input unit] the bands against `axis` are sampled at: BAND_SPEEDS against
+    impact speed, else BAND_POINTS across the input's slider."""
+    if axis == SPEED_AXIS:
+        return BAND_SPEEDS
+    return np.linspace(*slider_range(axis), BAND_POINTS)
 
 
 def axis_curves(inputs: dict, axis: str) -> ImpactCurves:
@@ -58,13 +70,18 @@ def x_values(curves: ImpactCurves, unit: str) -> np.ndarray:
     of the swept input (its own unit)."""
     if isinstance(curves, Sweep):
         return curves.values
-    return speed_in(curves.impact_speed, unit)
+    return x_in(SPEED_AXIS, curves.impact_speed, unit)
+
+
+def x_in(axis: str, values, unit: str) -> np.ndarray:
+    """Values of the `axis` input as plotted: impact speeds [m/s] in the display unit, any
+    other input in its own unit."""
+    return speed_in(values, unit) if axis == SPEED_AXIS else np.asarray(values, float)
 
 
 def x_value(inputs: dict, axis: str, unit: str) -> float:
     """The current value of the `axis` input as plotted (the marker's x)."""
-    value = float(inputs[axis])
-    return float(speed_in(value, unit)) if axis == SPEED_AXIS else value
+    return float(x_in(axis, float(inputs[axis]), unit))
 
 
 def x_unit(axis: str, unit: str) -> str:

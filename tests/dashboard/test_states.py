@@ -40,9 +40,10 @@ from dashboard.data_table import NO_VALUE
 from dashboard.describe import speed_text
 from dashboard.plots import PLOTS
 from dashboard.scenarios import SCENARIOS
-from dashboard.xaxis import X_POINTS
+from dashboard.xaxis import BAND_POINTS, X_POINTS
 from model import ImpactModel
 from model.presets import CAR_INPUTS
+from model.uncertainty import BAND_SPEEDS, InputDistributions, bands
 
 
 # --- the page's URL: all of its knowledge is in these two adapters ---------------------------
@@ -171,7 +172,10 @@ INVARIANTS = {
     "x_axis": "the plotted x column is the chosen input's slider grid, the marker at its value",
     "described": "every figure is named by its title and its description says the marker",
     "data_table": "the Data table, when shown, holds the library's values at its speeds",
-    "bands": "the Monte Carlo bands are drawn in the display unit and mode, or not at all",
+    "bands": "the Monte Carlo bands are drawn against the plots' x-axis, in the display unit and "
+    "mode, or not at all",
+    "bands_current": "... and they are the library's bands for the inputs shown (never stale "
+    "after a change of x-axis or of a slider)",
     "animation": "the animation frames are the library's trajectory",
     "wheels": "the drawn wheels are the modelled car's, under its surface and on the ground",
     "evidence": "the evidence boxes hold what the reconstruction uses, or it says why not",
@@ -316,6 +320,31 @@ def curves_against(inputs: dict, axis: str, cache: dict = SWEEPS):
         model = ImpactModel(**inputs)
         cache[key] = (
             model.curves() if axis == "impact_speed" else model.sweep(axis, axis_grid(axis))
+        )
+    return cache[key]
+
+
+BANDS: dict = {}
+"""The library's bands by what they are for, kept for the run."""
+
+
+def library_bands(inputs: dict, axis: str, who: str, samples: int, seed: int, cache=BANDS):
+    """The library's bands for `inputs` against `axis` (BAND_POINTS across its slider, or
+    BAND_SPEEDS), for the side bar's band options: 'height' knows the stature (and a mass
+    set)."""
+    if axis == "impact_speed":  # over every speed: the speed set does not matter
+        inputs = {**inputs, "impact_speed": ImpactModel.param.impact_speed.default}
+    known = ["pedestrian_height"] + (["pedestrian_mass"] if inputs["pedestrian_mass"] else [])
+    distributions = InputDistributions().fixing(known if who == "height" else [])
+    named = inputs | {"profile": None if inputs["profile"] is None else id(inputs["profile"])}
+    key = (repr(sorted(named.items())), axis, who, samples, seed)
+    if key not in cache:
+        if axis == "impact_speed":
+            grid = BAND_SPEEDS
+        else:  # BAND_POINTS across the input's side-bar slider
+            grid = np.linspace(*ImpactModel.param[axis].get_soft_bounds(), BAND_POINTS)
+        cache[key] = bands(
+            inputs, grid, n=samples, seed=seed, distributions=distributions, over=axis
         )
     return cache[key]
 
@@ -531,6 +560,7 @@ class DashboardStates(RuleBasedStateMachine):
         self.check("described", self.figures_described)
         self.check("data_table", self.data_table_matches)
         self.check("bands", self.bands_match)
+        self.check("bands_current", self.bands_current)
         self.check("animation", self.animation_matches)
         self.check("wheels", self.wheels_fit)
         self.check("evidence", self.evidence_matches)
@@ -759,22 +789,40 @@ class DashboardStates(RuleBasedStateMachine):
         board, unit, mode = self.board, self.board.speed_unit, self.board.wrap_mode
         variability, spread = board.variability, board.plots.spread.data
         bands = variability.bands
-        if self.axis() != "impact_speed":  # bands are sampled over speeds only
-            assert len(spread["speed"]) == 0, ("bands drawn against another axis", self.where())
-            if variability.show:
-                assert "No bands" in board.x_note.object, (board.x_note.object, self.where())
-            return
         if not variability.show or bands is None:
             assert len(spread["speed"]) == 0, ("bands drawn while off or failed", self.where())
             if variability.show:
                 assert variability.status.object.startswith("⚠"), variability.status.object
             return
-        assert nan_equal(spread["speed"], bands.speeds * TO_UNIT[unit]), (unit, self.where())
+        axis = self.axis()
+        assert bands.over == axis, (bands.over, axis, self.where())
+        if axis == "impact_speed":
+            grid = BAND_SPEEDS * TO_UNIT[unit]
+        else:  # BAND_POINTS across the input's slider, in its own unit
+            slider = self.page.sliders[axis]
+            grid = np.linspace(slider.start, slider.end, BAND_POINTS)
+        assert nan_equal(spread["speed"], grid), (axis, unit, self.where())
         wrap = "wrap_distance" if mode == "distance" else "wrap_ratio"
         for level in (0.05, 0.25, 0.75, 0.95):
             column = f"wrap_{round(level * 100):02d}"
             assert nan_equal(spread[column], bands.quantile(wrap, level)), (mode, self.where())
         assert bands.samples == variability.samples, self.where()
+
+    def bands_current(self):
+        """The drawn quantiles are the library's `bands` for the model's inputs against the
+        plotted axis (at the impact speed set, off the speed axis), the band options set."""
+        board, variability = self.board, self.board.variability
+        if not variability.show or variability.bands is None:
+            return
+        axis, inputs = self.axis(), board.model.inputs()
+        expected = library_bands(
+            inputs, axis, variability.who, variability.samples, variability.seed
+        )
+        spread = board.plots.spread.data
+        for key in ("C_h", "t_hc", "V_t_ratio"):
+            for level in (0.05, 0.95):
+                drawn = spread[f"{key}_{round(level * 100):02d}"]
+                assert nan_equal(drawn, expected.quantile(key, level)), (axis, key, self.where())
 
     def animation_matches(self):
         _, _, _, path = expected_of(self.board)

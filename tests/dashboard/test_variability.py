@@ -4,6 +4,8 @@ computes for the side bar's inputs."""
 import numpy as np
 import pytest
 
+from dashboard.variability import Variability
+from dashboard.xaxis import SPEED_AXIS, band_grid, x_in
 from model import ImpactModel
 from model.uncertainty import BAND_SPEEDS, InputDistributions, bands
 
@@ -78,3 +80,118 @@ def test_a_seed_that_is_not_a_whole_number_is_ignored_and_said_beside_the_box(bo
     assert variability.seed == 35 and not field.note.visible
     expected = bands(ImpactModel().inputs(), n=500, seed=35, outputs=["C_h"])
     assert np.allclose(spread(board, "C_h_25"), expected.quantile("C_h", 0.25), equal_nan=True)
+
+
+def drawn_against(board, axis: str, inputs: dict, **options):
+    """Whether the plotted bands are the library's against `axis` for `inputs` (500 samples)."""
+    expected = bands(inputs, band_grid(axis), n=500, over=axis, outputs=["C_h", "t_hc"], **options)
+    return (
+        np.allclose(spread(board, "speed"), x_in(axis, expected.values, board.speed_unit))
+        and np.allclose(spread(board, "C_h_05"), expected.quantile("C_h", 0.05), equal_nan=True)
+        and np.allclose(spread(board, "t_hc_75"), expected.quantile("t_hc", 0.75), equal_nan=True)
+    )
+
+
+@pytest.mark.parametrize("axis", ["pedestrian_height", "car_mass", "bonnet_angle"])
+def test_bands_are_sampled_against_the_chosen_x_axis_at_the_speed_set(board, axis):
+    board.variability.param.update(show=True, samples=500)
+    board.x_axis = axis
+    model = board.model
+    assert board.variability.bands.over == axis
+    assert drawn_against(board, axis, model.inputs())
+    assert board.plots.spread_legend.visible
+    model.impact_speed = 6.0  # against another input the bands are at the speed set
+    assert drawn_against(board, axis, model.inputs())
+    board.speed_unit = "km/h"  # the input's own unit on the x-axis: the bands stay
+    assert drawn_against(board, axis, model.inputs())
+    board.x_axis = "impact_speed"
+    assert drawn_against(board, "impact_speed", model.curve_inputs())
+
+
+def test_bands_against_height_sample_people_of_each_height(board):
+    board.variability.param.update(show=True, samples=500, who="height")
+    board.x_axis = "pedestrian_height"
+    status = board.variability.status.object
+    assert "pedestrians of each height" in status and "tall" not in status
+    assert "across the pedestrian heights" in status
+    board.x_axis = "bonnet_height"  # the swept input is held: only the angle's tolerance
+    status = board.variability.status.object
+    assert "angle ± 1.5°" in status and "bonnet edge ±" not in status
+
+
+def test_bands_on_a_profile_against_what_it_sets_are_against_speed(board):
+    board.variability.param.update(show=True, samples=500)
+    board.x_axis = "bonnet_angle"
+    board.controls.car_shape.shape = board.controls.car_shape.param.shape.objects[1]
+    assert board.plots.axis == "impact_speed" == board.variability.bands.over
+    assert drawn_against(board, "impact_speed", board.model.curve_inputs())
+
+
+class Submitted:
+    """Counts the band jobs a session starts (each samples the bands once)."""
+
+    def __init__(self, board, monkeypatch):
+        self.count = 0
+        start = board.variability.job.start
+
+        def counted(*args, **kwargs):
+            self.count += 1
+            start(*args, **kwargs)
+
+        monkeypatch.setattr(board.variability.job, "start", counted)
+
+
+def test_nothing_is_sampled_while_the_bands_are_off(board, monkeypatch):
+    jobs = Submitted(board, monkeypatch)
+    for axis in ("pedestrian_height", "car_mass", "impact_speed"):
+        board.x_axis = axis
+        board.model.car_mass = board.model.car_mass + 10.0
+        board.model.impact_speed = board.model.impact_speed + 0.5
+    board.wrap_mode = "ratio"
+    assert jobs.count == 0 and board.variability.bands is None
+
+
+def test_bands_are_sampled_once_per_change_of_what_they_show(board, monkeypatch):
+    board.variability.samples = 500
+    jobs = Submitted(board, monkeypatch)
+    board.variability.show = True
+    assert jobs.count == 1
+    board.model.impact_speed = 7.0  # the bands against speed cover every speed already
+    board.speed_unit, board.wrap_mode = "mph", "ratio"  # the same bands, drawn anew
+    assert jobs.count == 1
+    board.x_axis = "car_mass"
+    assert jobs.count == 2
+    board.model.impact_speed = 8.0  # against the car mass the bands are at one speed
+    assert jobs.count == 3
+    board.wrap_mode = "distance"
+    board.x_axis = "car_mass"
+    assert jobs.count == 3
+    board.variability.show = False
+    board.model.car_mass = 1500.0
+    board.x_axis = "pedestrian_height"
+    assert jobs.count == 3
+
+
+def test_a_change_the_running_bands_do_not_depend_on_leaves_their_job_running(session, wait_until):
+    """On a server: a redraw asked while the bands are being sampled (a unit or wrap switch
+    redraws everything) does not start them again; a change of x-axis does."""
+    model, drawn = ImpactModel(), []
+    variability = session.locked(lambda: Variability(model, drawn.append))
+    started = []
+    start = variability.job.start
+    variability.job.start = lambda *args, **kwargs: (started.append(1), start(*args, **kwargs))
+    session.connect()
+
+    def turn_on_and_redraw():
+        variability.param.update(show=True, samples=2000)
+        variability.update(SPEED_AXIS)  # as the board's refresh after a unit switch
+        return variability.job.running
+
+    assert session.locked(turn_on_and_redraw) and len(started) == 1
+    wait_until(lambda: variability.bands is not None, 120)
+    session.locked(lambda: variability.update(SPEED_AXIS))
+    assert len(started) == 1 and drawn[-1] is variability.bands
+    session.locked(lambda: variability.update("car_mass"))
+    assert len(started) == 2 and variability.bands is None
+    wait_until(lambda: variability.bands is not None, 120)
+    assert variability.bands.over == "car_mass"

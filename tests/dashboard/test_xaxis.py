@@ -108,15 +108,15 @@ def test_a_profile_keeps_the_bonnet_axes_to_speed_and_its_pins_off_them(board):
     assert "Pin 2 not drawn" in board.x_note.object
 
 
-def test_bands_are_drawn_against_speed_only(board):
+def test_bands_follow_the_x_axis_and_the_note_says_they_are_at_the_speed_set(board):
     board.variability.samples = 500
     board.variability.show = True  # without a server, sampled at once
-    assert len(board.plots.spread.data["speed"]) > 0
     board.x_axis = "braking"
-    assert len(board.plots.spread.data["speed"]) == 0
-    assert "No bands" in board.x_note.object
+    assert board.variability.bands.over == "braking"
+    assert np.allclose(board.plots.spread.data["speed"], np.linspace(0.0, 10.0, 47))
+    assert "Curves and bands at the impact speed set" in board.x_note.object
     board.x_axis = "impact_speed"
-    assert len(board.plots.spread.data["speed"]) > 0
+    assert board.variability.bands.over == "impact_speed"
     assert not board.x_note.visible
 
 
