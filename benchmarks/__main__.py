@@ -221,12 +221,22 @@ def drivers_benchmarks() -> list[tuple[str, float, float, str]]:
 
         swept = model.sweep("pedestrian_height", few).t_hc
         assert np.allclose(swept, loop(few), rtol=1e-9, equal_nan=True), "the baseline agrees"
+        baseline = median_time(lambda: loop(few), 3, warmup=1) * SWEEP_VALUES.size / few.size
         rows.append(
             (
                 f"`sweep()` over 500 pedestrian heights, {where}",
                 median_time(lambda m=model: m.sweep("pedestrian_height", SWEEP_VALUES), 30),
-                median_time(lambda: loop(few), 3, warmup=1) * SWEEP_VALUES.size / few.size,
+                baseline,
                 "≤ 5 ms" if car is None else "—",
+            )
+        )
+        swept = {**inputs, "pedestrian_height": SWEEP_VALUES}  # the sweep's batch, less its
+        rows.append(  # body_penetration: what the sweep costs besides that search
+            (
+                f"the same sweep without `body_penetration` (`solve_batch(False, …)`), {where}",
+                median_time(lambda s=swept: solve_batch(False, **s), 30),
+                baseline,
+                "—",
             )
         )
         ranked = sensitivity(inputs, "t_hc")

@@ -82,13 +82,12 @@ def solve_batch(penetration: bool = True, **inputs) -> dict[str, np.ndarray]:
     car front after the dive (`bonnet_height` [m], `bonnet_angle` [deg], `h` [m]); without
     `body_penetration` unless `penetration` (its search costs more than the rest of the
     batch)."""
-    shapes = [np.shape(v) for k, v in inputs.items() if k not in SCALAR_INPUTS and v is not None]
-    shape = np.broadcast_shapes(*shapes) if shapes else ()
-    size = int(np.prod(shape)) if shape else 1
-    flat = {
-        k: (np.broadcast_to(v, shape).ravel() if k not in SCALAR_INPUTS and v is not None else v)
-        for k, v in inputs.items()
+    arrays = {  # the inputs given as arrays: only these are broadcast to the batch's shape
+        k: v for k, v in inputs.items() if k not in SCALAR_INPUTS and np.ndim(v) > 0
     }
+    shape = np.broadcast_shapes(*(np.shape(v) for v in arrays.values()))
+    size = int(np.prod(shape)) if shape else 1
+    flat = inputs | {k: np.broadcast_to(v, shape).ravel() for k, v in arrays.items()}
     collision = batch_collision(flat, size)
     speed = flat.get("impact_speed", ImpactModel.param.impact_speed.default)
     speeds = np.broadcast_to(check_speeds(np.ravel(speed)), (size,)).copy()

@@ -138,7 +138,16 @@ def nan_equal(actual, expected) -> bool:
 
 
 # --- run-wide counts and captured log records ------------------------------------------------
-STATS = {"steps": 0, "actions": 0, "sessions": 0, "states": set(), "errors": set(), "links": {}}
+STATS = {
+    "steps": 0,
+    "actions": 0,
+    "sessions": 0,
+    "states": set(),
+    "errors": set(),
+    "links": {},
+    "bands_against_x": 0,
+}
+"""What the run did; bands_against_x counts the checks of bands drawn against another input."""
 SAVE_LINKS = os.environ.get("PEDIMPACT_STATES_SAVE")
 """A file to write the links of the states reached to, one per line, in the order first
 reached (tests/browser/state_links.txt is such a file, replayed in the browser)."""
@@ -494,6 +503,16 @@ class DashboardStates(RuleBasedStateMachine):
         options = list(self.page.x_axis.options.values())
         self.set("plots against", self.page.x_axis, data.draw(st.sampled_from(options)))
 
+    def bands_against_x_axis(self, data):
+        """Bands on against another input than speed (the state where they are sampled at
+        its values at the speed set), then a change of what they depend on."""
+        if not self.secant:  # bands on a profile take seconds
+            return
+        options = [name for name in self.page.x_axis.options.values() if name != "impact_speed"]
+        self.set("bands", self.page.bands, True)
+        self.set("plots against", self.page.x_axis, data.draw(st.sampled_from(options)))
+        self.move_slider(data)
+
     def choose_scenario(self, data):
         name = data.draw(st.sampled_from(list(SCENARIOS)), label="scenario")
         if name == self.board.scenario:  # chosen already: the menu does nothing
@@ -815,6 +834,7 @@ class DashboardStates(RuleBasedStateMachine):
         if not variability.show or variability.bands is None:
             return
         axis, inputs = self.axis(), board.model.inputs()
+        STATS["bands_against_x"] += axis != "impact_speed"
         expected = library_bands(
             inputs, axis, variability.who, variability.samples, variability.seed
         )
@@ -1007,6 +1027,7 @@ USES = (
     "choose_scenario",
     "reset_all",
     "bands_on_off",
+    "bands_against_x_axis",
     "reconstruct",
     "open_link",
 )
@@ -1041,7 +1062,9 @@ def test_dashboard_states(capsys, record_property):
         seconds = time.perf_counter() - started
         summary = (
             f"dashboard states: {STATS['steps']} steps ({STATS['actions']} widget actions), "
-            f"{len(STATS['states'])} distinct states, {STATS['sessions']} sessions, {seconds:.0f} s"
+            f"{len(STATS['states'])} distinct states, {STATS['sessions']} sessions, "
+            f"bands checked against another input than speed {STATS['bands_against_x']} times, "
+            f"{seconds:.0f} s"
         )
         record_property("dashboard_states", summary)
         if SAVE_LINKS:
