@@ -4,8 +4,9 @@ axis titles and the marker, and the link keeps it."""
 import numpy as np
 import pytest
 
-from dashboard.xaxis import X_POINTS
+from dashboard.xaxis import X_POINTS, band_grid
 from model import ImpactModel
+from model.uncertainty import bands
 
 from .test_dashboard_e2e import as_float
 
@@ -39,3 +40,30 @@ def test_choosing_an_x_axis_redraws_the_plots_against_it(dashboard):
     assert axis_titles(page) == {"Pedestrian height (m)"}
     page.page.wait_for_function("() => window.location.search.includes('x=pedestrian_height')")
     assert not page.console_errors and not page.console_warnings
+
+
+def test_bands_against_car_mass_follow_the_speed_slider(dashboard):
+    """Bands asked for in the link against the car mass: the library's bands over BAND_POINTS
+    masses at the speed set, sampled anew at the next speed."""
+    page = dashboard.open("?x=car_mass&bands=true&bands_samples=500")
+    page.wait_for_rows("spread", "speed", 120_000)
+    masses = band_grid("car_mass")
+    spread = page.source("spread")
+    assert as_float(spread["speed"]) == pytest.approx(masses)
+
+    def expected(speed):
+        inputs = ImpactModel(impact_speed=speed).inputs()
+        return bands(inputs, masses, n=500, over="car_mass", outputs=["t_hc"])
+
+    at_10 = expected(10.0)
+    assert as_float(spread["t_hc_95"]) == pytest.approx(
+        at_10.quantile("t_hc", 0.95), rel=1e-9, nan_ok=True
+    )
+    page.press("Impact speed (m/s)", "ArrowRight")
+    page.wait_for_change("spread", "t_hc_95", spread["t_hc_95"], timeout=60_000)
+    page.wait_for_rows("spread", "speed", 120_000)
+    assert as_float(page.source("spread")["t_hc_95"]) == pytest.approx(
+        expected(10.1).quantile("t_hc", 0.95), rel=1e-9, nan_ok=True
+    )
+    assert page.page.get_by_text("Curves and bands at the impact speed set").count() == 1
+    assert not page.console_errors
