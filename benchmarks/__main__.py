@@ -135,11 +135,11 @@ def monte_carlo_benchmarks() -> list[tuple[str, float, float, str]]:
     on a few hundred sets and scaled."""
     many = sample_inputs(n=MC_SAMPLES)
     rows = sample_rows(many, LOOP_SAMPLES)
-    at_10 = sample_outputs(speeds=[10.0], n=MC_SAMPLES)
+    at_10 = sample_outputs(values=[10.0], n=MC_SAMPLES)
     looped = np.array([ImpactModel(**row).solve(10.0).C_h for row in rows])
     assert np.allclose(looped, at_10["C_h"][:LOOP_SAMPLES, 0], rtol=1e-10, equal_nan=True)
     one_speed = median_time(
-        lambda: sample_outputs(speeds=[10.0], n=MC_SAMPLES), repeats=7, warmup=1
+        lambda: sample_outputs(values=[10.0], n=MC_SAMPLES), repeats=7, warmup=1
     )
     one_speed_loop = median_time(
         lambda: [ImpactModel(**row).solve(10.0) for row in rows], repeats=3, warmup=1
@@ -221,12 +221,22 @@ def drivers_benchmarks() -> list[tuple[str, float, float, str]]:
 
         swept = model.sweep("pedestrian_height", few).t_hc
         assert np.allclose(swept, loop(few), rtol=1e-9, equal_nan=True), "the baseline agrees"
+        baseline = median_time(lambda: loop(few), 3, warmup=1) * SWEEP_VALUES.size / few.size
         rows.append(
             (
                 f"`sweep()` over 500 pedestrian heights, {where}",
                 median_time(lambda m=model: m.sweep("pedestrian_height", SWEEP_VALUES), 30),
-                median_time(lambda: loop(few), 3, warmup=1) * SWEEP_VALUES.size / few.size,
+                baseline,
                 "≤ 5 ms" if car is None else "—",
+            )
+        )
+        swept = {**inputs, "pedestrian_height": SWEEP_VALUES}  # the sweep's batch, less its
+        rows.append(  # body_penetration: what the sweep costs besides that search
+            (
+                f"the same sweep without `body_penetration` (`solve_batch(False, …)`), {where}",
+                median_time(lambda s=swept: solve_batch(False, **s), 30),
+                baseline,
+                "—",
             )
         )
         ranked = sensitivity(inputs, "t_hc")
