@@ -146,13 +146,20 @@ _BASE_STROKES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 """Each glyph's own line width or marker size, as made: the looks scale it."""
 
 
-def apply_look(fig, look: Look, models: set | None = None) -> None:
+def figure_parts(fig) -> list:
+    """The models of a figure that the looks style: its renderers, and the axes, legends,
+    labels and spans laid out in and around its frame. Read from the figure's own lists:
+    `fig.references()`, a walk over every model the figure refers to, found the same ones
+    (tests/dashboard/test_look.py) at many times the cost, once per figure and look."""
+    return [*fig.renderers, *fig.left, *fig.right, *fig.above, *fig.below, *fig.center]
+
+
+def apply_look(fig, look: Look, models: list | None = None) -> None:
     """Put a look's sizes on a figure's Bokeh models (so that its saved images carry them):
     title, axis titles and tick labels, legends, the labels inside it and, times
     `look.stroke`, the line widths and marker sizes its glyphs were made with. `models` are
-    the figure's models (`fig.references()`) when the caller has them: the walk over them is
-    most of the cost."""
-    models = fig.references() if models is None else models
+    the figure's parts (`figure_parts`) when the caller has them."""
+    models = figure_parts(fig) if models is None else models
     fig.title.text_font_size = f"{look.title}px"
     for axis in of_type(models, Axis):
         axis.axis_label_text_font_size = f"{look.axis}px"
@@ -247,7 +254,7 @@ def style_figure(fig) -> None:
     the browser send the new start and end of three of them, three more messages per slider
     step."""
     fig.title.text_font = FONT
-    models = fig.references()
+    models = figure_parts(fig)
     for axis in of_type(models, Axis):
         axis.axis_label_text_font = FONT
         axis.axis_label_text_font_style = "normal"

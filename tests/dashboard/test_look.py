@@ -2,14 +2,22 @@
 the sizes put on the Bokeh models, so that the save tool's images carry them."""
 
 import pytest
-from bokeh.models import Axis, GlyphRenderer, Legend, Text
+from bokeh.models import Axis, GlyphRenderer, Label, Legend, Span, Text
 
 from dashboard.animation import SideView
 from dashboard.board import Dashboard
 from dashboard.links import read_link, write_link
 from dashboard.page import presenting_link
 from dashboard.plots import CurvePlots
-from dashboard.style import NORMAL, PRESENTING, TEXT_STEPS, apply_look, look_for
+from dashboard.style import (
+    NORMAL,
+    PRESENTING,
+    TEXT_STEPS,
+    apply_look,
+    figure_parts,
+    look_for,
+    of_type,
+)
 
 STEPS = range(len(TEXT_STEPS))
 
@@ -36,6 +44,24 @@ def test_larger_steps_give_larger_text():
 def figures():
     plots, side = CurvePlots(), SideView()
     return [*plots.figures.values(), side.figure]
+
+
+def test_a_figures_parts_are_what_a_walk_over_its_models_finds():
+    """`figure_parts` reads the figure's own lists; Bokeh's walk over every model a figure
+    refers to must find no axis, legend, label, span or renderer more, on every figure of the
+    page, its deferred tabs' included."""
+    board = Dashboard()
+    board.page()
+    board.deferred.fill_all()
+    drivers = (board.drivers.tornado_figure, board.drivers.statures_figure)
+    tab = board.reconstruction  # its plots are made for its first answer
+    reconstruction = (tab._evidence_figure(), tab._density_figure())
+    page = [*board.plots.figures.values(), board.side_view.figure, *drivers, *reconstruction]
+    assert len(page) >= 8
+    for fig in page:
+        walked = fig.references()
+        for kind in (Axis, Legend, Label, Span, GlyphRenderer):
+            assert set(of_type(figure_parts(fig), kind)) == set(of_type(walked, kind)), kind
 
 
 def strokes(fig) -> list:
