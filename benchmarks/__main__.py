@@ -1,7 +1,9 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
 ``python -m benchmarks model|penetration|drivers|browser|load|arrival|build|class``, which
 rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
-(smaller on a loaded machine; the scale used is written with the figures)."""
+(smaller on a loaded machine; the scale used is written with the figures). ``--port P`` serves
+`arrival`'s pages from port P on (the bare page, ours, the proxy, then one port per process)
+instead of ARRIVAL_PORTS, for a machine where those are taken."""
 
 from __future__ import annotations
 
@@ -473,7 +475,13 @@ def seconds(times: dict) -> str:
     return f"first {first:.1f} s, median {median:.1f} s, last {last:.1f} s"
 
 
-def arrival_benchmarks(students: int, proxy_students: int, proxy_over: float) -> list[str]:
+ARRIVAL_PORTS = (5117, 5118, 8092, 5123)
+"""Ports of the arrival benchmark: the bare Bokeh page, ours, the proxy, its first process."""
+
+
+def arrival_benchmarks(
+    students: int, proxy_students: int, proxy_over: float, ports=ARRIVAL_PORTS
+) -> list[str]:
     """Markdown lines: a class arriving at once on one process, against the bare Bokeh page
     in the same run; then arriving through the proxy (benchmarks/arrival.py)."""
     from benchmarks.arrival import DASHBOARD, FLOOR, at_once
@@ -481,13 +489,14 @@ def arrival_benchmarks(students: int, proxy_students: int, proxy_over: float) ->
     from benchmarks.classroom import Deployment, run_arrival
 
     rows, loads = {}, []
-    for name, page, port in ((BOKEH_FLOOR, FLOOR, 5117), (OURS, DASHBOARD, 5118)):
+    floor_port, our_port, proxy_port, backend_port = ports
+    for name, page, port in ((BOKEH_FLOOR, FLOOR, floor_port), (OURS, DASHBOARD, our_port)):
         with served(page[0], port=port) as (url, process, _):
             wait_for_http(url, process)  # one session first: the server's imports are done
             rows[name] = at_once(url, page, students)
             loads.append(load_average())
     floor, ours = rows[BOKEH_FLOOR]["working"]["last"], rows[OURS]["working"]["last"]
-    deployment = Deployment(os.cpu_count() or 1, port=8092, backend_port=5123)
+    deployment = Deployment(os.cpu_count() or 1, port=proxy_port, backend_port=backend_port)
     try:
         proxied = run_arrival(deployment, proxy_students, proxy_over)
     finally:
@@ -694,7 +703,9 @@ def main() -> None:
         lines += load_benchmarks(sessions=50, changes=20)
     if what in ("all", "arrival"):
         students = int(flag("students", 30))  # on one process; twice as many through the proxy
-        lines += arrival_benchmarks(students, 2 * students, 10.0)
+        first = int(flag("port", 0))
+        ports = tuple(range(first, first + 4)) if first else ARRIVAL_PORTS
+        lines += arrival_benchmarks(students, 2 * students, 10.0, ports)
         print("\n".join(lines[-14:]), flush=True)
     if what in ("all", "build"):
         lines += build_benchmarks()

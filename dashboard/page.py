@@ -9,8 +9,10 @@ while the browser started (docs/performance.md sets the page against one built t
 
 When a class opens the page at once, the process builds the pages one at a time, each sent as
 soon as it is in, and fills no page's deferred parts (dashboard/deferred.py) while another
-page waits to be built: pages built side by side shared the core and were all ready late,
-near the last of them.
+page's first view is pending (built, put in, or sent but not yet shown by its browser): pages
+built side by side shared the core and were all ready late, near the last of them; and
+deferred parts filled as soon as the last page was put in had kept the last students' pulls of
+their documents and first updates waiting behind everyone's deferred parts.
 
 This relies on one Panel internal, `pn.state._connected` (docs/architecture.md). Without it, or
 with PEDIMPACT_NO_INTERNALS=1 (dashboard/internals.py), the dashboard is built within the
@@ -22,6 +24,7 @@ from __future__ import annotations
 import asyncio
 import base64
 import contextlib
+import time
 from collections.abc import MutableMapping
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -138,10 +141,24 @@ BUILD_FAILED = (
 )
 LIVE_SESSIONS: set[str] = set()
 """Ids of the sessions of this server process whose page is still held."""
-BUILDING: set[str] = set()
-"""Ids of the sessions of this server process whose dashboard is not yet in their page."""
+FIRST_VIEW_PENDING: dict[str, float] = {}
+"""Ids of the sessions of this server process whose browser has not yet shown its page's
+first view, with when the page was asked for (time.monotonic(), s)."""
+FIRST_VIEW_WAIT_S = 60.0
+"""Longest time [s] a page's first view holds back the other pages' deferred parts: a browser
+that never says it has shown the page (gone, or its scripts failed) holds them no longer."""
 IDLE_WAIT_MS = 250
-"""How long a page's deferred parts wait, each time, for the other pages to be built."""
+"""How long a page's deferred parts wait, each time, for the other pages' first views."""
+
+
+def first_views_pending() -> bool:
+    """Whether a page of this process still waits for its first view (FIRST_VIEW_WAIT_S at
+    most), its deferred parts and every other page's held back meanwhile."""
+    now = time.monotonic()
+    for session, asked in list(FIRST_VIEW_PENDING.items()):
+        if now - asked > FIRST_VIEW_WAIT_S:
+            FIRST_VIEW_PENDING.pop(session, None)
+    return bool(FIRST_VIEW_PENDING)
 
 
 def page_template(
@@ -236,7 +253,7 @@ class SessionPage:
         self.fixes_report.param.watch(self._fixes_missing, "value")
         self.template.header.append(self.fixes_report)
         LIVE_SESSIONS.add(self._id)
-        BUILDING.add(self._id)
+        FIRST_VIEW_PENDING[self._id] = time.monotonic()
         pn.state.on_session_destroyed(self.close)
         pn.state.onload(self.loaded)
         self._marks = connected_marks() if allowed() else None
@@ -262,7 +279,6 @@ class SessionPage:
             return self._built()
 
     def _put_in(self, dashboard) -> None:
-        BUILDING.discard(self._id)
         if dashboard is None:
             self.main.objects = [pn.pane.Alert(BUILD_FAILED, alert_type="danger")]
         else:
@@ -276,7 +292,6 @@ class SessionPage:
             if self.closed:  # the browser left while the dashboard was being built
                 if dashboard is not None:
                     dashboard.release()
-                BUILDING.discard(self._id)
                 return
             with (
                 set_curdoc(self._doc),
@@ -287,8 +302,9 @@ class SessionPage:
 
     def loaded(self) -> None:
         """The browser has shown the page: send the parts left out of its first view (while
-        no other page waits to be built), and ask it which browser fixes it could not
+        no other page waits for its first view), and ask it which browser fixes it could not
         install."""
+        FIRST_VIEW_PENDING.pop(self._id, None)
         self.fixes_report.placeholder = "report"
         if self.dashboard is not None:
             self.dashboard.show_link()
@@ -296,11 +312,11 @@ class SessionPage:
 
     def _fill_deferred(self) -> None:
         """One deferred part, then the next on a later tick, so that the other sessions'
-        updates are served in between; none while another page is being built: a class
-        opening the page at once gets every first view before any deferred part."""
+        updates are served in between; none while another page waits for its first view: a
+        class opening the page at once gets every first view before any deferred part."""
         if self.closed or self.dashboard is None:
             return
-        if BUILDING:
+        if first_views_pending():
             self._doc.add_timeout_callback(self._fill_deferred, IDLE_WAIT_MS)
         elif self.dashboard.deferred.fill_next():
             self._doc.add_next_tick_callback(self._fill_deferred)
@@ -312,7 +328,7 @@ class SessionPage:
 
     def close(self, session_context) -> None:
         self.closed = True
-        BUILDING.discard(self._id)
+        FIRST_VIEW_PENDING.pop(self._id, None)
         if self._id in LIVE_SESSIONS:
             LIVE_SESSIONS.discard(self._id)
             if self.dashboard is not None:

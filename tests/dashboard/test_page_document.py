@@ -1,13 +1,16 @@
 """The page's Bokeh document as the server builds it for a new session."""
 
 import base64
+import time
 
 import panel as pn
 from bokeh.core.validation import check_integrity
 from bokeh.document import Document
 
+from dashboard import page as page_module
 from dashboard.board import Dashboard
 from dashboard.design import LeanBootstrap
+from dashboard.page import FIRST_VIEW_WAIT_S, IDLE_WAIT_MS, SessionPage, first_views_pending
 
 
 def served(dashboard: Dashboard) -> Document:
@@ -111,3 +114,39 @@ def test_deferred_parts_are_filled_one_at_a_time_and_none_twice():
     assert filled == list(range(len(deferred) - left + 1, len(deferred) + 1))
     assert list(advanced.objects) == opened
     assert not dashboard.deferred.fill_next()
+
+
+class Ticks:
+    """A session document's scheduling, recorded: ('next',) or ('later', ms) per callback."""
+
+    def __init__(self):
+        self.asked: list[tuple] = []
+
+    def add_next_tick_callback(self, _callback) -> None:
+        self.asked.append(("next",))
+
+    def add_timeout_callback(self, _callback, ms) -> None:
+        self.asked.append(("later", ms))
+
+
+def test_deferred_parts_wait_while_another_page_waits_for_its_first_view(monkeypatch):
+    """dashboard/page.py: a page's deferred parts are held back while another page of the
+    process has not been shown by its browser, and no longer than FIRST_VIEW_WAIT_S by a
+    browser that never says so."""
+    monkeypatch.setattr(page_module, "FIRST_VIEW_PENDING", {})  # this process's other pages
+    dashboard = Dashboard()
+    served(dashboard)
+    parts = [dashboard.tabs[1], dashboard.tabs[2], *dashboard.template.sidebar[0].select(pn.Card)]
+    session = SessionPage.__new__(SessionPage)  # its server session stood in for
+    session.closed, session.dashboard, session._doc = False, dashboard, Ticks()
+    empty = sum(not part.objects for part in parts)
+    page_module.FIRST_VIEW_PENDING["another page"] = time.monotonic()
+    assert first_views_pending()
+    session._fill_deferred()
+    assert session._doc.asked == [("later", IDLE_WAIT_MS)]
+    assert sum(not part.objects for part in parts) == empty
+    page_module.FIRST_VIEW_PENDING["another page"] = time.monotonic() - FIRST_VIEW_WAIT_S - 1
+    session._fill_deferred()  # that browser never said it had shown its page
+    assert session._doc.asked[-1] == ("next",)
+    assert sum(not part.objects for part in parts) == empty - 1
+    assert not first_views_pending() and not page_module.FIRST_VIEW_PENDING
