@@ -15,6 +15,7 @@ from pathlib import Path
 
 import panel as pn
 import param
+from bokeh.models import TextInput, Toggle
 
 from model import ImpactCurves, ImpactModel
 from model.export import curves_to_csv, sweep_to_csv
@@ -41,7 +42,7 @@ from .links import (
     speed_on_grid,
     write_link,
 )
-from .page import PHONE_COLUMN_CSS, on_phone, page_template
+from .page import PHONE_COLUMN_CSS, on_phone, page_script, page_template
 from .plots import WRAP_MODES, CurvePlots, zones_hold
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
@@ -251,9 +252,11 @@ class Dashboard(param.Parameterized):
         self.link_note = pn.pane.Alert(
             alert_type="info", visible=False, sizing_mode="stretch_width", name="link-note"
         )
-        self.address = pn.widgets.TextInput(value="", visible=False, label="link")
+        self.address = TextInput(value="", visible=False, name="link")
         """The state's link, for the browser's address bar (dashboard/address_bar.js)."""
-        self.address.jscallback(value=ADDRESS_BAR_JS)
+        self.folded = Toggle(visible=False, name="sidebar-folded")
+        """Whether the template's sidebar is folded away (FOLD_SIDEBAR_JS): presenting mode,
+        as the page was built (`header`) and since."""
         self._address_shown = False
         self.pins: list[Pin] = []
         self._pins_made = 0  # the number of the last pin since the pins were cleared
@@ -689,7 +692,7 @@ class Dashboard(param.Parameterized):
             self.scenarios,
             self.caption,
             controls,
-            self.address,
+            page_script(self.address, "value", ADDRESS_BAR_JS),
             sizing_mode="stretch_width",
         )
 
@@ -756,14 +759,14 @@ class Dashboard(param.Parameterized):
         present = pn.widgets.Toggle.from_param(
             self.param.presenting, label="Presenting", color="light", width=130
         )
-        present.jscallback(value=FOLD_SIDEBAR_JS)
         smaller = pn.widgets.Button(label="A−", width=50, description="Smaller text")
         larger = pn.widgets.Button(label="A+", width=50, description="Larger text")
         smaller.on_click(lambda _: self._step_text(-1))
         larger.on_click(lambda _: self._step_text(+1))
         self.header_controls = {"present": present, "smaller": smaller, "larger": larger}
         self._show_text_buttons()
-        return [present, smaller, larger]
+        self.folded.active = self.presenting  # the template folds its sidebar from the start
+        return [present, smaller, larger, page_script(self.folded, "active", FOLD_SIDEBAR_JS)]
 
     def _step_text(self, step: int) -> None:
         low, high = self.param.text_step.bounds
@@ -780,6 +783,7 @@ class Dashboard(param.Parameterized):
         return look_for(self.presenting, self.text_step)
 
     def _look_changed(self, *_events) -> None:
+        self.folded.active = self.presenting
         with pn.io.hold():
             self.show_look()
         self._write_link()

@@ -31,6 +31,7 @@ from pathlib import Path
 from urllib.parse import parse_qsl
 
 import panel as pn
+from bokeh.models import CustomJS, TextInput
 from panel.io.state import set_curdoc  # makes the document current inside a coroutine
 
 from model.shipped import ASSETS
@@ -118,6 +119,16 @@ def presenting_link(query: str) -> bool:
     that the page's sidebar is folded from its first view (dashboard/links.py checks the key
     with the others and says if its value cannot be used)."""
     return (PRESENTING_KEY, "true") in parse_qsl(query.lstrip("?"))
+
+
+def page_script(model, attribute: str, code: str) -> pn.pane.Bokeh:
+    """A hidden Bokeh widget `model` in a pane, the JavaScript `code` run in the browser
+    whenever its `attribute` changes (`cb_obj` is the widget). Bokeh's `js_on_change`, not
+    Panel's `jscallback`: one Panel jscallback in a process has Panel look through every
+    Bokeh model of a layout each time its contents change, for links to set up (a sixth of
+    a new session's build)."""
+    model.js_on_change(attribute, CustomJS(code=code))
+    return pn.pane.Bokeh(model)
 
 
 class AccessibleTemplate(pn.template.BootstrapTemplate):
@@ -248,10 +259,9 @@ class SessionPage:
         # such as '²', so the page has none (app.py serves it with location=False)
         self._query = (context.request.query or "") if context.request else ""
         self.template, self.sidebar, self.main = page_template(presenting_link(self._query))
-        self.fixes_report = pn.widgets.TextInput(visible=False, name="pedimpact-fixes-report")
-        self.fixes_report.jscallback(placeholder=FIXES_REPORT_JS)
-        self.fixes_report.param.watch(self._fixes_missing, "value")
-        self.template.header.append(self.fixes_report)
+        self.fixes_report = TextInput(visible=False, name="pedimpact-fixes-report")
+        self.fixes_report.on_change("value", self._fixes_missing)
+        self.template.header.append(page_script(self.fixes_report, "placeholder", FIXES_REPORT_JS))
         LIVE_SESSIONS.add(self._id)
         FIRST_VIEW_PENDING[self._id] = time.monotonic()
         pn.state.on_session_destroyed(self.close)
@@ -321,8 +331,8 @@ class SessionPage:
         elif self.dashboard.deferred.fill_next():
             self._doc.add_next_tick_callback(self._fill_deferred)
 
-    def _fixes_missing(self, event) -> None:
-        names = " ".join(str(event.new).split())[:300]  # one line, whatever a browser sends
+    def _fixes_missing(self, _attribute, _old, new) -> None:
+        names = " ".join(str(new).split())[:300]  # one line, whatever a browser sends
         if names:
             not_installed(names, "a browser reported its BokehJS lacks them")
 

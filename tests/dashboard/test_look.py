@@ -5,7 +5,7 @@ import pytest
 from bokeh.models import Axis, GlyphRenderer, Label, Legend, Span, Text
 
 from dashboard.animation import SideView
-from dashboard.board import Dashboard
+from dashboard.board import FOLD_SIDEBAR_JS, Dashboard
 from dashboard.links import read_link, write_link
 from dashboard.page import presenting_link
 from dashboard.plots import CurvePlots
@@ -157,3 +157,17 @@ def test_reset_all_keeps_the_view_and_its_help_says_so():
     assert board.look() == look_for(True, 2)
     help_text = board.buttons["reset"].description
     assert "Presenting mode and the text size stay" in help_text, help_text
+
+
+@pytest.mark.parametrize("query", ["", "present=true"])
+def test_the_sidebar_fold_follows_presenting_mode_from_the_page_as_built(query):
+    """The hidden toggle whose change folds the sidebar in the browser (FOLD_SIDEBAR_JS)
+    holds presenting mode as the page is built from its link, so that leaving or entering
+    the mode later is a change that runs the script."""
+    board = Dashboard(link=query)
+    board.page()
+    assert board.folded.active is board.presenting is (query != "")
+    board.presenting = not board.presenting
+    assert board.folded.active is board.presenting
+    scripts = board.folded.js_property_callbacks["change:active"]
+    assert [script.code for script in scripts] == [FOLD_SIDEBAR_JS]

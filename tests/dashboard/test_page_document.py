@@ -150,3 +150,20 @@ def test_deferred_parts_wait_while_another_page_waits_for_its_first_view(monkeyp
     assert session._doc.asked[-1] == ("next",)
     assert sum(not part.objects for part in parts) == empty - 1
     assert not first_views_pending() and not page_module.FIRST_VIEW_PENDING
+
+
+def test_the_page_sets_up_no_panel_jscallback():
+    """dashboard/page.py `page_script`: the page's scripts run on Bokeh's own js_on_change;
+    a Panel jscallback of any component would have Panel look through every Bokeh model of a
+    layout at each change of its contents."""
+    from panel.links import Callback
+
+    dashboard = Dashboard()
+    served(dashboard)
+    dashboard.deferred.fill_all()
+    template = dashboard.template
+    roots = [*template.header, *template.sidebar, *template.main]
+    views = {view for root in roots for view in root.select(pn.viewable.Viewable)}
+    assert len(views) > 100
+    assert not [view for view in views if view in Callback.registry]
+    assert dashboard.address.js_property_callbacks["change:value"]
