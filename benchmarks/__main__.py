@@ -3,7 +3,8 @@
 rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
 (smaller on a loaded machine; the scale used is written with the figures). ``--port P`` serves
 `arrival`'s pages from port P on (the bare page, ours, the proxy, then one port per process)
-instead of ARRIVAL_PORTS, for a machine where those are taken."""
+instead of ARRIVAL_PORTS, for a machine where those are taken. ``--profile FILE`` saves the
+cProfile statistics of one more session's build by `build` to FILE."""
 
 from __future__ import annotations
 
@@ -531,33 +532,42 @@ def arrival_benchmarks(
     return lines
 
 
-def build_benchmarks() -> list[str]:
+def build_benchmarks(profile: str | None = None) -> list[str]:
     """Markdown lines: one session's server time, phase by phase, against the bare Bokeh
-    page's (benchmarks/arrival.py `build_cost`)."""
+    page's (benchmarks/arrival.py `build_cost`); with `profile`, the cProfile statistics of
+    one more build saved there and their top entries printed."""
     from benchmarks.arrival import build_cost
 
-    phases, bare = build_cost()
+    phases, cpu, bare = build_cost(profile=profile)
     first_view = sum(t for name, t in phases.items() if name != "deferred parts")
+    first_cpu = sum(t for name, t in cpu.items() if name != "deferred parts")
     lines = [
         "## One session's build",
         "",
         "Server time of one session's page in one process, median of 3, phase by phase as",
-        "dashboard/page.py builds it; the bare Bokeh page (one slider, five plots) made and",
-        "serialized in the same run. A class arriving at once waits on this, once per student",
-        "and process.",
+        "dashboard/page.py builds it, and its CPU time (less distorted by a loaded machine);",
+        "the bare Bokeh page (one slider, five plots) made and serialized in the same run. A",
+        "class arriving at once waits on the first view, once per student and process; the",
+        "deferred parts come after every first view of the process.",
         "",
-        "| phase | time | share of the first view |",
-        "|---|---|---|",
+        "| phase | time | CPU time | share of the first view |",
+        "|---|---|---|---|",
     ]
     for name, t in phases.items():
         share = "after the first view" if name == "deferred parts" else f"{t / first_view:.0%}"
-        lines.append(f"| {name} | {t * 1e3:.0f} ms | {share} |")
+        lines.append(f"| {name} | {t * 1e3:.0f} ms | {cpu[name] * 1e3:.0f} ms | {share} |")
     lines += [
         "",
-        f"- First view (all but the deferred parts): {first_view * 1e3:.0f} ms, "
-        f"{first_view / bare:.1f}× the bare Bokeh page's {bare * 1e3:.0f} ms; {load_average()}.",
+        f"- First view (all but the deferred parts): {first_view * 1e3:.0f} ms "
+        f"({first_cpu * 1e3:.0f} ms of CPU), {first_view / bare:.1f}× the bare Bokeh page's "
+        f"{bare * 1e3:.0f} ms; {load_average()}.",
         "",
     ]
+    if profile is not None:
+        import pstats
+
+        print(f"profile of one build saved to {profile}; its top entries:")
+        pstats.Stats(profile).sort_stats("cumulative").print_stats(30)
     return lines
 
 
@@ -708,7 +718,8 @@ def main() -> None:
         lines += arrival_benchmarks(students, 2 * students, 10.0, ports)
         print("\n".join(lines[-14:]), flush=True)
     if what in ("all", "build"):
-        lines += build_benchmarks()
+        profile = sys.argv[sys.argv.index("--profile") + 1] if "--profile" in sys.argv else None
+        lines += build_benchmarks(profile)
     if what in ("all", "class"):
         lines += class_benchmarks(int(flag("students", 300)), flag("over", 60.0), 3)
     text = "\n".join(lines) + "\n"

@@ -84,12 +84,17 @@ def at_once(url: str, page: tuple, students: int) -> dict:
 BUILD_PHASES = ("template", "dashboard", "put in", "document", "deferred parts")
 
 
-def build_cost(repeats: int = 3) -> tuple[dict[str, float], float]:
+def build_cost(
+    repeats: int = 3, profile: str | None = None
+) -> tuple[dict[str, float], dict[str, float], float]:
     """Server time of one session's page, in this process [s], median of `repeats`: each
     phase of dashboard/page.py's build (the empty template sent first, the Dashboard made on
     the builder thread, put into the template, the document serialized for the browser's
-    pull, the deferred parts filled after the first view); and the bare Bokeh page's, made
-    and serialized."""
+    pull, the deferred parts filled after the first view), the same phases' CPU time (which
+    a loaded machine distorts less), and the bare Bokeh page's, made and serialized. With
+    `profile`, one more build is run under cProfile and its statistics saved to that file."""
+    import cProfile
+
     import panel as pn
     from bokeh.application import Application
     from bokeh.application.handlers import ScriptHandler
@@ -101,25 +106,33 @@ def build_cost(repeats: int = 3) -> tuple[dict[str, float], float]:
     from dashboard.board import Dashboard
     from dashboard.page import applied_at_once, connected_marks, page_template
 
-    def ours() -> list[float]:
-        doc, marks, times = Document(), connected_marks(), [time.perf_counter()]
+    def ours() -> tuple[list[float], list[float]]:
+        doc, marks = Document(), connected_marks()
+        times, cpu = [time.perf_counter()], [time.process_time()]
+
+        def phase_done() -> None:
+            times.append(time.perf_counter())
+            cpu.append(time.process_time())
+
         with set_curdoc(doc):
             with doc.models.freeze():
                 template, sidebar, main = page_template()
                 template.server_doc(doc)
-            times.append(time.perf_counter())
+            phase_done()
             board = Dashboard(link="")
-            times.append(time.perf_counter())
+            phase_done()
             with pn.io.hold(doc), applied_at_once(doc, marks), doc.models.freeze():
                 board.put_in(template, sidebar, main)
-            times.append(time.perf_counter())
+            phase_done()
             doc.to_json()
-            times.append(time.perf_counter())
+            phase_done()
             with doc.models.freeze():
                 board.deferred.fill_all()
-            times.append(time.perf_counter())
+            phase_done()
         board.release()
-        return [b - a for a, b in itertools.pairwise(times)]
+        return [b - a for a, b in itertools.pairwise(times)], [
+            b - a for a, b in itertools.pairwise(cpu)
+        ]
 
     floor = Application(ScriptHandler(filename=str(ROOT / FLOOR[0])))
 
@@ -131,5 +144,15 @@ def build_cost(repeats: int = 3) -> tuple[dict[str, float], float]:
 
     ours(), bare()  # imports and first-use caches
     runs = [ours() for _ in range(repeats)]
-    phases = {name: statistics.median(r[i] for r in runs) for i, name in enumerate(BUILD_PHASES)}
-    return phases, statistics.median(bare() for _ in range(repeats))
+    if profile is not None:
+        profiler = cProfile.Profile()
+        profiler.runcall(ours)
+        profiler.dump_stats(profile)
+
+    def medians(which: int) -> dict[str, float]:
+        return {
+            name: statistics.median(run[which][i] for run in runs)
+            for i, name in enumerate(BUILD_PHASES)
+        }
+
+    return medians(0), medians(1), statistics.median(bare() for _ in range(repeats))
