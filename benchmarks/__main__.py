@@ -1,7 +1,10 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
 ``python -m benchmarks model|penetration|drivers|browser|load|arrival|build|class``, which
 rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
-(smaller on a loaded machine; the scale used is written with the figures)."""
+(smaller on a loaded machine; the scale used is written with the figures). ``--port P`` serves
+`arrival`'s pages from port P on (the bare page, ours, the proxy, then one port per process)
+instead of ARRIVAL_PORTS, for a machine where those are taken. ``--profile FILE`` saves the
+cProfile statistics of one more session's build by `build` to FILE."""
 
 from __future__ import annotations
 
@@ -483,7 +486,13 @@ def seconds(times: dict) -> str:
     return f"first {first:.1f} s, median {median:.1f} s, last {last:.1f} s"
 
 
-def arrival_benchmarks(students: int, proxy_students: int, proxy_over: float) -> list[str]:
+ARRIVAL_PORTS = (5117, 5118, 8092, 5123)
+"""Ports of the arrival benchmark: the bare Bokeh page, ours, the proxy, its first process."""
+
+
+def arrival_benchmarks(
+    students: int, proxy_students: int, proxy_over: float, ports=ARRIVAL_PORTS
+) -> list[str]:
     """Markdown lines: a class arriving at once on one process, against the bare Bokeh page
     in the same run; then arriving through the proxy (benchmarks/arrival.py)."""
     from benchmarks.arrival import DASHBOARD, FLOOR, at_once
@@ -491,13 +500,14 @@ def arrival_benchmarks(students: int, proxy_students: int, proxy_over: float) ->
     from benchmarks.classroom import Deployment, run_arrival
 
     rows, loads = {}, []
-    for name, page, port in ((BOKEH_FLOOR, FLOOR, 5117), (OURS, DASHBOARD, 5118)):
+    floor_port, our_port, proxy_port, backend_port = ports
+    for name, page, port in ((BOKEH_FLOOR, FLOOR, floor_port), (OURS, DASHBOARD, our_port)):
         with served(page[0], port=port) as (url, process, _):
             wait_for_http(url, process)  # one session first: the server's imports are done
             rows[name] = at_once(url, page, students)
             loads.append(load_average())
     floor, ours = rows[BOKEH_FLOOR]["working"]["last"], rows[OURS]["working"]["last"]
-    deployment = Deployment(os.cpu_count() or 1, port=8092, backend_port=5123)
+    deployment = Deployment(os.cpu_count() or 1, port=proxy_port, backend_port=backend_port)
     try:
         proxied = run_arrival(deployment, proxy_students, proxy_over)
     finally:
@@ -532,33 +542,42 @@ def arrival_benchmarks(students: int, proxy_students: int, proxy_over: float) ->
     return lines
 
 
-def build_benchmarks() -> list[str]:
+def build_benchmarks(profile: str | None = None) -> list[str]:
     """Markdown lines: one session's server time, phase by phase, against the bare Bokeh
-    page's (benchmarks/arrival.py `build_cost`)."""
+    page's (benchmarks/arrival.py `build_cost`); with `profile`, the cProfile statistics of
+    one more build saved there and their top entries printed."""
     from benchmarks.arrival import build_cost
 
-    phases, bare = build_cost()
+    phases, cpu, bare = build_cost(profile=profile)
     first_view = sum(t for name, t in phases.items() if name != "deferred parts")
+    first_cpu = sum(t for name, t in cpu.items() if name != "deferred parts")
     lines = [
         "## One session's build",
         "",
         "Server time of one session's page in one process, median of 3, phase by phase as",
-        "dashboard/page.py builds it; the bare Bokeh page (one slider, five plots) made and",
-        "serialized in the same run. A class arriving at once waits on this, once per student",
-        "and process.",
+        "dashboard/page.py builds it, and its CPU time (less distorted by a loaded machine);",
+        "the bare Bokeh page (one slider, five plots) made and serialized in the same run. A",
+        "class arriving at once waits on the first view, once per student and process; the",
+        "deferred parts come after every first view of the process.",
         "",
-        "| phase | time | share of the first view |",
-        "|---|---|---|",
+        "| phase | time | CPU time | share of the first view |",
+        "|---|---|---|---|",
     ]
     for name, t in phases.items():
         share = "after the first view" if name == "deferred parts" else f"{t / first_view:.0%}"
-        lines.append(f"| {name} | {t * 1e3:.0f} ms | {share} |")
+        lines.append(f"| {name} | {t * 1e3:.0f} ms | {cpu[name] * 1e3:.0f} ms | {share} |")
     lines += [
         "",
-        f"- First view (all but the deferred parts): {first_view * 1e3:.0f} ms, "
-        f"{first_view / bare:.1f}× the bare Bokeh page's {bare * 1e3:.0f} ms; {load_average()}.",
+        f"- First view (all but the deferred parts): {first_view * 1e3:.0f} ms "
+        f"({first_cpu * 1e3:.0f} ms of CPU), {first_view / bare:.1f}× the bare Bokeh page's "
+        f"{bare * 1e3:.0f} ms; {load_average()}.",
         "",
     ]
+    if profile is not None:
+        import pstats
+
+        print(f"profile of one build saved to {profile}; its top entries:")
+        pstats.Stats(profile).sort_stats("cumulative").print_stats(30)
     return lines
 
 
@@ -704,10 +723,13 @@ def main() -> None:
         lines += load_benchmarks(sessions=50, changes=20)
     if what in ("all", "arrival"):
         students = int(flag("students", 30))  # on one process; twice as many through the proxy
-        lines += arrival_benchmarks(students, 2 * students, 10.0)
+        first = int(flag("port", 0))
+        ports = tuple(range(first, first + 4)) if first else ARRIVAL_PORTS
+        lines += arrival_benchmarks(students, 2 * students, 10.0, ports)
         print("\n".join(lines[-14:]), flush=True)
     if what in ("all", "build"):
-        lines += build_benchmarks()
+        profile = sys.argv[sys.argv.index("--profile") + 1] if "--profile" in sys.argv else None
+        lines += build_benchmarks(profile)
     if what in ("all", "class"):
         lines += class_benchmarks(int(flag("students", 300)), flag("over", 60.0), 3)
     text = "\n".join(lines) + "\n"

@@ -9,8 +9,10 @@ while the browser started (docs/performance.md sets the page against one built t
 
 When a class opens the page at once, the process builds the pages one at a time, each sent as
 soon as it is in, and fills no page's deferred parts (dashboard/deferred.py) while another
-page waits to be built: pages built side by side shared the core and were all ready late,
-near the last of them.
+page's first view is pending (built, put in, or sent but not yet shown by its browser): pages
+built side by side shared the core and were all ready late, near the last of them; and
+deferred parts filled as soon as the last page was put in had kept the last students' pulls of
+their documents and first updates waiting behind everyone's deferred parts.
 
 This relies on one Panel internal, `pn.state._connected` (docs/architecture.md). Without it, or
 with PEDIMPACT_NO_INTERNALS=1 (dashboard/internals.py), the dashboard is built within the
@@ -22,12 +24,14 @@ from __future__ import annotations
 import asyncio
 import base64
 import contextlib
+import time
 from collections.abc import MutableMapping
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from urllib.parse import parse_qsl
 
 import panel as pn
+from bokeh.models import CustomJS, TextInput
 from panel.io.state import set_curdoc  # makes the document current inside a coroutine
 
 from model.shipped import ASSETS
@@ -131,6 +135,16 @@ def presenting_link(query: str) -> bool:
     return (PRESENTING_KEY, "true") in parse_qsl(query.lstrip("?"))
 
 
+def page_script(model, attribute: str, code: str) -> pn.pane.Bokeh:
+    """A hidden Bokeh widget `model` in a pane, the JavaScript `code` run in the browser
+    whenever its `attribute` changes (`cb_obj` is the widget). Bokeh's `js_on_change`, not
+    Panel's `jscallback`: one Panel jscallback in a process has Panel look through every
+    Bokeh model of a layout each time its contents change, for links to set up (a sixth of
+    a new session's build)."""
+    model.js_on_change(attribute, CustomJS(code=code))
+    return pn.pane.Bokeh(model)
+
+
 class AccessibleTemplate(pn.template.BootstrapTemplate):
     """Panel's Bootstrap template with the landmarks of dashboard/page.html: one `main`, one
     `h1` (the title), the sidebar a region named "Controls", the About box a named dialog.
@@ -152,10 +166,24 @@ BUILD_FAILED = (
 )
 LIVE_SESSIONS: set[str] = set()
 """Ids of the sessions of this server process whose page is still held."""
-BUILDING: set[str] = set()
-"""Ids of the sessions of this server process whose dashboard is not yet in their page."""
+FIRST_VIEW_PENDING: dict[str, float] = {}
+"""Ids of the sessions of this server process whose browser has not yet shown its page's
+first view, with when the page was asked for (time.monotonic(), s)."""
+FIRST_VIEW_WAIT_S = 60.0
+"""Longest time [s] a page's first view holds back the other pages' deferred parts: a browser
+that never says it has shown the page (gone, or its scripts failed) holds them no longer."""
 IDLE_WAIT_MS = 250
-"""How long a page's deferred parts wait, each time, for the other pages to be built."""
+"""How long a page's deferred parts wait, each time, for the other pages' first views."""
+
+
+def first_views_pending() -> bool:
+    """Whether a page of this process still waits for its first view (FIRST_VIEW_WAIT_S at
+    most), its deferred parts and every other page's held back meanwhile."""
+    now = time.monotonic()
+    for session, asked in list(FIRST_VIEW_PENDING.items()):
+        if now - asked > FIRST_VIEW_WAIT_S:
+            FIRST_VIEW_PENDING.pop(session, None)
+    return bool(FIRST_VIEW_PENDING)
 
 
 def page_template(
@@ -245,12 +273,11 @@ class SessionPage:
         # such as '²', so the page has none (app.py serves it with location=False)
         self._query = (context.request.query or "") if context.request else ""
         self.template, self.sidebar, self.main = page_template(presenting_link(self._query))
-        self.fixes_report = pn.widgets.TextInput(visible=False, name="pedimpact-fixes-report")
-        self.fixes_report.jscallback(placeholder=FIXES_REPORT_JS)
-        self.fixes_report.param.watch(self._fixes_missing, "value")
-        self.template.header.append(self.fixes_report)
+        self.fixes_report = TextInput(visible=False, name="pedimpact-fixes-report")
+        self.fixes_report.on_change("value", self._fixes_missing)
+        self.template.header.append(page_script(self.fixes_report, "placeholder", FIXES_REPORT_JS))
         LIVE_SESSIONS.add(self._id)
-        BUILDING.add(self._id)
+        FIRST_VIEW_PENDING[self._id] = time.monotonic()
         pn.state.on_session_destroyed(self.close)
         pn.state.onload(self.loaded)
         self._marks = connected_marks() if allowed() else None
@@ -276,7 +303,6 @@ class SessionPage:
             return self._built()
 
     def _put_in(self, dashboard) -> None:
-        BUILDING.discard(self._id)
         if dashboard is None:
             self.main.objects = [pn.pane.Alert(BUILD_FAILED, alert_type="danger")]
         else:
@@ -290,7 +316,6 @@ class SessionPage:
             if self.closed:  # the browser left while the dashboard was being built
                 if dashboard is not None:
                     dashboard.release()
-                BUILDING.discard(self._id)
                 return
             with (
                 set_curdoc(self._doc),
@@ -301,8 +326,9 @@ class SessionPage:
 
     def loaded(self) -> None:
         """The browser has shown the page: send the parts left out of its first view (while
-        no other page waits to be built), and ask it which browser fixes it could not
+        no other page waits for its first view), and ask it which browser fixes it could not
         install."""
+        FIRST_VIEW_PENDING.pop(self._id, None)
         self.fixes_report.placeholder = "report"
         if self.dashboard is not None:
             self.dashboard.show_link()
@@ -310,23 +336,23 @@ class SessionPage:
 
     def _fill_deferred(self) -> None:
         """One deferred part, then the next on a later tick, so that the other sessions'
-        updates are served in between; none while another page is being built: a class
-        opening the page at once gets every first view before any deferred part."""
+        updates are served in between; none while another page waits for its first view: a
+        class opening the page at once gets every first view before any deferred part."""
         if self.closed or self.dashboard is None:
             return
-        if BUILDING:
+        if first_views_pending():
             self._doc.add_timeout_callback(self._fill_deferred, IDLE_WAIT_MS)
         elif self.dashboard.deferred.fill_next():
             self._doc.add_next_tick_callback(self._fill_deferred)
 
-    def _fixes_missing(self, event) -> None:
-        names = " ".join(str(event.new).split())[:300]  # one line, whatever a browser sends
+    def _fixes_missing(self, _attribute, _old, new) -> None:
+        names = " ".join(str(new).split())[:300]  # one line, whatever a browser sends
         if names:
             not_installed(names, "a browser reported its BokehJS lacks them")
 
     def close(self, session_context) -> None:
         self.closed = True
-        BUILDING.discard(self._id)
+        FIRST_VIEW_PENDING.pop(self._id, None)
         if self._id in LIVE_SESSIONS:
             LIVE_SESSIONS.discard(self._id)
             if self.dashboard is not None:
