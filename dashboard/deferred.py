@@ -1,8 +1,8 @@
 """Page parts that start empty: the reconstruction tab and the collapsed cards. Their content
 is sent after the page has shown its first view, one part at a time while no other page of
 the server process waits for its first view (dashboard/page.py), or when the user opens the
-part, whichever comes first. They are a quarter of the page's models, 11 of its sliders among them, so the first
-plot shows sooner. Nothing is built twice."""
+part, whichever comes first. They are a quarter of the page's models, 11 of its sliders among
+them, so the first plot shows sooner. Nothing is built twice."""
 
 from __future__ import annotations
 
