@@ -51,12 +51,14 @@ def _data_url(script: str) -> str:
 def js_files() -> dict[str, str]:
     """`pn.extension(js_files=...)` entries: the page's scripts as data URLs (no file to
     serve, so no static route is needed); the fixes and the widgets' accessible names
-    (dashboard/access_fixes.py) only while internals are allowed (dashboard/internals.py)."""
+    (dashboard/access_fixes.py) each only while the switch leaves it on
+    (dashboard/internals.py: `browser_fixes`, `access_fixes`)."""
     files = {
         "pedimpact-link-guard": _data_url(LINK_GUARD_JS),
         "pedimpact-connection-lost": _data_url(CONNECTION_LOST_JS),
     }
-    if allowed():
+    if allowed("browser_fixes"):
         files["pedimpact-browser-fixes"] = _data_url(BROWSER_FIXES_JS)
+    if allowed("access_fixes"):
         files["pedimpact-access-fixes"] = _data_url(ACCESS_FIXES_JS)
     return files

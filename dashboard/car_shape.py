@@ -74,7 +74,7 @@ SIZE_CHECK_JS = """
 def js_files() -> dict[str, str]:
     """`pn.extension(js_files=...)` entry of the browser's upload size check (a data URL);
     none without internals (dashboard/internals.py): the server's own check remains."""
-    if not allowed():
+    if not allowed("upload_check"):
         return {}
     script = SIZE_CHECK_JS % {
         "limit": MAX_FILE_BYTES,

@@ -63,7 +63,7 @@ class LiveSlider(pn.widgets.FloatSlider):
     stale values, and without the hold each step costs 50 ms less. Panel's hold stays
     without internals (dashboard/internals.py)."""
 
-    if allowed():
+    if allowed("debounce"):
         _debounce = 0
 
 

@@ -78,7 +78,7 @@ class LeanBootstrap(Bootstrap):
     or internals off) each component keeps the whole of Bootstrap
     (tests/dashboard/test_page_document.py checks the reboot is used)."""
 
-    reboot = lean_reboot() if allowed() else None
+    reboot = lean_reboot() if allowed("lean_design") else None
     project = css_url(PROJECT_STYLE, "pedimpact")
 
     @classmethod
@@ -92,6 +92,6 @@ class LeanBootstrap(Bootstrap):
         return modifiers, child_modifiers
 
 
-PAGE_DESIGN = LeanBootstrap if allowed() else Bootstrap
+PAGE_DESIGN = LeanBootstrap if allowed("lean_design") else Bootstrap
 """The design of the page and of every component: Panel's Bootstrap, lean if it can be, with
 the project's stylesheet in every component; Panel's own without internals."""

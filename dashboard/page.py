@@ -126,7 +126,7 @@ class AccessibleTemplate(pn.template.BootstrapTemplate):
     _template = Path(__file__).with_name("page.html")
 
 
-PAGE_TEMPLATE = AccessibleTemplate if allowed() else pn.template.BootstrapTemplate
+PAGE_TEMPLATE = AccessibleTemplate if allowed("template") else pn.template.BootstrapTemplate
 
 
 BUILDER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="pedimpact-page")
@@ -239,8 +239,8 @@ class SessionPage:
         BUILDING.add(self._id)
         pn.state.on_session_destroyed(self.close)
         pn.state.onload(self.loaded)
-        self._marks = connected_marks() if allowed() else None
-        if allowed() and self._marks is None:
+        self._marks = connected_marks() if allowed("two_step") else None
+        if allowed("two_step") and self._marks is None:
             not_installed("the two-step page", "this Panel has no pn.state._connected")
         if self._marks is None:
             self._put_in(self._built())

@@ -4,6 +4,7 @@ noticed, said in the server's log, and the page falls back to public Panel."""
 from __future__ import annotations
 
 import logging
+from pathlib import Path
 
 import panel as pn
 import pytest
@@ -22,15 +23,43 @@ def fresh_log(monkeypatch, caplog):
 
 
 @pytest.mark.parametrize(
-    ("value", "allowed"),
-    [(None, True), ("", True), ("0", True), ("1", False), ("true", False), (" YES ", False)],
+    ("value", "off"),
+    [
+        (None, set()),
+        ("", set()),
+        ("0", set()),
+        ("1", set(internals.NAMES)),
+        ("true", set(internals.NAMES)),
+        (" YES ", set(internals.NAMES)),
+        ("debounce", {"debounce"}),
+        (" Lean_Design , two_step,", {"lean_design", "two_step"}),
+    ],
 )
-def test_the_switch_turns_the_internals_off(monkeypatch, value, allowed):
+def test_the_switch_turns_all_or_the_named_internals_off(monkeypatch, value, off):
     if value is None:
         monkeypatch.delenv(internals.SWITCH, raising=False)
     else:
         monkeypatch.setenv(internals.SWITCH, value)
-    assert internals.allowed() is allowed
+    assert {name for name in internals.NAMES if not internals.allowed(name)} == off
+
+
+def test_a_name_the_switch_does_not_know_is_said_and_turns_nothing_off(monkeypatch, fresh_log):
+    monkeypatch.setenv(internals.SWITCH, "debounce,no_such_fix")
+    assert internals.switched_off() == {"debounce"}
+    internals.switched_off()
+    assert fresh_log.text.count("names no internal 'no_such_fix'") == 1
+
+
+def test_the_page_asks_only_for_names_the_switch_knows():
+    with pytest.raises(ValueError, match="no internal named"):
+        internals.allowed("debounce_typo")
+
+
+def test_each_name_is_a_row_of_the_internals_table():
+    table = (Path(__file__).parents[2] / "docs" / "architecture.md").read_text(encoding="utf-8")
+    rows = [line for line in table.splitlines() if line.startswith("| ") and "`" in line]
+    named = [name for name in internals.NAMES if any(f"| `{name}` |" in row for row in rows)]
+    assert named == list(internals.NAMES)
 
 
 def test_the_two_step_page_needs_panels_connected_map(monkeypatch):
