@@ -1,7 +1,8 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|penetration|drivers|browser|load|arrival|build|class``, which
-rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
-(smaller on a loaded machine; the scale used is written with the figures)."""
+``python -m benchmarks model|penetration|drivers|browser|internals|load|arrival|build|class``,
+which rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
+(smaller on a loaded machine; the scale used is written with the figures); ``--steps N`` and
+``--rounds N`` the slider steps and rounds of `internals`."""
 
 from __future__ import annotations
 
@@ -690,6 +691,11 @@ def main() -> None:
     if what in ("all", "browser"):
         lines += browser_benchmarks(steps=50)
         print("\n".join(lines[-14:]), flush=True)
+    if what in ("all", "internals"):
+        from benchmarks.internals import internals_benchmarks
+
+        lines += internals_benchmarks(int(flag("steps", 20)), int(flag("rounds", 2)))
+        print("\n".join(lines[-16:]), flush=True)
     if what in ("all", "load"):
         lines += load_benchmarks(sessions=50, changes=20)
     if what in ("all", "arrival"):
@@ -708,6 +714,7 @@ def main() -> None:
         "penetration",
         "drivers",
         "browser",
+        "internals",
         "load",
         "arrival",
         "build",

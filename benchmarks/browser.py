@@ -99,7 +99,8 @@ def served(app: str, *extra: str, env: dict[str, str] | None = None, port: int |
         "--port", str(port), "--allow-websocket-origin", f"127.0.0.1:{port}",
         "--auth-module", "dashboard/serve_guard.py", *extra,
     ]  # fmt: skip
-    log = open(LOGS / f"bench-{'-'.join([name, *(env or {})])}.log", "w")  # noqa: SIM115
+    setting = [f"{key}-{value}" for key, value in (env or {}).items()]
+    log = open(LOGS / f"bench-{'-'.join([name, *setting])}.log", "w")  # noqa: SIM115
     started = time.monotonic()
     process = subprocess.Popen(
         command,
