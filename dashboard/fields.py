@@ -4,22 +4,22 @@ Panel's FloatInput and IntInput are browser number inputs: the browser drops the
 it does not expect ("3.5" reaches an IntInput as 35, "1e20" as 120) and a value outside the
 bounds is replaced without a word. A `NumberField` is a plain text box instead: its text is
 either a valid value (or blank, where blank is allowed) or it is ignored, and one line beside
-the box says why."""
+the box says why. Every number box of the page is one, read by `NumberRule.parse` through
+model/numbers.py (no "1_0" for 10, as Python's float would take)."""
 
 from __future__ import annotations
 
 import html
 import math
-import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import panel as pn
 
+from model.numbers import plain_int, typed_float
+
 from .style import MARKER
 
-WHOLE = re.compile(r"\+?\d+")
-"""A whole number as typed: digits only (no sign, point or exponent)."""
 SHOWN_CHARACTERS = 24
 """Longest text repeated in a note (a pasted paragraph is cut short)."""
 
@@ -47,12 +47,13 @@ class NumberRule:
         shown = typed if len(typed) <= SHOWN_CHARACTERS else typed[:SHOWN_CHARACTERS] + "…"
         number = typed.replace("−", "-")  # a typographic minus counts as one
         if self.whole:
-            if not WHOLE.fullmatch(number):
-                raise ValueError(f"{self.label} {shown} ignored: {self.expected()}")
-            value = int(number)
+            try:
+                value = plain_int(number)
+            except ValueError:
+                raise ValueError(f"{self.label} {shown} ignored: {self.expected()}") from None
         else:
             try:
-                value = float(number)
+                value = typed_float(number)
             except ValueError:
                 raise ValueError(f"{self.label} “{shown}” ignored: not a number") from None
             if not math.isfinite(value):

@@ -11,12 +11,12 @@ number rounded to its widget's step, so the address bar never shows `10.14780800
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 from urllib.parse import parse_qsl, urlencode
 
 from model import ImpactModel
 from model.impact_model import INPUT_UNITS, Quantity
+from model.numbers import plain_float
 from model.presets import car_presets, preset_inputs
 from model.sensitivity import SENSITIVITY_OUTPUTS
 
@@ -36,8 +36,6 @@ MAX_VALUE_CHARS = 40
 """A longer value is refused unread: no setting needs more (the longest car name is 28)."""
 SHOWN_CHARS = 24
 """How much of a rejected value the page repeats."""
-NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d{1,3})?")
-"""A plain decimal number: no `1_0`, `nan`, `inf`, `0x10` or other digits than 0-9."""
 SPEED_DECIMALS = 3
 """The impact speed is kept in m/s in the link, to 1 mm/s: enough for a step of 0.1 in any
 display unit to come back as the same step."""
@@ -78,9 +76,10 @@ def _shown(key: str, value: str) -> str:
 
 def _number(text: str, low: float, high: float, unit: str) -> float:
     """The number in `text` between `low` and `high`; ValueError with the reason."""
-    if not NUMBER.fullmatch(text):
-        raise ValueError("not a number")
-    value = float(text)
+    try:
+        value = plain_float(text)
+    except ValueError:
+        raise ValueError("not a number") from None
     if not math.isfinite(value):
         raise ValueError("not a finite number")
     if not low <= value <= high:

@@ -19,6 +19,7 @@ import param
 
 from .export import curves_to_csv, sweep_to_csv, to_json_value
 from .impact_model import INPUT_UNITS, ImpactModel, Quantity, check_speeds
+from .numbers import plain_int, typed_float
 from .profile import REGIONS, ProfileError
 from .profile_io import load_profile, shipped_profiles, shown
 from .reconstruct import (
@@ -48,7 +49,7 @@ class _Parser(argparse.ArgumentParser):
 
 def _finite_float(text: str) -> float:
     try:
-        value = float(text)
+        value = typed_float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{shown(text)} is not a number") from None
     if not math.isfinite(value):
@@ -63,7 +64,7 @@ def parse_numbers(text: str, what: str = "speeds", unit: str = "m/s") -> list | 
     shape = f"{shown(text)} is not A:B:STEP (with B >= A, STEP > 0) or a comma list of {what}"
     ranged = ":" in text
     try:
-        values = [float(part) for part in text.split(":" if ranged else ",")]
+        values = [typed_float(part) for part in text.split(":" if ranged else ",")]
     except ValueError:
         raise argparse.ArgumentTypeError(f"{shape} in {unit}") from None
     if not all(math.isfinite(value) for value in values):
@@ -130,7 +131,8 @@ def _add_input_flags(parser: argparse.ArgumentParser) -> None:
             group.add_argument(
                 flag,
                 dest=name,
-                choices=parameter.objects,
+                type=_one_of(parameter.objects, f"one of {', '.join(parameter.objects)}"),
+                choices=parameter.objects,  # listed in --help; _one_of refuses first, briefly
                 help=f"{doc}; default {parameter.default}",
             )
         elif isinstance(parameter, param.Boolean):
@@ -202,18 +204,18 @@ def model_inputs(args: argparse.Namespace) -> dict:
 def _range(text: str) -> tuple[float, float]:
     """'LOW:HIGH' as two finite numbers with LOW ≤ HIGH."""
     try:
-        low, high = (float(part) for part in text.split(":"))
+        low, high = (typed_float(part) for part in text.split(":"))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not LOW:HIGH") from None
+        raise argparse.ArgumentTypeError(f"{shown(text)} is not LOW:HIGH") from None
     if not (math.isfinite(low) and math.isfinite(high) and low <= high):
-        raise argparse.ArgumentTypeError(f"{text!r} is not LOW:HIGH with LOW <= HIGH")
+        raise argparse.ArgumentTypeError(f"{shown(text)} is not LOW:HIGH with LOW <= HIGH")
     return low, high
 
 
 def _positive_float(text: str) -> float:
     value = _finite_float(text)
     if not value > 0:
-        raise argparse.ArgumentTypeError(f"{text!r} must be greater than 0")
+        raise argparse.ArgumentTypeError(f"{shown(text)} must be greater than 0")
     return value
 
 
@@ -222,13 +224,13 @@ def _whole_number(low: int, high: int | None = None):
 
     def parse(text: str) -> int:
         try:
-            value = int(text)
+            value = plain_int(text.strip())
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+            raise argparse.ArgumentTypeError(f"{shown(text)} is not a whole number") from None
         if high is not None and not low <= value <= high:
-            raise argparse.ArgumentTypeError(f"{text!r} must be from {low} to {high}")
+            raise argparse.ArgumentTypeError(f"{shown(text)} must be from {low} to {high}")
         if value < low:
-            raise argparse.ArgumentTypeError(f"{text!r} must be {low} or more")
+            raise argparse.ArgumentTypeError(f"{shown(text)} must be {low} or more")
         return value
 
     return parse
@@ -259,6 +261,7 @@ def add_reconstruct_command(subparsers) -> argparse.ArgumentParser:
     )
     evidence.add_argument(
         "--region",
+        type=_one_of(REGIONS, f"a region, one of {', '.join(REGIONS)}"),
         choices=REGIONS,
         help="the region of the car the head struck (needs --profile)",
     )

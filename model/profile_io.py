@@ -16,6 +16,7 @@ from pathlib import Path
 
 from .export import csv_safe
 from .impact_model import check_profile
+from .numbers import PLAIN_NUMBER, spells_non_finite
 from .profile import REGIONS, CarProfile, ProfileError
 from .shipped import PROFILES
 from .wheels import Wheels
@@ -24,8 +25,6 @@ MAX_FILE_BYTES = 64 * 1024
 """Largest profile file accepted [bytes]."""
 
 
-_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", re.ASCII)
-"""A coordinate as CSV text: plain decimal digits, optional sign and exponent."""
 MAX_DIGITS = 30
 """Longest coordinate accepted, in characters (a metre needs far fewer)."""
 MAX_NESTING = 4
@@ -54,9 +53,9 @@ def _text(data: bytes | str) -> str:
 def _coordinate(text: str, where: str) -> float:
     """A CSV cell as a coordinate [m]; ProfileError saying `where` it is unless it is a plain
     decimal number."""
-    if text.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+    if spells_non_finite(text):
         raise ProfileError(f"{where} is not a finite number: {shown(text)}")
-    if len(text) > MAX_DIGITS or not _NUMBER.fullmatch(text):
+    if len(text) > MAX_DIGITS or not PLAIN_NUMBER.fullmatch(text):
         raise ProfileError(f"{where} is not a number in metres: {shown(text)}")
     return float(text)
 
@@ -80,7 +79,7 @@ def profile_from_csv(data: bytes | str, name: str = "Uploaded profile") -> CarPr
         for row in parsed
         if row and any(cell.strip() for cell in row) and not row[0].lstrip().startswith("#")
     ]
-    if rows and not _NUMBER.fullmatch(rows[0][0]):
+    if rows and not PLAIN_NUMBER.fullmatch(rows[0][0]):
         rows = rows[1:]  # header
     if not rows:
         raise ProfileError("the CSV file has no data rows (x, y in metres)")

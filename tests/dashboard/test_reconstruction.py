@@ -121,9 +121,14 @@ def test_region_alone_is_evidence_on_a_car_profile(board):
         ("C_h", "−10", "C_h −10 ignored: must be between 0 and 3 m"),
         ("C_h", "20", "C_h 20 ignored: must be between 0 and 3 m"),
         ("C_h", "0,8", "C_h “0,8” ignored: not a number"),
+        ("C_h", "1_0", "C_h “1_0” ignored: not a number"),  # Python's float takes it as 10
+        ("wrap_distance", "0_5", "WAD “0_5” ignored: not a number"),
+        ("tolerance", "0.0_5", "Tolerance “0.0_5” ignored: not a number"),
         ("tolerance", "", "Tolerance is needed: must be between 0.001 and 1 m"),
         ("seed", "3.5", "Seed 3.5 ignored: must be a whole number, 0 or more"),
         ("seed", "1e20", "Seed 1e20 ignored: must be a whole number, 0 or more"),
+        ("seed", "1_0", "Seed 1_0 ignored: must be a whole number, 0 or more"),
+        ("seed", "٥", "Seed ٥ ignored: must be a whole number, 0 or more"),  # int() takes it
     ],
 )
 def test_a_number_not_valid_is_said_beside_its_box_and_nothing_runs_on_it(board, name, text, said):

@@ -12,11 +12,8 @@ import pytest
 from model import ImpactModel
 from model.export import CURVE_COLUMNS
 
-
-def run(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "model", *args], capture_output=True, text=True, check=False
-    )
+from .cli_runs import run_cli as run
+from .test_fuzz import run_main
 
 
 def test_solve_json_matches_the_python_api():
@@ -65,7 +62,7 @@ def test_curves_json():
     [
         (["solve", "--car-mass", "-5"], "--car-mass must be from 300 to 5000 kg"),
         (["solve", "--bonnet-angle", "95"], "--bonnet-angle must be from 0 to 60 deg"),
-        (["solve", "--orientation", "sidee"], "invalid choice: 'sidee'"),
+        (["solve", "--orientation", "sidee"], "'sidee' is not one of side, front"),
         (["solve", "--impact-speed", "fast"], "'fast' is not a number"),
         (["solve", "--impact-speed", "nan"], "not a finite number"),
         (["curves", "--speeds", "9:2:1"], "is not A:B:STEP"),
@@ -136,3 +133,53 @@ def test_help_lists_every_input_with_unit_and_default():
         if name != "name":
             assert "--" + name.replace("_", "-") in text
     assert "300 to 5000 kg, default 1100" in text
+
+
+def value_flags():
+    """(command, flag) of every option of every command that takes a value."""
+    import argparse
+
+    from model.cli import build_parser
+
+    commands = next(
+        action
+        for action in build_parser()._actions
+        if isinstance(action, argparse._SubParsersAction)
+    )
+    return [
+        (command, action.option_strings[0])
+        for command, parser in commands.choices.items()
+        for action in parser._actions
+        if action.option_strings and action.nargs != 0
+    ]
+
+
+@pytest.mark.parametrize(("command", "flag"), value_flags())
+def test_every_flag_refuses_a_3000_character_value_in_one_short_line(command, flag):
+    """A choice flag (--orientation, --region …) echoed the whole value back: 3,100 characters
+    in one error line."""
+    status, out, err = run_main([command, flag, "x1_0" * 750])
+    assert status == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1
+    assert len(err) < 300, err[:300]
+
+
+@pytest.mark.parametrize(
+    ("args", "says"),
+    [
+        (["solve", "--car-mass", "1_000"], "'1_000' is not a number"),
+        (["curves", "--speeds", "5,1_0"], "is not A:B:STEP"),
+        (["reconstruct", "--wrap-distance", "2", "--samples", "1_0"], "is not a whole number"),
+        (["reconstruct", "--wrap-distance", "2", "--speed-range", "1_0:20"], "is not LOW:HIGH"),
+    ],
+)
+def test_an_underscore_in_a_number_is_refused(args, says):
+    """Python's float and int take "1_000" as 1000; the command line does not."""
+    done = run(*args)
+    assert done.returncode == 2 and says in done.stderr
+
+
+def test_numbers_with_spaces_after_the_commas_are_still_read():
+    done = run("curves", "--speeds", "5, 10", "--json")
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["impact_speed"] == [5.0, 10.0]

@@ -1,9 +1,6 @@
 """Outlines that are a car: behind P0 the outline runs rearwards; the bumper ahead of it may
 take any shape that does not cross the rest. One rule, in CarProfile, for every reader."""
 
-import subprocess
-import sys
-
 import numpy as np
 import pytest
 from hypothesis import given
@@ -11,6 +8,8 @@ from hypothesis import strategies as st
 
 from model.profile import CarProfile, ProfileError
 from model.profile_io import read_profile, shipped_profiles
+
+from .cli_runs import refused_in_one_line
 
 FOLDED = "0,0.7\n1,1.2\n0.5,0.5\n1.5,1.0\n"
 """Folded back at its third point, drawn self-overlapping before the rule."""
@@ -50,14 +49,7 @@ def test_the_shipped_profiles_run_rearwards():
 def test_the_cli_refuses_the_folded_outline_in_one_line(tmp_path):
     path = tmp_path / "folded.csv"
     path.write_text(FOLDED)
-    done = subprocess.run(
-        [sys.executable, "-m", "model", "solve", "--profile", str(path)],
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
-    assert done.returncode == 2
-    assert done.stderr.count("\n") == 1 and "point 3 (0.5, 0.5 m)" in done.stderr
+    assert "point 3 (0.5, 0.5 m)" in refused_in_one_line("solve", "--profile", str(path))
 
 
 def _as_json(text: str) -> str:

@@ -3,8 +3,6 @@
 import csv
 import json
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +22,8 @@ from model.profile_io import (
     shipped_profiles,
 )
 from model.solution import STATUSES
+
+from .cli_runs import run_cli
 
 
 @pytest.mark.parametrize("name", sorted(shipped_profiles()))
@@ -70,12 +70,6 @@ def test_malformed_files_give_one_clear_line(filename, data, message):
     with pytest.raises(ProfileError, match=message) as error:
         read_profile(data, filename)
     assert "\n" not in str(error.value)
-
-
-def run_cli(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "model", *args], capture_output=True, text=True, timeout=60
-    )
 
 
 def test_cli_solves_on_a_shipped_profile_and_a_file(tmp_path):

@@ -1,8 +1,6 @@
 """Wheels under a car's outline (model/wheels.py) and a profile's own wheels in its JSON."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -13,6 +11,8 @@ from model.presets import car_presets
 from model.profile import CarProfile, ProfileError
 from model.profile_io import profile_to_json, read_profile, shipped_profiles
 from model.wheels import Wheels, room
+
+from .cli_runs import refused_in_one_line
 
 
 def circle(x, y, radius, count=3600):
@@ -132,11 +132,6 @@ def test_good_wheel_fields_are_taken():
 def test_the_cli_refuses_a_profile_with_bad_wheels_in_one_line(tmp_path):
     path = tmp_path / "car.json"
     path.write_text(json.dumps(CAR | {"wheel_centres": [[0.8, 0.6]], "wheel_radius": 0.3}))
-    done = subprocess.run(
-        [sys.executable, "-m", "model", "solve", "--profile", str(path)],
-        capture_output=True,
-        text=True,
-        timeout=60,
+    assert "wheel 1 (centre x = 0.8 m) sticks" in refused_in_one_line(
+        "solve", "--profile", str(path)
     )
-    assert done.returncode == 2
-    assert done.stderr.count("\n") == 1 and "wheel 1 (centre x = 0.8 m) sticks" in done.stderr
