@@ -1,33 +1,24 @@
 """Side view in the car's frame and the stick-figure animation, played in the browser.
 
 The server computes every frame (body segments, head, c.g., clock) when an input changes
-and sends them as compact binary arrays (`frames`, `poses`). The browser copies frame i into
-the display sources in place and emits their change signal, and moves the frame slider,
-which is not synced to the server: nothing is sent back to the server while the animation
-plays, or when it is paused or scrubbed.
+and sends them as compact binary arrays (`frames`, `poses`). The browser's player
+(dashboard/playback.py) copies frame i into the display sources in place and emits their
+change signal: nothing is sent back to the server while the animation plays, or when it is
+paused or scrubbed.
 """
 
 from __future__ import annotations
 
-import base64
-from pathlib import Path
-
 import numpy as np
-from bokeh.layouts import column, row
 from bokeh.models import (
-    Button,
     Circle,
     ColumnDataSource,
-    CustomJS,
     DataRange1d,
     HSpan,
     Line,
     MultiLine,
     Patch,
     Scatter,
-    Select,
-    Slider,
-    Toggle,
 )
 from bokeh.plotting import figure
 
@@ -44,8 +35,7 @@ from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
 from .car_drawing import profile_car, secant_car
-from .design import PROJECT_STYLE
-from .page import PHONE_WRAP_CSS
+from .playback import PLAY_SECONDS, Player
 from .sources import replace_data
 from .style import (
     CAR_FILL,
@@ -62,9 +52,6 @@ from .style import (
 
 FRAMES = 121
 """Frames per flight; played over PLAY_SECONDS whatever the flight time (slow motion)."""
-PLAY_SECONDS = 2.0
-PLAY_SPEEDS = (0.25, 0.5, 1.0, 2.0)
-"""Playback speeds offered, as multiples of a playback over PLAY_SECONDS."""
 X_RANGE, Y_RANGE = (-1.3, 3.7), (-0.35, 2.45)
 """Metres the side view shows at least; Bokeh widens one of them to the frame's aspect
 (match_aspect), so that both axes keep the same scale and a circle stays round. Below the
@@ -86,23 +73,6 @@ PIN_NUMBER_GAP = 14
 
 SEGMENT_POINTS = 10
 """Body segment end points per pose: legs, torso and arms, 5 segments of 2 points."""
-
-SPEED_LABEL_CSS = (
-    "label { position: absolute; width: 1px; height: 1px; overflow: hidden;"
-    " clip-path: inset(50%); white-space: nowrap; }"
-)
-"""The playback speed's label, kept for screen readers but not drawn: a visible one would
-make the playback's controls taller, and the plots below lower, at 1366 × 768."""
-PLAY_JS = Path(__file__).with_name("playback.js").read_text(encoding="utf-8")
-"""The playback code of the Play, Pause and frame slider callbacks (dashboard/playback.js)."""
-SPACE_KEY_JS = Path(__file__).with_name("space_key.js").read_text(encoding="utf-8")
-"""Space toggles Play and Pause (dashboard/space_key.js), a page script."""
-
-
-def js_files() -> dict[str, str]:
-    """`pn.extension(js_files=...)` entry of the Space key's script (a data URL)."""
-    encoded = base64.b64encode(SPACE_KEY_JS.encode()).decode()
-    return {"pedimpact-space-key": f"data:text/javascript;base64,{encoded}"}
 
 
 def body_points(path: Trajectory, bonnet_height: float) -> tuple[dict, dict]:
@@ -143,7 +113,8 @@ def body_points(path: Trajectory, bonnet_height: float) -> tuple[dict, dict]:
 
 
 def frame_data(frames: dict, poses: dict, i: int) -> dict[str, dict]:
-    """What frame i shows, per display source: the Python twin of PLAY_JS's show(i)."""
+    """What frame i shows, per display source: the Python twin of dashboard/playback.js's
+    show(i)."""
     k = SEGMENT_POINTS
 
     def segments(values):
@@ -222,7 +193,7 @@ def region_lines(points: np.ndarray, segments, struck: str) -> dict:
 
 
 class SideView:
-    """The animated side view with Play, Pause and a scrub slider (all browser-side)."""
+    """The animated side view and its player (dashboard/playback.py, all browser-side)."""
 
     def __init__(self):
         self.frames = ColumnDataSource(data={}, name="frames")
@@ -255,76 +226,12 @@ class SideView:
             name="pinned-heads",
         )
         self.figure = self._figure()
-        self.slider = Slider(
-            start=0,
-            end=FRAMES - 1,
-            value=FRAMES - 1,
-            step=1,
-            title="Frame",
-            sizing_mode="stretch_width",
-            name="frame-slider",
-            syncable=False,  # moved by the playback in the browser; the server never reads it
+        self.player = Player(
+            self.frames,
+            self.poses,
+            {name: getattr(self, name) for name in ("body", "head", "cg", "trace", "clock")},
+            FRAMES - 1,
         )
-        self.play = Button(label="▶ Play", button_type="primary", name="play")
-        self.pause = Button(label="❚❚ Pause", name="pause")
-        self.back = Button(label="◀ 1", name="frame-back")
-        self.forward = Button(label="1 ▶", name="frame-forward")
-        # browser-only settings of the playback: the server never reads them
-        self.loop = Toggle(label="⟳ Loop", name="loop", syncable=False, align="end")
-        self.speed = Select(
-            options=[(f"{speed:g}", f"{speed:g}×") for speed in PLAY_SPEEDS],
-            value="1",
-            title="Playback speed",  # its accessible name, its label hidden (SPEED_LABEL_CSS)
-            width=72,
-            name="playback-speed",
-            syncable=False,
-            align="end",
-        )
-        for widget, mode in ((self.play, "play"), (self.pause, "pause")):
-            widget.js_on_event("button_click", self._callback(mode))
-        for widget, step in ((self.back, -1), (self.forward, 1)):
-            widget.js_on_event("button_click", self._callback("step", step))
-        self.slider.js_on_change("value", self._callback("scrub"))
-        self.speed.js_on_change("value", self._callback("speed"))
-        self.frames.js_on_change("data", self._callback("frames"))
-        # Bokeh's own widgets, outside Panel's design: the project's stylesheet gives them its
-        # colours (Play's contrast) and focus ring
-        for widget in (
-            self.play,
-            self.pause,
-            self.back,
-            self.forward,
-            self.loop,
-            self.speed,
-            self.slider,
-        ):
-            widget.stylesheets = [PROJECT_STYLE]
-        self.speed.stylesheets = [PROJECT_STYLE, SPEED_LABEL_CSS]
-        # the loop and speed beside the slider: the column is no taller than with the slider
-        # alone, and the plots below keep their height at 1366 × 768
-        self.controls = column(
-            row(self.play, self.pause, self.back, self.forward, stylesheets=[PHONE_WRAP_CSS]),
-            row(self.loop, self.speed, self.slider, sizing_mode="stretch_width"),
-            sizing_mode="stretch_width",
-        )
-
-    def _callback(self, mode: str, step: int = 0) -> CustomJS:
-        args = {
-            "frames": self.frames,
-            "poses": self.poses,
-            "body": self.body,
-            "head": self.head,
-            "cg": self.cg,
-            "trace": self.trace,
-            "clock": self.clock,
-            "slider": self.slider,
-            "loop": self.loop,
-            "speed": self.speed,
-            "mode": mode,
-            "step": step,
-            "duration_ms": PLAY_SECONDS * 1000,
-        }
-        return CustomJS(args=args, code=PLAY_JS)
 
     def _figure(self):
         width = FRAME_SIZE[0] + BORDERS["left"] + BORDERS["right"]
@@ -490,7 +397,7 @@ class SideView:
         }
         for name, data in everything.items():
             replace_data(getattr(self, name), data)
-        self.slider.update(end=last if last > 0 else 1, value=last)
+        self.player.at_last(last)
         self._contact_pose = {
             "body": shown["body"],
             "head": {name: shown["head"][name][0] for name in ("x", "y", "radius")},

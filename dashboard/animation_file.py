@@ -16,7 +16,6 @@ from model.trajectory import Trajectory
 from .animation import (
     FRAME_SIZE,
     FRAMES,
-    PLAY_SECONDS,
     SEGMENT_POINTS,
     X_RANGE,
     Y_RANGE,
@@ -25,6 +24,7 @@ from .animation import (
     secant_reach,
     slowness,
 )
+from .playback import PLAY_SECONDS
 from .style import CAR_FILL, CURRENT, OKABE_ITO
 
 SCALE = 2

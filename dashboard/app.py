@@ -13,7 +13,7 @@ os.environ.setdefault("BOKEH_VALIDATE_DOC", "false")
 import panel as pn
 from panel.io.location import Location
 
-from dashboard import animation, car_shape, page
+from dashboard import car_shape, page, playback
 from dashboard.browser_fixes import js_files
 from dashboard.design import PAGE_DESIGN
 from dashboard.page import SessionPage
@@ -23,7 +23,7 @@ pn.extension(
     js_files={
         **js_files(),
         **car_shape.js_files(),
-        **animation.js_files(),
+        **playback.js_files(),
         **page.js_files(),
     },
 )

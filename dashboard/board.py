@@ -712,7 +712,7 @@ class Dashboard(param.Parameterized):
         # leaves the plots where they are.
         self.alert.styles = ALERT_OVER_READOUT
         self.readout_column = pn.Column(
-            pn.pane.Bokeh(self.side_view.controls, sizing_mode="stretch_width"),
+            pn.pane.Bokeh(self.side_view.player.controls, sizing_mode="stretch_width"),
             self.readout,
             self.alert,
             styles={"position": "relative", "overflow-y": "auto"},

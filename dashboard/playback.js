@@ -1,4 +1,4 @@
-// Playback of the side view in the browser (dashboard/animation.py, SideView): a CustomJS
+// Playback of the side view in the browser (dashboard/playback.py, Player): a CustomJS
 // body with args frames, poses, body, head, cg, trace, clock, slider, loop, speed (the Select
 // of the playback speed), mode, step and duration_ms. Frame i of `frames`/`poses` is copied into the display sources;
 // nothing is sent to the server (the frame slider, loop and speed are not synced).

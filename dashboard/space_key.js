@@ -1,4 +1,4 @@
-// Space toggles the side view's Play and Pause (dashboard/animation.py, SideView) when no
+// Space toggles the side view's Play and Pause (dashboard/playback.py, Player) when no
 // text field, slider or other button than the playback's own has the keyboard focus: it runs
 // the buttons' own browser callbacks (dashboard/playback.js), so nothing is sent to the
 // server. A playback button keeps the focus after a click, and Space must then pause, not

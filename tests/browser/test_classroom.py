@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from dashboard.animation import FRAME_SIZE, FRAMES, PLAY_SECONDS, PLAY_SPEEDS
+from dashboard.animation import FRAME_SIZE, FRAMES
 from dashboard.animation_file import file_frames
+from dashboard.playback import PLAY_SECONDS, PLAY_SPEEDS
 from model import ImpactModel
 
 JS_STATE = "() => window.__pedimpactModel('frames').__pedimpact || {}"
