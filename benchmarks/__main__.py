@@ -694,7 +694,8 @@ def main() -> None:
     if what in ("all", "internals"):
         from benchmarks.internals import internals_benchmarks
 
-        lines += internals_benchmarks(int(flag("steps", 20)), int(flag("rounds", 2)))
+        section = internals_benchmarks(int(flag("steps", 20)), int(flag("rounds", 2)))
+        lines += [*section[:-1], f"Machine: {load_average()} at the end of the run.", ""]
         print("\n".join(lines[-16:]), flush=True)
     if what in ("all", "load"):
         lines += load_benchmarks(sessions=50, changes=20)

@@ -88,11 +88,18 @@ def internals_benchmarks(steps: int, rounds: int) -> list[str]:
                     urls[name] = url
                     b.wait_for_http(url, process, timeout=120)  # one page built: imports done
                 for _ in range(rounds):
-                    base = measure(chrome, urls[ALL_ON], steps)
+                    base = measured(chrome, urls[ALL_ON], steps, ALL_ON)
                     runs[ALL_ON].append((base, base))
                     for name in group:
-                        runs[name].append((measure(chrome, urls[name], steps), base))
+                        runs[name].append((measured(chrome, urls[name], steps, name), base))
     return table(runs, steps, rounds)
+
+
+def measured(chrome, url: str, steps: int, name: str) -> dict:
+    """`measure`, its figures also printed at once (a run cut short keeps what it measured)."""
+    figures = measure(chrome, url, steps)
+    print(f"internals: {name}: {figures}", flush=True)
+    return figures
 
 
 def ratio(runs: list[tuple[dict, dict]], key: str) -> float:

@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from dashboard.internals import SWITCH
+from dashboard.internals import NAMES, SWITCH
 from dashboard.style import CURRENT
 
 from .conftest import ROOT, VIEWPORT, Page, free_port, served, wait_for_log
@@ -45,11 +45,13 @@ def rgb(colour: str) -> list[int]:
 @pytest.fixture(scope="module")
 def servers(tmp_path_factory):
     """Servers of the page in other set-ups, started on first use, each with its log:
-    `servers("no internals")`, `servers("no _connected")`."""
+    `servers("no internals")`, `servers("no _connected")`, `servers("no <name>")` for each
+    of dashboard/internals.py's NAMES."""
     started, stack = {}, []
     setups = {
         "no internals": ("dashboard/app.py", {SWITCH: "1"}),
         "no _connected": ("tests/browser/app_without_connected.py", {}),
+        **{f"no {name}": ("dashboard/app.py", {SWITCH: name}) for name in NAMES},
     }
 
     def start(setup: str):
@@ -120,6 +122,25 @@ def test_the_page_works_without_any_internal(browser, servers):
     finally:
         page.page.context.close()
     assert "not installed" not in log.read_text()  # nothing was tried
+    assert "could not be built" not in log.read_text()
+
+
+@pytest.mark.parametrize("name", list(NAMES))
+def test_the_page_works_with_each_internal_off_alone(browser, servers, name):
+    """`PEDIMPACT_NO_INTERNALS=<name>` turns that one off and no other: the page loads without
+    a console error, a slider step redraws, the address bar follows."""
+    url, log = servers(f"no {name}")
+    page = open_page(browser, url)
+    try:
+        installed = page.page.evaluate(JS_FIXES_INSTALLED)
+        assert installed[:3] == [name != "browser_fixes"] * 3
+        assert installed[3] is (name != "upload_check")
+        moves_and_redraws(page)
+        page.page.wait_for_function("() => location.search.includes('car_mass=')")
+        assert page.console_errors == []
+    finally:
+        page.page.context.close()
+    assert "not installed" not in log.read_text()
     assert "could not be built" not in log.read_text()
 
 
