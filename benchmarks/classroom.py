@@ -40,12 +40,19 @@ NEW_AFTER_KILL = 6
 
 class Deployment:
     """deploy/serve-class.sh with `procs` processes, nginx on `port` and the processes from
-    `backend_port` on, as an operator starts it."""
+    `backend_port` on, as an operator starts it, its output in `log` (for the benchmarks and
+    tests/deploy alike); RuntimeError if it does not start."""
 
-    def __init__(self, procs: int, port: int = PORT, backend_port: int = BACKEND_PORT):
+    def __init__(
+        self,
+        procs: int,
+        port: int = PORT,
+        backend_port: int = BACKEND_PORT,
+        log: Path | None = None,
+    ):
         self.procs, self.backend_port = procs, backend_port
         self.url = f"http://127.0.0.1:{port}/app"
-        self.log = LOGS / f"bench-class-{port}.log"
+        self.log = log or LOGS / f"bench-class-{port}.log"
         env = {
             **os.environ,
             "PROCS": str(procs),
@@ -68,32 +75,40 @@ class Deployment:
                 self.stop()
                 raise RuntimeError(f"deploy/serve-class.sh did not start:\n{self.log.read_text()}")
             time.sleep(0.3)
-        self.pids = {self.upstream(i): self._pid(backend_port + i) for i in range(procs)}
+        self.pids = {self.upstream(i): self.backend_pid(self.upstream(i)) for i in range(procs)}
         """pid of each panel process, by its upstream address ("127.0.0.1:port")."""
 
     def upstream(self, index: int) -> str:
         return f"127.0.0.1:{self.backend_port + index}"
 
-    def _pid(self, port: int) -> int:
+    def children(self) -> dict[int, str]:
+        """pid -> command line of every process the launcher started (its children)."""
         out = subprocess.run(
             ["ps", "-ww", "--ppid", str(self.process.pid), "-o", "pid=,args="],
             capture_output=True,
             text=True,
         ).stdout
+        return {int(line.split(None, 1)[0]): line.split(None, 1)[1] for line in out.splitlines()}
+
+    def backend_pid(self, upstream: str) -> int:
+        """The pid of the panel process listening on `upstream` ("127.0.0.1:port")."""
+        port = upstream.rsplit(":", 1)[1]
         (pid,) = [
-            int(line.split(None, 1)[0])
-            for line in out.splitlines()
-            if "panel" in line and f"--port {port} " in line
+            pid
+            for pid, args in self.children().items()
+            if "panel" in args and f"--port {port} " in args
         ]
         return pid
 
-    def stop(self) -> None:
+    def stop(self) -> int:
+        """SIGTERM, as an operator or systemd stops it; its exit status."""
         if self.process.poll() is None:
             self.process.send_signal(signal.SIGTERM)
         try:
-            self.process.wait(timeout=40)
+            return self.process.wait(timeout=40)
         except subprocess.TimeoutExpired:
             self.process.kill()
+            raise
 
 
 async def keep_stepping(session, stop: asyncio.Event, latencies: list, errors: list) -> None:

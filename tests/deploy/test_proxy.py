@@ -12,12 +12,13 @@ import shutil
 import signal
 import socket
 import subprocess
-import sys
 import time
 import urllib.request
 from pathlib import Path
 
 import pytest
+
+from benchmarks.classroom import Deployment
 
 ROOT = Path(__file__).resolve().parents[2]
 PORT = 8180
@@ -35,64 +36,6 @@ pytestmark = [
 ]
 
 
-class Launcher:
-    """deploy/serve-class.sh running as a user runs it, its output in `log`."""
-
-    def __init__(self, log: Path):
-        env = {
-            **os.environ,
-            "PROCS": str(PROCS),
-            "PORT": str(PORT),
-            "BACKEND_PORT": str(BACKEND_PORT),
-            "PANEL": str(Path(sys.executable).with_name("panel")),
-            "PYTHONPATH": str(ROOT),
-        }
-        self.log = log
-        with open(log, "w") as output:
-            self.process = subprocess.Popen(
-                [str(ROOT / "deploy" / "serve-class.sh")],
-                cwd=ROOT,
-                env=env,
-                stdout=output,
-                stderr=subprocess.STDOUT,
-            )
-        deadline = time.monotonic() + 90
-        while "serving the dashboard at" not in log.read_text():
-            if self.process.poll() is not None or time.monotonic() > deadline:
-                self.stop()
-                pytest.fail(f"deploy/serve-class.sh did not start:\n{log.read_text()}")
-            time.sleep(0.3)
-
-    def children(self) -> dict[int, str]:
-        """pid -> command line of every process the launcher started (its children)."""
-        out = subprocess.run(
-            ["ps", "-ww", "--ppid", str(self.process.pid), "-o", "pid=,args="],
-            capture_output=True,
-            text=True,
-        ).stdout
-        return {int(line.split(None, 1)[0]): line.split(None, 1)[1] for line in out.splitlines()}
-
-    def backend_pid(self, upstream: str) -> int:
-        """The pid of the panel process listening on `upstream` ("127.0.0.1:port")."""
-        port = upstream.rsplit(":", 1)[1]
-        (pid,) = [
-            pid
-            for pid, args in self.children().items()
-            if "panel" in args and f"--port {port} " in args
-        ]
-        return pid
-
-    def stop(self) -> int:
-        """SIGTERM, as an operator or systemd stops it; its exit status."""
-        if self.process.poll() is None:
-            self.process.send_signal(signal.SIGTERM)
-        try:
-            return self.process.wait(timeout=40)
-        except subprocess.TimeoutExpired:
-            self.process.kill()
-            raise
-
-
 def listening(port: int) -> bool:
     with socket.socket() as sock:
         return sock.connect_ex(("127.0.0.1", port)) == 0
@@ -106,7 +49,7 @@ def log_dir() -> Path:
 
 @pytest.fixture
 def launcher():
-    launcher = Launcher(log_dir() / "serve-class.log")
+    launcher = Deployment(PROCS, PORT, BACKEND_PORT, log_dir() / "serve-class.log")
     yield launcher
     launcher.stop()
 
@@ -195,7 +138,7 @@ def test_a_dead_backend_shows_the_message_and_a_reload_lands_on_a_live_process(l
 
 
 def test_sigterm_of_the_launcher_leaves_no_process_behind():
-    launcher = Launcher(log_dir() / "serve-class-stop.log")
+    launcher = Deployment(PROCS, PORT, BACKEND_PORT, log_dir() / "serve-class-stop.log")
     urllib.request.urlopen(URL, timeout=60).read()  # a session open when it is stopped
     children = launcher.children()
     assert len(children) == PROCS + 1, children  # the panel processes and nginx
