@@ -241,7 +241,7 @@ class Page:
             for w in part.select(pn.widgets.Select)
             if w.name == "Plots against"
         )
-        self.frame = board.side_view.slider
+        self.frame = board.side_view.player.slider
         self.scenarios = board.scenarios
 
     def float_sliders(self) -> dict:
