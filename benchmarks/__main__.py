@@ -1,10 +1,11 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|penetration|drivers|browser|load|arrival|build|class``, which
-rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
+``python -m benchmarks model|penetration|drivers|browser|internals|load|arrival|build|class``,
+which rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
 (smaller on a loaded machine; the scale used is written with the figures). ``--port P`` serves
 `arrival`'s pages from port P on (the bare page, ours, the proxy, then one port per process)
 instead of ARRIVAL_PORTS, for a machine where those are taken. ``--profile FILE`` saves the
-cProfile statistics of one more session's build by `build` to FILE."""
+cProfile statistics of one more session's build by `build` to FILE. ``--steps N`` and
+``--rounds N`` set the slider steps and rounds of `internals`."""
 
 from __future__ import annotations
 
@@ -719,6 +720,12 @@ def main() -> None:
     if what in ("all", "browser"):
         lines += browser_benchmarks(steps=50)
         print("\n".join(lines[-14:]), flush=True)
+    if what in ("all", "internals"):
+        from benchmarks.internals import internals_benchmarks
+
+        section = internals_benchmarks(int(flag("steps", 20)), int(flag("rounds", 2)))
+        lines += [*section[:-1], f"Machine: {load_average()} at the end of the run.", ""]
+        print("\n".join(lines[-16:]), flush=True)
     if what in ("all", "load"):
         lines += load_benchmarks(sessions=50, changes=20)
     if what in ("all", "arrival"):
@@ -740,6 +747,7 @@ def main() -> None:
         "penetration",
         "drivers",
         "browser",
+        "internals",
         "load",
         "arrival",
         "build",
