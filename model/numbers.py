@@ -13,8 +13,10 @@ import re
 PLAIN_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", re.ASCII)
 """A plain decimal number: optional sign, digits 0-9 with at most one point, optional
 exponent; no ``_``, white space, ``nan``, ``inf`` or ``0x``."""
-WHOLE_NUMBER = re.compile(r"\+?\d+", re.ASCII)
-"""A whole number as typed: digits 0-9, an optional plus sign (no minus, point or exponent)."""
+WHOLE_NUMBER = re.compile(r"[+-]?\d+", re.ASCII)
+"""A whole number as typed: digits 0-9 with an optional sign (no point or exponent); a
+negative one is a whole number, which the caller refuses by its bounds ("must be 0 or
+more"), not as no number at all."""
 
 
 def plain_float(text: str) -> float:
