@@ -330,9 +330,10 @@ class Dashboard(param.Parameterized):
     def _draw_penetration(self, curves: ImpactCurves) -> None:
         """The curves shown, now with their `body_penetration` (dashboard/late_penetration.py)."""
         self.curves = curves
-        with pn.io.hold():
-            self.plots.show_penetration(curves, self.speed_unit)
-            self._show_table()
+        # no pn.io.hold() here: in this worker's next-tick callback it kept the changes from
+        # the browser (tests/browser/test_snapshots.py waits for this hatching)
+        self.plots.show_penetration(curves, self.speed_unit)
+        self._show_table()
 
     def _show_unit(self) -> None:
         self.controls.speed.set_unit(self.speed_unit)

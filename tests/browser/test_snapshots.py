@@ -125,6 +125,10 @@ def test_snapshots(dashboard, request, state):
         # may still hold for one more step (seconds on a profile on a loaded machine)
         page.wait_for_rows("spread", "speed", timeout=120_000)
         page.page.wait_for_function(JS_BANDS_LEGEND_SHOWN)
+    if "car=" in STATES[state]:
+        # on a profile the body's penetration, and so the plots' hatching, comes from the
+        # worker after the curves (dashboard/late_penetration.py); these cars have some
+        page.wait_for_rows("inside-car", "x0", timeout=120_000)
     page.page.mouse.move(1, 1)
     page.page.evaluate(JS_PREPARE)
     page.settle()
