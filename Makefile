@@ -7,8 +7,10 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 PORT ?= 5006
 PROCS ?= $(shell nproc 2>/dev/null || echo 1)
-# pytest-xdist: one worker per core; tests that share fixed ports are in one group
-PARALLEL ?= -n auto --dist loadgroup
+# pytest-xdist is installed: `make test PARALLEL="-n auto --dist loadgroup"` runs on every
+# core (tests on fixed ports in one group). Not the default: on 2 cores the browser tests of
+# two workers slow each other past their waits, and the run took as long (30 min)
+PARALLEL ?=
 
 .PHONY: serve serve-class test test-fast test-long test-latest lock snapshots bench clean
 
