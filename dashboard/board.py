@@ -559,6 +559,7 @@ class Dashboard(param.Parameterized):
         self.variability.job.cancel()
         self.reconstruction.job.cancel()
         self.drivers.job.cancel()
+        self.late_penetration.cancel()
         self.pins.clear()
         self.curves = self.result = self.template = None
 

@@ -68,3 +68,12 @@ def test_outside_a_server_it_is_found_at_once(board):
     assert np.isfinite(board.curves.body_penetration[board.curves.head_contact]).all()
     assert isinstance(board.late_penetration, LatePenetration)
     assert board.late_penetration.curves is None
+
+
+def test_release_drops_a_pending_search(board, monkeypatch):
+    hold_jobs(board, monkeypatch)
+    board.model.param.update(profile=shipped_profiles()["suv"])
+    assert board.late_penetration.curves is board.curves, "a search is pending"
+    board.release()
+    assert board.late_penetration.curves is None
+    assert not board.late_penetration.job.running
