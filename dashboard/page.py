@@ -25,8 +25,9 @@ import asyncio
 import base64
 import contextlib
 import time
-from collections.abc import MutableMapping
+from collections.abc import Collection, MutableMapping
 from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 from urllib.parse import parse_qsl
 
@@ -166,22 +167,51 @@ BUILD_FAILED = (
 )
 LIVE_SESSIONS: set[str] = set()
 """Ids of the sessions of this server process whose page is still held."""
-FIRST_VIEW_PENDING: dict[str, float] = {}
-"""Ids of the sessions of this server process whose browser has not yet shown its page's
-first view, with when the page was asked for (time.monotonic(), s)."""
+
+
+@dataclass
+class PendingView:
+    """When a session's page was asked for and when it was sent (time.monotonic(), s): put
+    in, the browser free to ask for its document; None before."""
+
+    asked: float
+    sent: float | None = None
+
+
+FIRST_VIEW_PENDING: dict[str, PendingView] = {}
+"""The sessions of this server process whose browser has not yet shown its page's first
+view, by id."""
 FIRST_VIEW_WAIT_S = 60.0
 """Longest time [s] a page's first view holds back the other pages' deferred parts: a browser
 that never says it has shown the page (gone, or its scripts failed) holds them no longer."""
+CONNECT_WAIT_S = 10.0
+"""Longest time [s] after its page was sent that a session no browser has connected to holds
+back the other pages' deferred parts: a client that fetches the page's HTML and runs none of
+its scripts (a link preview, a crawler, a health check, a test's wait for the server) never
+connects, and the server frees its session only after its unused-session lifetime."""
 IDLE_WAIT_MS = 250
 """How long a page's deferred parts wait, each time, for the other pages' first views."""
 
 
-def first_views_pending() -> bool:
-    """Whether a page of this process still waits for its first view (FIRST_VIEW_WAIT_S at
-    most), its deferred parts and every other page's held back meanwhile."""
+def connected_sessions(doc) -> set[str]:
+    """Ids of the sessions of `doc`'s server process that a browser is connected to (Bokeh's
+    public ServerContext.sessions); none for a document outside a server."""
+    context = getattr(doc, "session_context", None)
+    if context is None or context.server_context is None:
+        return set()
+    return {session.id for session in context.server_context.sessions if session.connection_count}
+
+
+def first_views_pending(connected: Collection[str] = ()) -> bool:
+    """Whether a page of this process still waits for its first view, its deferred parts and
+    every other page's held back meanwhile: for FIRST_VIEW_WAIT_S at most, and for
+    CONNECT_WAIT_S after it was sent unless its id is in `connected`."""
     now = time.monotonic()
-    for session, asked in list(FIRST_VIEW_PENDING.items()):
-        if now - asked > FIRST_VIEW_WAIT_S:
+    for session, view in list(FIRST_VIEW_PENDING.items()):
+        unconnected = view.sent is not None and session not in connected
+        if now - view.asked > FIRST_VIEW_WAIT_S or (
+            unconnected and now - view.sent > CONNECT_WAIT_S
+        ):
             FIRST_VIEW_PENDING.pop(session, None)
     return bool(FIRST_VIEW_PENDING)
 
@@ -277,7 +307,7 @@ class SessionPage:
         self.fixes_report.on_change("value", self._fixes_missing)
         self.template.header.append(page_script(self.fixes_report, "placeholder", FIXES_REPORT_JS))
         LIVE_SESSIONS.add(self._id)
-        FIRST_VIEW_PENDING[self._id] = time.monotonic()
+        FIRST_VIEW_PENDING[self._id] = PendingView(asked=time.monotonic())
         pn.state.on_session_destroyed(self.close)
         pn.state.onload(self.loaded)
         self._marks = connected_marks() if allowed("two_step") else None
@@ -309,6 +339,8 @@ class SessionPage:
             with self._doc.models.freeze():  # one walk over the new models
                 dashboard.put_in(self.template, self.sidebar, self.main)
         self.dashboard = dashboard
+        if self._id in FIRST_VIEW_PENDING:
+            FIRST_VIEW_PENDING[self._id].sent = time.monotonic()
 
     async def fill(self) -> None:
         async with one_page_at_a_time():
@@ -340,7 +372,7 @@ class SessionPage:
         class opening the page at once gets every first view before any deferred part."""
         if self.closed or self.dashboard is None:
             return
-        if first_views_pending():
+        if first_views_pending(connected_sessions(self._doc)):
             self._doc.add_timeout_callback(self._fill_deferred, IDLE_WAIT_MS)
         elif self.dashboard.deferred.fill_next():
             self._doc.add_next_tick_callback(self._fill_deferred)

@@ -35,6 +35,11 @@ def free_port() -> int:
 
 
 @contextlib.contextmanager
+def static_file(url: str) -> str:
+    """The address of BokehJS on the server of the page at `url`."""
+    return url.rsplit("/", 1)[0] + "/static/js/bokeh.min.js"
+
+
 def served(command: list[str], cwd: Path, log: Path, url: str, env: dict | None = None):
     """Runs a server command in `cwd` (with `env`, if given), its output in `log`, until its
     page at `url` answers; stops it on leaving."""
@@ -46,7 +51,9 @@ def served(command: list[str], cwd: Path, log: Path, url: str, env: dict | None 
         deadline = time.monotonic() + 60
         while True:
             try:
-                urllib.request.urlopen(url, timeout=30).read()  # a first page can take seconds
+                # a file of the server's, not the page: a page fetched by a client that runs
+                # no script is a session no browser connects to (dashboard/page.py)
+                urllib.request.urlopen(static_file(url), timeout=30).read()
                 break
             except OSError:
                 if process.poll() is not None or time.monotonic() > deadline:

@@ -2,6 +2,7 @@
 
 import base64
 import time
+import types
 
 import panel as pn
 from bokeh.core.validation import check_integrity
@@ -10,7 +11,15 @@ from bokeh.document import Document
 from dashboard import page as page_module
 from dashboard.board import Dashboard
 from dashboard.design import LeanBootstrap
-from dashboard.page import FIRST_VIEW_WAIT_S, IDLE_WAIT_MS, SessionPage, first_views_pending
+from dashboard.page import (
+    CONNECT_WAIT_S,
+    FIRST_VIEW_WAIT_S,
+    IDLE_WAIT_MS,
+    PendingView,
+    SessionPage,
+    connected_sessions,
+    first_views_pending,
+)
 
 
 def served(dashboard: Dashboard) -> Document:
@@ -140,16 +149,57 @@ def test_deferred_parts_wait_while_another_page_waits_for_its_first_view(monkeyp
     session = SessionPage.__new__(SessionPage)  # its server session stood in for
     session.closed, session.dashboard, session._doc = False, dashboard, Ticks()
     empty = sum(not part.objects for part in parts)
-    page_module.FIRST_VIEW_PENDING["another page"] = time.monotonic()
+    page_module.FIRST_VIEW_PENDING["another page"] = PendingView(asked=time.monotonic())
     assert first_views_pending()
     session._fill_deferred()
     assert session._doc.asked == [("later", IDLE_WAIT_MS)]
     assert sum(not part.objects for part in parts) == empty
-    page_module.FIRST_VIEW_PENDING["another page"] = time.monotonic() - FIRST_VIEW_WAIT_S - 1
+    page_module.FIRST_VIEW_PENDING["another page"].asked -= FIRST_VIEW_WAIT_S + 1
     session._fill_deferred()  # that browser never said it had shown its page
     assert session._doc.asked[-1] == ("next",)
     assert sum(not part.objects for part in parts) == empty - 1
     assert not first_views_pending() and not page_module.FIRST_VIEW_PENDING
+
+
+class Sessions:
+    """A server process's sessions as Bokeh's ServerContext lists them: id, connection count."""
+
+    def __init__(self, **connections: int):
+        self.sessions = [
+            types.SimpleNamespace(id=name, connection_count=count)
+            for name, count in connections.items()
+        ]
+
+
+def test_a_page_no_browser_connects_to_holds_the_others_back_briefly(monkeypatch):
+    """A client that fetches a page and runs none of its scripts (a link preview, a health
+    check) never connects: once its page is sent, it holds back the other pages' deferred
+    parts for CONNECT_WAIT_S, not until the server frees its session (found in CI, where the
+    tests' wait for a new server fetched the page and the first test's page then waited
+    longer than its 30 s for its deferred parts)."""
+    monkeypatch.setattr(page_module, "FIRST_VIEW_PENDING", {})
+    now = time.monotonic()
+    pending = page_module.FIRST_VIEW_PENDING
+    pending["being built"] = PendingView(asked=now - 2 * CONNECT_WAIT_S)
+    pending["connected"] = PendingView(
+        asked=now - 2 * CONNECT_WAIT_S, sent=now - 1.5 * CONNECT_WAIT_S
+    )
+    pending["just sent"] = PendingView(asked=now - 1, sent=now - 0.5)
+    pending["never connected"] = PendingView(
+        asked=now - 2 * CONNECT_WAIT_S, sent=now - 1.5 * CONNECT_WAIT_S
+    )
+    doc = types.SimpleNamespace(
+        session_context=types.SimpleNamespace(
+            server_context=Sessions(connected=1, **{"never connected": 0, "just sent": 0})
+        )
+    )
+    assert connected_sessions(doc) == {"connected"}
+    assert first_views_pending(connected_sessions(doc))
+    assert set(pending) == {"being built", "connected", "just sent"}
+    del pending["being built"], pending["connected"]
+    pending["just sent"].sent -= CONNECT_WAIT_S
+    assert not first_views_pending(connected_sessions(doc))
+    assert connected_sessions(types.SimpleNamespace(session_context=None)) == set()
 
 
 def test_the_page_sets_up_no_panel_jscallback():
