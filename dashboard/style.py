@@ -7,6 +7,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from bokeh.core.properties import value
 from bokeh.models import (
+    AllLabels,
     Axis,
     DataRange1d,
     GlyphRenderer,
@@ -14,6 +15,7 @@ from bokeh.models import (
     Legend,
     LegendItem,
     Line,
+    NoOverlap,
     Patch,
     Span,
     Text,
@@ -248,6 +250,10 @@ def show_drawn_items(legend) -> None:
         )
 
 
+TICK_LABEL_GAP_PX = 3
+"""Least gap [px] between two tick labels drawn on an axis."""
+
+
 def style_figure(fig) -> None:
     """Large, offline-safe type (the NORMAL look) and a quiet grid on a Bokeh figure. Its
     auto-fitted ranges are not sent back to the server: each update of the curves had made
@@ -259,6 +265,10 @@ def style_figure(fig) -> None:
         axis.axis_label_text_font = FONT
         axis.axis_label_text_font_style = "normal"
         axis.major_label_text_font = FONT
+        # a tick label that would touch the one before is left out, not drawn over it (car
+        # mass's 1000-5000 kg ran together on the narrow wrap-around plot)
+        if isinstance(axis.major_label_policy, AllLabels):  # not one the figure chose
+            axis.major_label_policy = NoOverlap(min_distance=TICK_LABEL_GAP_PX)
     apply_look(fig, NORMAL, models)
     fig.grid.grid_line_alpha = 0.4
     for fitted in (fig.x_range, fig.y_range):

@@ -2,7 +2,8 @@
 the sizes put on the Bokeh models, so that the save tool's images carry them."""
 
 import pytest
-from bokeh.models import Axis, GlyphRenderer, Label, Legend, Span, Text
+from bokeh.document import Document
+from bokeh.models import Axis, GlyphRenderer, Label, Legend, NoOverlap, Span, Text
 
 from dashboard.animation import SideView
 from dashboard.board import FOLD_SIDEBAR_JS, Dashboard
@@ -171,3 +172,18 @@ def test_the_sidebar_fold_follows_presenting_mode_from_the_page_as_built(query):
     assert board.folded.active is board.presenting
     scripts = board.folded.js_property_callbacks["change:active"]
     assert [script.code for script in scripts] == [FOLD_SIDEBAR_JS]
+
+
+def test_tick_labels_that_would_touch_are_left_out_on_every_axis():
+    """Against car mass (1000-5000 kg) the narrow wrap-around plot's tick labels ran together:
+    on every axis of every figure of the page, a label that would come within
+    TICK_LABEL_GAP_PX of the one before is left out (Bokeh's NoOverlap policy)."""
+    dashboard = Dashboard()
+    doc = Document()
+    dashboard.page().server_doc(doc)
+    dashboard.deferred.fill_all()
+    axes = [model for model in doc.models if isinstance(model, Axis)]
+    assert len(axes) >= 14  # the side view's, the four plots', reconstruction's, drivers'
+    for axis in axes:
+        assert isinstance(axis.major_label_policy, NoOverlap), axis
+        assert axis.major_label_policy.min_distance >= 2
