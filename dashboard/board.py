@@ -128,8 +128,8 @@ RESET_HELP = (
     "stay as they are: they set the view, not the inputs."
 )
 """The help of Reset all: a lecturer who resets mid-lecture keeps presenting."""
-DATA_TAB = 3
-"""The index of the "Data table" tab."""
+COLLISION_TAB, RECONSTRUCT_TAB, DRIVERS_TAB, DATA_TAB = range(4)
+"""The indices of the page's tabs, in their order."""
 SIDE_VIEW_NAME = "Side view of the collision"
 INPUT_NAMES = [name for name in ImpactModel.param if name != "name"]
 MAX_PINS = len(PIN_COLOURS)
@@ -381,6 +381,12 @@ class Dashboard(param.Parameterized):
             self.drivers.update()
             self._show_table()
         self._write_link()
+
+    def _tab_opened(self, event) -> None:
+        """A tab opened: the drivers and the bands follow the inputs only while on view."""
+        self.drivers.show(event.new == DRIVERS_TAB)
+        self.variability.plots_shown(event.new == COLLISION_TAB)
+        self._show_table()
 
     def _show_table(self, *_events) -> None:
         if self.template is not None and self.tabs.active == DATA_TAB:
@@ -769,8 +775,7 @@ class Dashboard(param.Parameterized):
         tab = (self.tabs, "active")
         self.deferred.part(reconstruct, lambda: [self.reconstruction.panel()], opened_by=tab)
         self.deferred.part(drivers, lambda: [self.drivers.panel()], opened_by=tab)
-        self.tabs.param.watch(lambda event: self.drivers.show(event.new == 2), "active")
-        self.tabs.param.watch(self._show_table, "active")
+        self.tabs.param.watch(self._tab_opened, "active")
         return self.tabs
 
     def header(self) -> list:

@@ -69,6 +69,10 @@ def describe(bands: Bands, who: str, inputs: dict) -> str:
     )
 
 
+HIDDEN_STATUS = "Bands are sampled again when the Collision tab is open."
+"""What the bands' note says when the inputs changed while their plots' tab was not open."""
+
+
 class Variability(param.Parameterized):
     """Whether and how the bands are drawn; recomputes them when the inputs change."""
 
@@ -91,6 +95,9 @@ class Variability(param.Parameterized):
         """The input the plots run over, which the bands are sampled against."""
         self._key = None  # what the bands shown were computed for
         self._sampling = None  # what the last job started samples the bands for
+        self.on_view = True
+        """Whether the plots the bands are drawn on are shown (their tab open): bands are
+        sampled only then."""
         self.param.watch(lambda *_: self.update(), ["show", "who", "samples", "seed"])
         self.param.watch(self.show_seed, "seed")
 
@@ -113,6 +120,10 @@ class Variability(param.Parameterized):
             return
         if self.job.running and key == self._sampling:
             return  # the job running samples these bands already: left to finish
+        if not self.on_view:  # dropped (they would be stale) and sampled when shown again
+            self.job.cancel()
+            self._set(None, None, HIDDEN_STATUS)
+            return
         self._sampling = key
         self._set(None, None, f"Sampling {self.samples:,} pedestrians and cars…")
         steps = band_steps(
@@ -131,6 +142,13 @@ class Variability(param.Parameterized):
             lambda message: self._set(None, None, f"⚠ No bands: {message}"),
             delay_ms,
         )
+
+    def plots_shown(self, shown: bool) -> None:
+        """The plots shown or hidden (their tab opened or left): bands follow the inputs
+        only while shown; on a hidden tab each sampling would take the server's time for
+        nothing."""
+        self.on_view = shown
+        self.update()
 
     def show_seed(self, *_events) -> None:
         """The seed box shows the seed in use (after a link or a reset), unless it already

@@ -8,13 +8,12 @@ import math
 import numpy as np
 import pytest
 
+from dashboard.board import COLLISION_TAB, DRIVERS_TAB
 from dashboard.drivers import DriversTab, statures_html, tornado_columns
 from model import ImpactModel
 from model.profile_io import load_profile
 from model.sensitivity import sensitivity
 from model.statures import statures_table
-
-DRIVERS_TAB = 2
 
 
 def test_the_tab_follows_the_side_bar_only_while_shown(board):
@@ -29,7 +28,7 @@ def test_the_tab_follows_the_side_bar_only_while_shown(board):
     high = [row.output_at_high - moved.value for row in moved.rows[::-1]]
     assert np.allclose(tab.tornado.data["high"], high, rtol=1e-12)
     assert tab.table.fit == statures_table(ImpactModel(car_mass=1500.0).inputs()).fit
-    board.tabs.active = 0
+    board.tabs.active = COLLISION_TAB
     board.model.car_mass = 1600.0
     assert tab.ranked == moved  # hidden: left as it was ...
     board.tabs.active = DRIVERS_TAB

@@ -9,7 +9,7 @@ from bokeh.core.validation import check_integrity
 from bokeh.document import Document
 
 from dashboard import page as page_module
-from dashboard.board import Dashboard
+from dashboard.board import RECONSTRUCT_TAB, Dashboard
 from dashboard.design import LeanBootstrap
 from dashboard.page import (
     CONNECT_WAIT_S,
@@ -64,7 +64,9 @@ def test_reconstruction_tab_and_collapsed_cards_are_sent_after_the_first_view():
     assert "reconstruct-plots" not in names(doc)
     advanced, bands = card(dashboard, "Advanced"), card(dashboard, "Band options")
     assert advanced.objects == [] and bands.objects == []
-    dashboard.tabs.active = 1  # the user opens the tab before the page has told it loaded
+    dashboard.tabs.active = (
+        RECONSTRUCT_TAB  # the user opens the tab before the page has told it loaded
+    )
     assert "reconstruct-plots" in names(doc)
     advanced.collapsed = False  # and the Advanced card
     assert dashboard.controls.sliders["wheelbase"] in advanced.select(pn.widgets.FloatSlider)

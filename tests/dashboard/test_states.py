@@ -33,13 +33,14 @@ from hypothesis.stateful import (
     run_state_machine_as_test,
 )
 
-from dashboard.board import DATA_TAB, MAX_PINS, Dashboard
+from dashboard.board import COLLISION_TAB, DATA_TAB, MAX_PINS, RECONSTRUCT_TAB, Dashboard
 from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
 from dashboard.data_table import NO_VALUE
 from dashboard.describe import speed_text
 from dashboard.plots import PLOTS
 from dashboard.scenarios import SCENARIOS
+from dashboard.variability import HIDDEN_STATUS
 from dashboard.xaxis import BAND_POINTS, X_POINTS
 from model import ImpactModel
 from model.presets import CAR_INPUTS
@@ -464,7 +465,7 @@ class DashboardStates(RuleBasedStateMachine):
         self.act(
             f"card {card.title!r} collapsed={collapsed}", setattr, card, "collapsed", collapsed
         )
-        tab = data.draw(st.sampled_from([0, 1, DATA_TAB]), label="tab")
+        tab = data.draw(st.sampled_from([COLLISION_TAB, RECONSTRUCT_TAB, DATA_TAB]), label="tab")
         self.set("tab", self.page.tabs, tab)
 
     def band_options(self, data):
@@ -810,8 +811,9 @@ class DashboardStates(RuleBasedStateMachine):
         bands = variability.bands
         if not variability.show or bands is None:
             assert len(spread["speed"]) == 0, ("bands drawn while off or failed", self.where())
-            if variability.show:
-                assert variability.status.object.startswith("⚠"), variability.status.object
+            if variability.show:  # failed, or the inputs changed while their tab was left
+                status, hidden = variability.status.object, board.tabs.active != COLLISION_TAB
+                assert status.startswith("⚠") or (hidden and status == HIDDEN_STATUS), status
             return
         axis = self.axis()
         assert bands.over == axis, (bands.over, axis, self.where())

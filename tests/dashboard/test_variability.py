@@ -4,7 +4,8 @@ computes for the side bar's inputs."""
 import numpy as np
 import pytest
 
-from dashboard.variability import Variability
+from dashboard.board import COLLISION_TAB, DRIVERS_TAB
+from dashboard.variability import HIDDEN_STATUS, Variability
 from dashboard.xaxis import SPEED_AXIS, band_grid, x_in
 from model import ImpactModel
 from model.uncertainty import BAND_SPEEDS, InputDistributions, bands
@@ -195,3 +196,23 @@ def test_a_change_the_running_bands_do_not_depend_on_leaves_their_job_running(se
     assert len(started) == 2 and variability.bands is None
     wait_until(lambda: variability.bands is not None, 120)
     assert variability.bands.over == "car_mass"
+
+
+def test_bands_wait_while_their_tab_is_left_and_come_when_it_is_opened(board, monkeypatch):
+    """Bands are drawn on the Collision tab only: on another tab a change of the inputs drops
+    them (never stale) and samples none, and opening the tab again samples them once."""
+    board.variability.samples = 500
+    jobs = Submitted(board, monkeypatch)
+    board.variability.show = True
+    assert jobs.count == 1 and board.variability.bands is not None
+    board.tabs.active = DRIVERS_TAB
+    assert jobs.count == 1 and board.variability.bands is not None  # still the inputs'
+    board.x_axis = "car_mass"
+    board.model.car_mass = 1500.0
+    board.model.impact_speed = 8.0
+    assert jobs.count == 1 and board.variability.bands is None
+    assert len(spread(board, "speed")) == 0
+    assert board.variability.status.object == HIDDEN_STATUS
+    board.tabs.active = COLLISION_TAB
+    assert jobs.count == 2
+    assert drawn_against(board, "car_mass", board.model.inputs())
