@@ -1,11 +1,12 @@
 """Run the benchmarks and write docs/performance.md: ``python -m benchmarks`` (all), or
-``python -m benchmarks model|penetration|drivers|browser|internals|load|arrival|build|class``,
-which rewrites only its section. ``--students N`` sets the class size of `arrival` and `class`
-(smaller on a loaded machine; the scale used is written with the figures). ``--port P`` serves
-`arrival`'s pages from port P on (the bare page, ours, the proxy, then one port per process)
-instead of ARRIVAL_PORTS, for a machine where those are taken. ``--profile FILE`` saves the
-cProfile statistics of one more session's build by `build` to FILE. ``--steps N`` and
-``--rounds N`` set the slider steps and rounds of `internals`."""
+``python -m benchmarks NAME`` with NAME one of model, penetration, drivers, browser, internals,
+load, arrival, build, class, which rewrites only its section; ``--help`` prints this.
+``--students N`` sets the class size of `arrival` and `class` (smaller on a loaded machine;
+the scale used is written with the figures). ``--port P`` serves `arrival`'s pages from port P
+on (the bare page, ours, the proxy, then one port per process) instead of ARRIVAL_PORTS, for a
+machine where those are taken. ``--profile FILE`` saves the cProfile statistics of one more
+session's build by `build` to FILE. ``--steps N`` and ``--rounds N`` set the slider steps and
+rounds of `internals`."""
 
 from __future__ import annotations
 
@@ -655,8 +656,27 @@ def flag(name: str, default: float) -> float:
     return default
 
 
+SECTIONS = (
+    "model",
+    "penetration",
+    "drivers",
+    "browser",
+    "internals",
+    "load",
+    "arrival",
+    "build",
+    "class",
+)
+"""The benchmarks that `python -m benchmarks NAME` runs alone, each rewriting its own section."""
+
+
 def main() -> None:
+    if {"-h", "--help"} & set(sys.argv[1:]):
+        print(__doc__)
+        return
     what = sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith("--") else "all"
+    if what not in ("all", *SECTIONS):
+        sys.exit(f"no benchmark {what!r}: the names are {', '.join(SECTIONS)} (or none, for all)")
     lines = [
         "# Performance",
         "",
@@ -742,17 +762,7 @@ def main() -> None:
     text = "\n".join(lines) + "\n"
     if what == "all":
         RESULTS.write_text(text)
-    elif what in (
-        "model",
-        "penetration",
-        "drivers",
-        "browser",
-        "internals",
-        "load",
-        "arrival",
-        "build",
-        "class",
-    ):  # only its section: keep the other figures
+    else:  # only its section: keep the other figures
         section = lines[4:]  # from its "## " heading
         section[2:2] = [
             f"Measured by `python -m benchmarks {what}` on {time.strftime('%Y-%m-%d')}.",
