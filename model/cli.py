@@ -492,7 +492,8 @@ def _run_sweep(parser, args, inputs: dict) -> int:
 def _add_sensitivity_command(commands) -> None:
     ranked = commands.add_parser(
         "sensitivity",
-        help=f"inputs ranked by how much one output changes as each moves ±{RELATIVE_SPAN:.0%}",
+        # argparse formats help with %: the span's percent sign doubled
+        help=f"inputs ranked by how much one output changes as each moves ±{RELATIVE_SPAN:.0%}%",
     )
     ranked.add_argument(
         "--output",

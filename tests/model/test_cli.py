@@ -125,6 +125,19 @@ def test_a_profile_name_cannot_inject_rows_into_the_curves_csv(tmp_path):
         assert cell.lstrip()[:1] not in ("=", "+", "-", "@"), cell
 
 
+def test_every_help_prints():
+    """`python -m model --help` and each command's: the ranked command's '±10 %' had broken
+    the top-level help (argparse formats help text with %)."""
+    top = run("--help")
+    assert top.returncode == 0, top.stderr
+    commands = ("solve", "curves", "reconstruct", "sweep", "sensitivity", "statures")
+    assert all(command in top.stdout for command in commands)
+    assert "±10%" in " ".join(top.stdout.split())
+    for command in commands:
+        done = run(command, "--help")
+        assert done.returncode == 0 and done.stdout.startswith("usage:"), (command, done.stderr)
+
+
 def test_help_lists_every_input_with_unit_and_default():
     done = run("solve", "--help")
     assert done.returncode == 0
