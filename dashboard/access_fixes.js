@@ -61,12 +61,173 @@
         view.shadow_el.insertBefore(view.header_el, first)
     })
 
-  // 4. A figure's focus ring as clear as the controls' (3 px, dark), not 1 px dotted in light
-  // blue: the ring of the canvas that takes the keyboard, drawn inside its edge.
+  // 4. A figure's canvas out of the keyboard's order: BokehJS makes it a Tab stop for the
+  // keys of its editing and selection tools, which the page's figures do not have, so the
+  // stop did nothing and had no name but the text drawn in it. Its tool buttons stay stops.
+  after("figure canvas", () => Bokeh.require("models/canvas/canvas").CanvasView.prototype,
+    ["render"], (view) => {
+      view.events_el.tabIndex = -1
+    })
+
+  // 5. The About box as a modal dialog: the focus moves into it when it opens, Tab and
+  // Shift+Tab go round its own controls (through the shadow roots its content is drawn in,
+  // which Bootstrap's focus trap cannot see into), Escape closes it wherever the focus is, and
+  // the focus goes back to the control that had it before, the About button.
+  const deep_focus = () => {
+    let element = document.activeElement
+    while (element && element.shadowRoot && element.shadowRoot.activeElement)
+      element = element.shadowRoot.activeElement
+    return element
+  }
+  const TABBABLE = "a[href], button, input, select, textarea, [tabindex]"
+  const tabbable = (root) => {  // in the keyboard's order, shadow roots included
+    const found = []
+    const visit = (node) => {
+      for (const element of node.children) {
+        if (element.matches(TABBABLE) && element.tabIndex >= 0 && !element.disabled
+            && element.checkVisibility({checkVisibilityCSS: true})) found.push(element)
+        if (element.shadowRoot) visit(element.shadowRoot)
+        visit(element)
+      }
+    }
+    visit(root)
+    return found
+  }
+  const about_box = () => {
+    const box = document.getElementById("pn-Modal")
+    return box != null && box.classList.contains("show") ? box : null
+  }
+  let before_about = null  // the control to give the focus back to: the About button
+  document.addEventListener("show.bs.modal", (event) => {
+    if (event.target.id === "pn-Modal") before_about = deep_focus()
+  })
+  document.addEventListener("shown.bs.modal", (event) => {
+    const first = tabbable(event.target)[0]
+    if (event.target.id === "pn-Modal" && first) first.focus()
+  })
+  // as soon as the box starts to close (once Bootstrap's own trap has let go, after this
+  // event), not once it is hidden: the focus is never left inside a hidden box
+  document.addEventListener("hide.bs.modal", (event) => {
+    if (event.target.id !== "pn-Modal" || before_about == null) return
+    const back = before_about
+    before_about = null
+    setTimeout(() => { if (back.isConnected) back.focus() })
+  })
+  document.addEventListener("keydown", (event) => {
+    const box = about_box()
+    if (box == null) return
+    if (event.key === "Escape") {
+      const modal = window.bootstrap && bootstrap.Modal.getInstance(box)
+      if (modal) modal.hide()
+    } else if (event.key === "Tab" && !event.altKey && !event.ctrlKey && !event.metaKey) {
+      const stops = tabbable(box)
+      if (stops.length === 0) return
+      const at = stops.indexOf(deep_focus())
+      const last = stops.length - 1
+      const next = event.shiftKey ? (at <= 0 ? last : null) : (at === -1 || at === last ? 0 : null)
+      if (next !== null) {  // round the box's ends; the browser moves the focus inside it
+        event.preventDefault()
+        stops[next].focus()
+      }
+    }
+  })
+
+  // 6. The "?" help icons, Panel's TooltipIcon and the description of a Bokeh input (such as a
+  // select), shown on hover only: each becomes a button that Tab reaches, named after the
+  // control it helps with and described by its help text (a hidden copy in its own shadow
+  // root: the tooltip is drawn elsewhere in the page), that shows the tooltip while it has the
+  // focus (Enter or Space show and hide it, Escape hides it) and says so in `aria-expanded`.
+  const help_text = (tooltip) => {
+    const content = tooltip.content  // a string, or an HTML model holding a list of them
+    const parts = typeof content === "string" ? [content] : [].concat(content?.html ?? [])
+    return text_of(parts.filter((part) => typeof part === "string").join(" ")).trim()
+  }
+  const label_of = (model) => {
+    if (model == null) return ""
+    if (typeof model.title === "string" && model.title.trim()) return model.title.trim()
+    if (typeof model.label === "string" && model.label.trim()) return model.label.trim()
+    if (Array.isArray(model.labels) && model.labels.length === 1) return model.labels[0]
+    if (typeof model.text === "string") return text_of(text_of(model.text)).trim()
+    return ""
+  }
+  const neighbour_label = (view) => {  // a TooltipIcon's: the nearest labelled one before it
+    const siblings = view.parent && view.parent.model.children
+    if (!Array.isArray(siblings)) return ""
+    for (let i = siblings.indexOf(view.model) - 1; i >= 0; i--) {
+      const label = label_of(siblings[i])
+      if (label) return label
+    }
+    return ""
+  }
+  const make_help = (view, tooltip, subject) => {
+    const icon = view.shadow_el.querySelector(".bk-description")
+    if (icon == null || tooltip == null || icon.hasAttribute("aria-describedby")) return
+    const text = document.createElement("span")
+    text.id = "pedimpact-help"
+    text.hidden = true
+    text.textContent = help_text(tooltip)
+    icon.after(text)
+    icon.setAttribute("role", "button")
+    icon.setAttribute("tabindex", "0")
+    icon.setAttribute("aria-label", subject ? `Help: ${subject}` : "Help")
+    icon.setAttribute("aria-describedby", text.id)
+    // an input's own label holds its icon: the input keeps its title alone as its name
+    if (view.input_el != null && subject) view.input_el.setAttribute("aria-label", subject)
+    icon.setAttribute("aria-expanded", "false")
+    const show = (visible) => tooltip.setv({visible})
+    view.__pedimpact_help_icon = icon  // a new icon at each render, one listener per view
+    if (!view.__pedimpact_help_watched) {
+      view.__pedimpact_help_watched = true
+      view.on_change(tooltip.properties.visible, () =>
+        view.__pedimpact_help_icon.setAttribute("aria-expanded", String(tooltip.visible)))
+    }
+    icon.addEventListener("focus", () => show(true))
+    icon.addEventListener("blur", () => show(false))
+    icon.addEventListener("keydown", (event) => {
+      if (event.key === "Escape" && tooltip.visible) {
+        event.stopPropagation()  // only the tooltip, not the About box around it
+        show(false)
+      } else if (event.key === "Enter" || event.key === " ") {
+        event.preventDefault()
+        event.stopPropagation()  // not the page's Space, which plays the side view
+        show(!tooltip.visible)
+      }
+    })
+  }
+  // 7. The plots' tool buttons (pan, zoom, reset): divs that Tab reaches and Enter presses,
+  // announced as buttons, the toggled ones with whether they are on; Space presses them too.
+  after("tool buttons", () => Bokeh.require("models/tools/tool_button").ToolButtonView.prototype,
+    ["render"], (view) => {
+      view.el.setAttribute("role", "button")
+      if (view.el.__pedimpact_space || typeof view.tap !== "function") return
+      view.el.__pedimpact_space = true
+      view.el.addEventListener("keydown", (event) => {
+        if (event.key !== " ") return
+        event.preventDefault()
+        event.stopPropagation()  // not the page's Space, which plays the side view
+        view.tap()
+      })
+    })
+  after("tool states", () =>
+    Bokeh.require("models/tools/on_off_button").OnOffButtonView.prototype,
+    ["render", "_toggle_active"],
+    (view) => view.el.setAttribute("aria-pressed", String(view.model.tool.active)))
+
+  // 8. The toolbar's "⋯", which Enter opens into a menu of the tools that do not fit: a
+  // button named "More tools"; in its menu, the tools get the controls' 3 px dark focus ring,
+  // not BokehJS's 1 px light one (2.8:1 on white), by one rule more in the menu's stylesheets.
+  after("toolbar overflow", () => Bokeh.require("models/tools/toolbar").ToolbarView.prototype,
+    ["render"], (view) => {
+      const more = view._overflow_el
+      if (more == null) return
+      more.setAttribute("role", "button")
+      more.setAttribute("aria-label", "More tools")
+      more.setAttribute("aria-haspopup", "menu")
+    })
   try {
     const {InlineStyleSheet} = Bokeh.require("core/dom")
-    const RING = ".bk-events:focus-visible { outline: 3px solid #1A1A1A; outline-offset: -3px; }"
-    const proto = Bokeh.require("models/canvas/canvas").CanvasView.prototype
+    const RING = ":focus-visible { outline: 3px solid #1A1A1A; outline-offset: -3px; }"
+    const proto = Bokeh.require("models/ui/menus/menu").MenuView.prototype
     const stylesheets = proto.stylesheets
     if (typeof stylesheets !== "function") throw new Error("no method stylesheets")
     if (!stylesheets.__pedimpact_named)
@@ -76,20 +237,19 @@
         return [...stylesheets.call(this), this.__pedimpact_ring]
       }, {__pedimpact_named: true})
   } catch (error) {
-    missing("figure focus ring", error)
+    missing("menu focus ring", error)
   }
 
-  // 5. Escape closes the About box wherever the focus is: Bootstrap listens on the box itself,
-  // and its focus trap passes the focus through the document on its way round.
-  document.addEventListener("keydown", (event) => {
-    const box = document.getElementById("pn-Modal")
-    if (event.key !== "Escape" || box == null || !box.classList.contains("show")) return
-    const modal = window.bootstrap && bootstrap.Modal.getInstance(box)
-    if (modal) modal.hide()
-  })
+  after("input help", () => Bokeh.require("models/widgets/input_widget").InputWidgetView.prototype,
+    ["render"], (view) => make_help(view, view.model.description, label_of(view.model)))
 
   // Panel's bundle loads after this script, and before the document renders
-  document.addEventListener("DOMContentLoaded", () => after("card names", () =>
-    Bokeh.Models.get("panel.models.layout.Card").prototype.default_view.prototype,
-    ["render", "_collapse"], card_state))
+  document.addEventListener("DOMContentLoaded", () => {
+    after("card names", () =>
+      Bokeh.Models.get("panel.models.layout.Card").prototype.default_view.prototype,
+      ["render", "_collapse"], card_state)
+    after("help icons", () =>
+      Bokeh.Models.get("panel.models.widgets.TooltipIcon").prototype.default_view.prototype,
+      ["render"], (view) => make_help(view, view.model.description, neighbour_label(view)))
+  })
 })()
