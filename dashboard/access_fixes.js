@@ -61,6 +61,41 @@
         view.shadow_el.insertBefore(view.header_el, first)
     })
 
+  // 3b. Tabs that the keyboard can choose: BokehJS's tab headers are divs that Tab reaches
+  // but only a click chooses. They become a tab list: Enter or Space chooses the focused
+  // tab, the arrow keys move along the row, each tells whether it is the open one.
+  const tab_keys = {ArrowLeft: -1, ArrowRight: 1, ArrowUp: -1, ArrowDown: 1}
+  after("tab keys", () => Bokeh.require("models/layouts/tabs").TabsView.prototype,
+    ["_update_headers"], (view) => {
+      view.headers_wrapper_el.setAttribute("role", "tablist")
+      view.header_els.forEach((header, i) => {
+        header.setAttribute("role", "tab")
+        header.setAttribute("aria-selected", String(i === view.model.active))
+        header.addEventListener("keydown", (event) => {
+          if (event.key === "Enter" || event.key === " ") {
+            event.preventDefault()
+            event.stopPropagation()  // not the page's Space, which plays the side view
+            if (!view.model.disabled && !view.model.tabs[i].disabled) view.change_active(i)
+          } else if (event.key in tab_keys) {
+            event.preventDefault()
+            const count = view.header_els.length
+            view.header_els[(i + tab_keys[event.key] + count) % count].focus()
+          }
+        })
+      })
+    })
+  // The open tab's header selected; the hidden tabs inert, out of the keyboard's reach: Panel
+  // hides a tab with `visibility: hidden`, which a pane inside it can undo for its own element
+  // (its HTML pane sets `visibility: visible` when it redraws), leaving a scroll box in a
+  // hidden tab a Tab stop. Panel's Tabs has its own `update_active` (installed below).
+  const tab_state = (view) => {
+    view.header_els.forEach((header, i) =>
+      header.setAttribute("aria-selected", String(i === view.model.active)))
+    view.child_views.forEach((child, i) => { child.el.inert = i !== view.model.active })
+  }
+  after("tab states", () => Bokeh.require("models/layouts/tabs").TabsView.prototype,
+    ["update_active"], tab_state)
+
   // 4. A figure's canvas out of the keyboard's order: BokehJS makes it a Tab stop for the
   // keys of its editing and selection tools, which the page's figures do not have, so the
   // stop did nothing and had no name but the text drawn in it. Its tool buttons stay stops.
@@ -248,6 +283,9 @@
     after("card names", () =>
       Bokeh.Models.get("panel.models.layout.Card").prototype.default_view.prototype,
       ["render", "_collapse"], card_state)
+    after("panel tab states", () =>
+      Bokeh.Models.get("panel.models.tabs.Tabs").prototype.default_view.prototype,
+      ["update_active"], tab_state)
     after("help icons", () =>
       Bokeh.Models.get("panel.models.widgets.TooltipIcon").prototype.default_view.prototype,
       ["render"], (view) => make_help(view, view.model.description, neighbour_label(view)))

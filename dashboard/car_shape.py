@@ -23,6 +23,8 @@ from .internals import allowed
 SECANT = "Secant line (paper)"
 """The car-shape choice that keeps the paper's closed form."""
 
+UPLOAD_LABEL = "Your own car's profile (CSV or JSON file)"
+"""The upload's title: what it asks for, and its accessible name."""
 MESSAGE_CLASS = "upload-message"
 """CSS class of the upload message pane (the browser's size check writes there too)."""
 
@@ -131,7 +133,7 @@ class CarShape(param.Parameterized):
             model.param.contact, color="primary", variant="outline"
         )
         self.upload = pn.widgets.FileInput(
-            accept=".csv,.json", multiple=False, sizing_mode="stretch_width"
+            name=UPLOAD_LABEL, accept=".csv,.json", multiple=False, sizing_mode="stretch_width"
         )
         self.message = pn.pane.HTML(
             "", css_classes=["note", MESSAGE_CLASS], margin=(0, 10), name="upload-message"

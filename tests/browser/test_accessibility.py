@@ -1,22 +1,18 @@
 """In the browser: axe-core finds no serious or critical WCAG violation in any main state of the
-page; the keyboard reaches every control in the page's order, each with a visible focus ring,
-and plays, pauses and steps the side view; a browser asking for reduced motion never sees the
-animation play by itself (docs/accessibility.md)."""
+page; the keyboard plays, pauses and steps the side view (tests/browser/test_keyboard.py walks
+the whole page); a browser asking for reduced motion never sees the animation play by itself
+(docs/accessibility.md)."""
 
 import itertools
 
 import pytest
 from axe_playwright_python.sync_playwright import Axe
 
-from model import ImpactModel
-
 from .conftest import VIEWPORT, Page
 
 BLOCKING = ("serious", "critical")
 """The impacts of axe-core's findings that fail a test; the others are printed."""
 AXE = Axe()
-CG_RATIO = ImpactModel.param.cg_ratio.label
-"""The first control inside the Advanced card."""
 
 JS_FOCUSED = """() => {
   // the focused element, through the shadow roots Bokeh and Panel draw in
@@ -140,47 +136,6 @@ def test_one_main_one_h1_headings_in_order_and_a_named_controls_region(dashboard
     assert levels[0] == 1 and all(b - a <= 1 for a, b in itertools.pairwise(levels)), levels
 
 
-def tab_through(page: Page, presses: int) -> list[dict]:
-    """What each of `presses` Tab presses focuses (None where nothing is: the page's end)."""
-    stops = []
-    for _ in range(presses):
-        page.page.keyboard.press("Tab")
-        stops.append(page.page.evaluate(JS_FOCUSED))
-    return stops
-
-
-def test_tab_reaches_every_control_in_order_with_a_focus_ring(dashboard):
-    page = dashboard.open()
-    stops = tab_through(page, 90)
-    end = stops.index(None)  # the keyboard leaves the page after its last control: no trap
-    shown = stops[:end]
-    assert stops[end + 1] == shown[0], "Tab after the page's end starts again at its top"
-    areas = [stop["area"] for stop in shown]
-    assert areas == sorted(areas, key=["header", "sidebar", "main"].index), areas
-    names = [stop["name"] for stop in shown]
-    for control in (
-        "Show or hide the controls",
-        "Presenting",
-        "Car profile: head contact, your own car",
-        "Impact speed (m/s)",
-        "Braking (m/s²)",
-        "Advanced",
-        "Pin curves",
-        "About the model",
-        "▶ Play",
-        "◀ 1",
-        "1 ▶",
-        "Frame",
-    ):
-        assert control in names, f"{control!r} not reached by Tab: {names}"
-    main = [stop["name"] for stop in shown if stop["area"] == "main"]
-    assert main[0] == "Collision: speed → head strike", "the tabs come before their content"
-    assert names.index("Impact speed (m/s)") < names.index("Car mass (kg)")
-    assert names.index("▶ Play") < names.index("Frame")
-    rings = {stop["name"] or stop["role"]: stop["ring"] for stop in shown}
-    assert all(width >= 2 for width in rings.values()), rings
-
-
 def focus_by_tab(page: Page, name: str, presses: int = 90) -> dict:
     for _ in range(presses):
         page.page.keyboard.press("Tab")
@@ -210,31 +165,6 @@ def test_the_keyboard_plays_pauses_and_steps_the_side_view(dashboard):
     page.page.keyboard.press("Space")
     page.page.wait_for_function(f"() => !({JS_PLAYBACK})().playing")
     assert not page.console_errors
-
-
-def test_cards_and_the_about_box_let_the_keyboard_in_and_out(dashboard):
-    page = dashboard.open()
-    card = focus_by_tab(page, "Advanced")
-    assert card["expanded"] == "false"
-    page.page.keyboard.press("Enter")
-    page.page.wait_for_function(f"() => ({JS_FOCUSED})().expanded === 'true'")
-    inside = [stop["name"] for stop in tab_through(page, 18) if stop is not None]
-    assert inside[0] == CG_RATIO, "Tab goes from the card's header into its content"
-    assert "m/s" in inside, "and on past the card's last control"
-
-    focus_by_tab(page, "About the model")
-    page.page.keyboard.press("Enter")
-    page.page.locator("#pn-Modal").wait_for(state="visible")
-    # the box takes the keyboard once it has opened
-    page.page.wait_for_function(f"() => (({JS_FOCUSED})() || {{}}).area === 'about'")
-    in_box = tab_through(page, 4)
-    # the box's trap sends the keyboard from its last control back to its top, never on into
-    # the page behind (None: the document itself, on the way round)
-    assert all(stop is None or stop["area"] == "about" for stop in in_box), in_box
-    assert "Close" in [stop["name"] for stop in in_box if stop is not None]
-    page.page.keyboard.press("Escape")
-    page.page.locator("#pn-Modal").wait_for(state="hidden")
-    assert tab_through(page, 1)[0] is not None  # the page takes the keyboard again
 
 
 def test_the_animation_never_plays_by_itself_under_reduced_motion(browser, server):

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import pytest
 
+from dashboard.car_shape import UPLOAD_LABEL
 from model import ImpactModel
 
 from .conftest import Page
@@ -51,7 +52,7 @@ JS_STOP = """(el) => {
       && box.right > 0 && box.left < innerWidth,
     ring: style.outlineStyle === 'none' ? 0 : parseFloat(style.outlineWidth),
     contrast: (hi + 0.05) / (lo + 0.05),
-    expanded: el.getAttribute('aria-expanded'),
+    expanded: el.getAttribute('aria-expanded'), selected: el.getAttribute('aria-selected'),
   }
 }"""
 
@@ -184,7 +185,7 @@ ORDER = (
 )
 """Controls of every kind the page has, in the order Tab must reach them (a subsequence of
 the whole walk: the walk's other stops are checked for a name, a ring and a place too)."""
-FOLDED = (CG_RATIO, "Wrap-around distance (m)", "Choose a profile file (CSV)")
+FOLDED = (CG_RATIO, UPLOAD_LABEL, "Any adult", "Wrap-around distance (m), blank if unknown")
 """Controls in a folded card or a hidden tab, which Tab must not reach."""
 
 
@@ -231,6 +232,74 @@ def test_tab_and_shift_tab_walk_every_control_once_in_order_with_a_ring(dashboar
     assert [(s["role"], s["name"]) for s in back] == [(s["role"], s["name"]) for s in stops[:0:-1]]
 
 
+CARDS = {
+    "Car profile: head contact, your own car": ("centre", UPLOAD_LABEL, "Impact speed (m/s)"),
+    "Advanced": (CG_RATIO, "Primary impact assumption", "m/s"),
+    "Band options": ("Any adult", "Samples", "Pin curves"),
+}
+"""Each card: its first control, one more inside it, and the control after the card."""
+
+
+def test_each_card_opens_from_the_keyboard_and_tab_goes_in_and_on_out(dashboard):
+    page = dashboard.open()
+    keys = Keyboard(page)
+    for card, (first, inside, after) in CARDS.items():
+        assert keys.to(card)["expanded"] == "false"
+        keys.press("Enter")
+        page.page.wait_for_function(
+            f"() => {JS_DEEP_FOCUS}.getAttribute('aria-expanded') === 'true'"
+        )
+        stops = [keys.press("Tab")]
+        while stops[-1]["name"] != after and len(stops) < MAX_PRESSES:
+            stops.append(keys.press("Tab"))
+        check_stops(stops)
+        assert stops[0]["name"] == first, f"Tab goes from {card!r} into its content"
+        assert inside in names(stops) and stops[-1]["name"] == after, "and on out of it"
+
+
+TABS = {
+    "Reconstruct: head strike → speed": (
+        ("textbox", "Wrap-around distance (m), blank if unknown"),
+        ("button", "Reconstruct impact speed"),
+    ),
+    "What drives it": (
+        ("combobox", "Output ranked"),
+        ("button", "⬇ Statures as CSV"),
+        ("region", "The test-protocol statures table"),
+    ),
+    "Data table": (("region", "The four curves"),),
+}
+"""Each tab but the first: controls of its own that Tab must reach once it is chosen."""
+
+
+def test_each_tab_is_chosen_from_the_keyboard_and_only_its_controls_are_walked(dashboard):
+    page = dashboard.open()
+    keys = Keyboard(page)
+    for tab, controls in TABS.items():
+        keys.to(tab)
+        keys.press("Enter")
+        page.page.wait_for_function(
+            f"() => {JS_DEEP_FOCUS}.getAttribute('aria-selected') === 'true'"
+        )
+        for role, name in controls:  # the tab's content may come from the server
+            page.page.get_by_role(role, name=name, exact=True).wait_for()
+        stops = keys.walk()
+        check_stops(stops)
+        reached = names(stops)
+        assert all(name in reached for _, name in controls), (tab, reached)
+        hidden = {"▶ Play", *(n for other in TABS.values() if other != controls for _, n in other)}
+        assert not hidden & set(reached), (
+            f"a hidden tab's control is reached: {hidden & set(reached)}"
+        )
+        tabs = [stop for stop in stops if stop["role"] == "tab"]  # the others
+        assert len(tabs) == 3 and all(stop["selected"] == "false" for stop in tabs), tabs
+    keys.to("Collision: speed → head strike")
+    assert keys.press("ArrowRight")["name"] == "Reconstruct: head strike → speed"
+    assert keys.press("ArrowLeft")["name"] == "Collision: speed → head strike"
+    keys.press("Enter")  # and back to the first tab
+    assert "▶ Play" in names(keys.walk())
+
+
 JS_TOOLTIP = """() => [...document.querySelectorAll('.bk-Tooltip')]
   .filter((tip) => tip.checkVisibility()).map((tip) => tip.shadowRoot.textContent)"""
 
@@ -259,12 +328,14 @@ def test_help_icons_show_their_text_on_focus_and_hide_it_on_escape(dashboard):
 
 
 def open_about(page: Page, keys: Keyboard) -> None:
+    """Opens the About box from the keyboard, until Bootstrap has drawn it in place."""
     keys.to("About the model")
-    keys.press("Enter")
-    page.page.locator("#pn-Modal").wait_for(state="visible")
-    page.page.wait_for_function(  # it opens once the server has heard the key
-        f"() => {{ const el = {JS_DEEP_FOCUS}; return el && el.id === 'pn-closeModal' }}"
+    page.page.evaluate(
+        "() => { window.__aboutShown = false; document.addEventListener('shown.bs.modal',"
+        " () => { window.__aboutShown = true }, {once: true}) }"
     )
+    keys.press("Enter")  # it opens once the server has heard the key
+    page.page.wait_for_function("() => window.__aboutShown")
 
 
 def test_the_about_box_takes_keeps_and_gives_back_the_focus(dashboard):
