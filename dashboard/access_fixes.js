@@ -1,6 +1,6 @@
-// Accessible names the page's widgets lack in BokehJS 3.9 and Panel 1.9, given from what each
-// shows, and the tabs' keyboard order (dashboard/access_fixes.py says why each is needed). Each wraps one method of a view and
-// does nothing (but warn) if that method is not there.
+// Accessible names and keyboard use the page's widgets lack in BokehJS 3.9 and Panel 1.9
+// (dashboard/access_fixes.py says why each is needed, by the same numbers). Each wraps one
+// method of a view and does nothing (but warn) if that method is not there.
 (function () {
   const missing = (name, error) => {
     console.warn(`pedimpact: ${name} not installed`, error)
@@ -51,7 +51,7 @@
     button.setAttribute("aria-label", text_of(text_of(html)).trim())  // Panel escapes the HTML
     button.setAttribute("aria-expanded", String(!view.model.collapsed))
   }
-  // 3. Tab headers before the tab's content in the keyboard order: BokehJS appends the
+  // 3. Tabs: the headers before the tab's content in the keyboard order: BokehJS appends the
   // header after the content, which the grid's areas then place above it.
   after("tab order", () => Bokeh.require("models/layouts/tabs").TabsView.prototype,
     ["render"], (view) => {
@@ -61,8 +61,8 @@
         view.shadow_el.insertBefore(view.header_el, first)
     })
 
-  // 3b. Tabs that the keyboard can choose: BokehJS's tab headers are divs that Tab reaches
-  // but only a click chooses. They become a tab list: Enter or Space chooses the focused
+  // 3, continued. Tabs that the keyboard can choose: BokehJS's tab headers are divs that Tab
+  // reaches but only a click chooses. They become a tab list: Enter or Space chooses the focused
   // tab, the arrow keys move along the row, each tells whether it is the open one.
   const tab_keys = {ArrowLeft: -1, ArrowRight: 1, ArrowUp: -1, ArrowDown: 1}
   after("tab keys", () => Bokeh.require("models/layouts/tabs").TabsView.prototype,

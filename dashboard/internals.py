@@ -32,7 +32,7 @@ NAMES = {
     "browser_fixes": "the three BokehJS paint skips (dashboard/browser_fixes.js)",
     "upload_check": "the browser's upload size check (FileInputView, dashboard/car_shape.py)",
     "template": "the accessible template (_template, dashboard/page.html)",
-    "access_fixes": "the accessible names (dashboard/access_fixes.js)",
+    "access_fixes": "the accessible names and keyboard use (dashboard/access_fixes.js)",
 }
 """Short name of each internal the switch turns off (one row each of docs/architecture.md's
 internals table), and what it is."""
