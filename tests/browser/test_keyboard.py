@@ -319,6 +319,9 @@ def test_help_icons_show_their_text_on_focus_and_hide_it_on_escape(dashboard):
     assert keys.focused()["expanded"] == "false" and page.page.evaluate(JS_TOOLTIP) == []
     keys.press("Enter")  # and back
     assert keys.focused()["expanded"] == "true"
+    keys.press("Space")  # hides it, and does not play the side view (the page's Space)
+    assert keys.focused()["expanded"] == "false"
+    assert not page.page.evaluate("() => window.__pedimpactModel('frames').__pedimpact?.playing")
     keys.press("Tab")  # leaving the icon hides its text
     assert page.page.evaluate(JS_TOOLTIP) == []
     # a select's own help: the select keeps its title alone as its name
