@@ -133,7 +133,7 @@ class CarShape(param.Parameterized):
             model.param.contact, color="primary", variant="outline"
         )
         self.upload = pn.widgets.FileInput(
-            name=UPLOAD_LABEL, accept=".csv,.json", multiple=False, sizing_mode="stretch_width"
+            label=UPLOAD_LABEL, accept=".csv,.json", multiple=False, sizing_mode="stretch_width"
         )
         self.message = pn.pane.HTML(
             "", css_classes=["note", MESSAGE_CLASS], margin=(0, 10), name="upload-message"
