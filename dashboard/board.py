@@ -408,6 +408,7 @@ class Dashboard(param.Parameterized):
         parts = [label] if label else difference_parts(self.model, self.controls.preset.value)
         label = pin_label(self._pins_made, parts)
         pose = self.side_view.contact_pose()
+        self.late_penetration.finish_now()  # a pin keeps the curves with their penetration
         curves = self.model.curves() if self.plots.axis != SPEED_AXIS else self.curves
         inputs = self.model.inputs()
         self.pins.append(Pin(self._pins_made, label, colour, curves, pose, inputs))
@@ -565,7 +566,9 @@ class Dashboard(param.Parameterized):
 
     def csv(self) -> str:
         """The current curves as CSV, with units and inputs in the header: against impact
-        speed, or the swept input's column first (the x-axis chosen)."""
+        speed, or the swept input's column first (the x-axis chosen); on a profile, with
+        the body's penetration found now if the worker has not yet."""
+        self.late_penetration.finish_now()
         if isinstance(self.curves, Sweep):
             return sweep_to_csv(self.curves, self.model.inputs())
         return curves_to_csv(self.curves, self.model.inputs())

@@ -54,16 +54,31 @@ BODY_PARTS = ("legs", "hip", "torso")
 """Parts of the body's centreline named in the warning, from the feet up: legs below the
 hip band, hip within it, torso above it (up to the head centre)."""
 TIME_STEPS = 24
-"""Poses of the grid in θ, from the primary impact to the head contact."""
+"""Poses of the grid in θ on a profile, from the primary impact to the head contact."""
+LINE_POSES = 10
+"""Poses of the evenly spaced grid in θ on the secant line."""
+END_POSES, END_RATIO = 4, 0.1
+"""Poses the secant line's grid adds towards the head contact θ_hc, where the body is
+usually deepest: at θ_hc − Δθ END_RATIO^j, j = 1 … END_POSES (Δθ the grid's spacing)."""
+CERTAIN = 1e-9
+"""On the secant line, the depth found is proven within this [m] of the largest."""
+BISECTIONS = 60
+"""Most halvings of a cell of θ in the secant line's search (by then far below a ulp of
+θ: none is left before, in practice)."""
+OPEN_CELLS = 32
+"""Most cells of θ one row keeps halving at once on the secant line, those of the highest
+bounds: where the depth is nearly the deepest over a stretch of θ, the bounds drop every
+cell only once they are very narrow, so many that the search would run out of memory."""
 BODY_STEPS = 14
 """Points along the body of the grid on a profile (on the secant line the grid takes the
 deepest point along the body exactly)."""
 BODY_INTERVALS = 32
 """Intervals along the body of the exact search against a profile's whole boundary."""
 GOLDEN_STEPS = 30
+"""Golden-section steps in θ about the best grid pose on a profile: the bracket shrinks
+by 0.618 each."""
 PROFILE_STARTS = 3
 """On a profile, how many of the grid's best poses are refined (the deepest kept)."""
-"""Golden-section steps in θ about the best grid pose: the bracket shrinks by 0.618 each."""
 NEAREST, REFLEX = 4, 1
 """Pieces of a profile's boundary, and reflex corners, the refinement works with."""
 TOUCH = 1e-9
@@ -395,38 +410,160 @@ def _lowest(lower, count, bound):
     return order[:, :count], rest > bound
 
 
-def _deepest_along_line(rows: dict, theta):
-    """`_deepest_along` on the secant line: the car is convex there, so the depth inside it
-    is the least of three functions linear in s (the front face below P0, pitched with the
-    car: X cosΔα + Y sinΔα; the secant line X sinα − Y cosα; the ground Y + d_b) and its
-    largest along the body is at an end of it or where two of them are equal."""
+def _line_terms(rows: dict, theta):
+    """Offsets and slopes (3, ...) in s [m] of the three linear functions of the point s
+    along the body at θ [rad] whose least is its depth inside the car on the secant line:
+    the front face below P0, pitched with the car (X cosΔα + Y sinΔα), the secant line
+    (X sinα − Y cosα) and the ground (Y + d_b)."""
     x0, y0 = body_point(rows, theta, 0.0)
     sin_t, cos_t = np.sin(theta), np.cos(theta)
     sin_a, cos_a = np.sin(rows["alpha"]), np.cos(rows["alpha"])
     cos_p, sin_p = np.cos(rows["pitch"]), np.sin(rows["pitch"])
-    offsets = [x0 * cos_p + y0 * sin_p, x0 * sin_a - y0 * cos_a, y0 + rows["bonnet_height"]]
-    slopes = [sin_t * cos_p + cos_t * sin_p, sin_t * sin_a - cos_t * cos_a, cos_t]
-    low, high = np.broadcast_arrays(rows["feet"], rows["head"], theta)[:2]
-    candidates = [low, high]
-    span = np.maximum(np.abs(low), np.abs(high))
-    for i, j in ((0, 1), (0, 2), (1, 2)):
-        equal = _crossing(offsets[j] - offsets[i], slopes[i] - slopes[j], span)
-        candidates.append(np.clip(np.nan_to_num(equal, nan=0.0), low, high))
-    s = np.stack(candidates)
-    values = np.minimum(
-        np.minimum(offsets[0] + slopes[0] * s, offsets[1] + slopes[1] * s),
-        offsets[2] + slopes[2] * s,
-    )
-    pick = values.argmax(axis=0)[None]
+    offsets = (x0 * cos_p + y0 * sin_p, x0 * sin_a - y0 * cos_a, y0 + rows["bonnet_height"])
+    slopes = (sin_t * cos_p + cos_t * sin_p, sin_t * sin_a - cos_t * cos_a, cos_t)
+    return np.stack(np.broadcast_arrays(*offsets)), np.stack(np.broadcast_arrays(*slopes))
+
+
+def _crossings(offsets, slopes, low, high):
+    """The ends `low`, `high` and the points s where two of the lines offsets + slopes s
+    (lines first) cross, clipped to [low, high]; (2 + pairs, ...). Parallel lines give an
+    end (no crossing, nor an overflow warning)."""
+    i, j = np.triu_indices(offsets.shape[0], 1)
+    with np.errstate(all="ignore"):
+        cross = (offsets[j] - offsets[i]) / (slopes[i] - slopes[j])
+    low, high = np.broadcast_arrays(low, high, cross[0])[:2]
+    return np.concatenate([low[None], high[None], np.fmax(np.fmin(cross, high), low)])
+
+
+def _line_best(offsets, slopes, low, high):
+    """(s, value) of the largest over s in [low, high] of the least of the lines
+    offsets + slopes s (lines first): a piecewise linear, concave function, largest at an
+    end or where two lines cross."""
+    s = _crossings(offsets, slopes, low, high)
+    values = (offsets[:, None] + slopes[:, None] * s).min(0)
+    pick = values.argmax(0)[None]
     return np.take_along_axis(s, pick, 0)[0], np.take_along_axis(values, pick, 0)[0]
 
 
+def _deepest_along_line(rows: dict, theta):
+    """`_deepest_along` on the secant line: the car is convex there, so the depth inside it
+    is the least of three functions linear in s (`_line_terms`) and its largest along the
+    body is at an end of it or where two of them are equal."""
+    low, high = np.broadcast_arrays(rows["feet"], rows["head"], theta)[:2]
+    return _line_best(*_line_terms(rows, theta), low, high)
+
+
+def _cell_bound(start, stop, low, high, bend):
+    """Upper bound [m] on the depth on the secant line over the poses θ in a cell [a, b],
+    from the three functions' terms at a and at b (`_line_terms`, (3, cells) each).
+
+    For each point s, each function f_i(θ, s) is smooth in θ with |∂²f_i/∂θ²| ≤ `bend`, so
+    over the cell it is at most the larger of its two end values plus bend (b − a)² / 8
+    (included in `bend` here), and the depth at most the least over i of those: the largest
+    over s of a least of maxima of lines, at an end or where two of the six lines cross.
+    """
+    offsets, slopes = (np.concatenate([a, b]) for a, b in zip(start, stop, strict=True))
+    s = _crossings(offsets, slopes, low, high)
+    at = offsets[:, None] + slopes[:, None] * s
+    return np.maximum(at[:3], at[3:]).min(0).max(0) + bend
+
+
+def _speed(rows: dict, theta, row):
+    """Speed [m/rad] of the c.g. at θ [rad] in rows `row`: |d(X_G, Y_G)/dθ|, convex in θ."""
+    return np.hypot(
+        rows["h"][row] - 2.0 * rows["pull"][row] * theta,
+        rows["lift_arm"][row] - 2.0 * rows["fall"][row] * theta,
+    )
+
+
+def _line_search(rows: dict, end):
+    """(depth [m], θ [rad], s [m]) of the deepest point of the body inside the car over
+    θ in [0, end] on the secant line, per row, proven to within CERTAIN: a branch and bound
+    on cells of θ, all rows in lock-step.
+
+    The depth is first taken (exactly along the body) at LINE_POSES poses and at END_POSES
+    more crowded towards the head contact. A cell of θ is dropped when a bound on its depth
+    is no more than the deepest found (or 0) plus CERTAIN: the Lipschitz bound (a point of
+    the body moves at most `_travel` per radian and the depth changes by at most as much,
+    so within a cell the depth is at most the mean of its ends' plus travel × half the
+    width) and the bound of `_cell_bound`. The cells left are halved, their middles
+    evaluated, and so on, at most BISECTIONS times.
+    """
+    column = _column(rows)
+    fraction = np.sort(
+        np.concatenate(
+            [
+                np.linspace(0.0, 1.0, LINE_POSES),
+                1.0 - END_RATIO ** np.arange(1, END_POSES + 1) / (LINE_POSES - 1),
+            ]
+        )
+    )
+    theta = end[:, None] * fraction
+    terms = _line_terms(column, theta)
+    along, value = _line_best(*terms, column["feet"], column["head"])
+    index = np.arange(end.size)
+    pick = value.argmax(1)
+    best, at_theta, at_s = value[index, pick], theta[index, pick], along[index, pick]
+    reach = np.maximum(-rows["feet"], rows["head"])
+    bend = 2.0 * np.hypot(rows["pull"], rows["fall"]) + reach
+    # the cells: each row's, between neighbouring poses
+    row = np.repeat(index, fraction.size - 1)
+    low, high = theta[:, :-1].ravel(), theta[:, 1:].ravel()
+    low_value, high_value = value[:, :-1].ravel(), value[:, 1:].ravel()
+    low_terms = [part[:, :, :-1].reshape(3, -1) for part in terms]
+    high_terms = [part[:, :, 1:].reshape(3, -1) for part in terms]
+    for _ in range(BISECTIONS):
+        width = high - low
+        floor = np.maximum(best, 0.0)[row] + CERTAIN
+        travel = np.maximum(_speed(rows, low, row), _speed(rows, high, row)) + reach[row]
+        open_ = 0.5 * (low_value + high_value + travel * width) > floor
+        bound = np.full(row.size, -np.inf)
+        bound[open_] = _cell_bound(
+            [part[:, open_] for part in low_terms],
+            [part[:, open_] for part in high_terms],
+            rows["feet"][row[open_]],
+            rows["head"][row[open_]],
+            bend[row[open_]] * width[open_] ** 2 / 8.0,
+        )
+        open_ = bound > floor
+        if not open_.any():
+            break
+        if np.bincount(row[open_]).max() > OPEN_CELLS:  # a maximum flat over a stretch of θ
+            order = np.lexsort((-bound, row))
+            rank = np.empty(row.size, int)
+            rank[order] = np.arange(row.size) - np.searchsorted(row[order], row[order])
+            open_ &= rank < OPEN_CELLS
+        row, low, high = row[open_], low[open_], high[open_]
+        low_value, high_value = low_value[open_], high_value[open_]
+        low_terms = [part[:, open_] for part in low_terms]
+        high_terms = [part[:, open_] for part in high_terms]
+        middle = 0.5 * (low + high)
+        near = _take(rows, row)
+        middle_terms = _line_terms(near, middle)
+        middle_s, middle_value = _line_best(*middle_terms, near["feet"], near["head"])
+        deeper = best.copy()
+        np.maximum.at(deeper, row, middle_value)
+        won = (middle_value > best[row]) & (middle_value == deeper[row])
+        at_theta[row[won]], at_s[row[won]] = middle[won], middle_s[won]
+        best = deeper
+        row = np.concatenate([row, row])
+        low, high = np.concatenate([low, middle]), np.concatenate([middle, high])
+        low_value = np.concatenate([low_value, middle_value])
+        high_value = np.concatenate([middle_value, high_value])
+        low_terms = [
+            np.concatenate([a, m], 1) for a, m in zip(low_terms, middle_terms, strict=True)
+        ]
+        high_terms = [
+            np.concatenate([m, b], 1) for m, b in zip(middle_terms, high_terms, strict=True)
+        ]
+    inside = best > TOUCH
+    return np.where(inside, best, 0.0), at_theta, at_s
+
+
 def _coarse(rows: dict, surface, end):
-    """Depth on the grid of poses (rows, TIME_STEPS), with the deepest point's s [m]: exact
-    along the body on the secant line, over BODY_STEPS points of it on a profile."""
+    """Depth on a profile on the grid of poses (rows, TIME_STEPS), over BODY_STEPS points
+    along the body, with the deepest point's s [m]."""
     theta = end[:, None] * np.linspace(0.0, 1.0, TIME_STEPS)
-    if surface is None:
-        return theta, *_deepest_along_line(_column(rows), theta)
     fraction = np.linspace(0.0, 1.0, BODY_STEPS)
     body = rows["feet"][:, None] + (rows["head"] - rows["feet"])[:, None] * fraction
     x, y = body_point(
@@ -506,30 +643,22 @@ def _golden_max(value, low, high, steps):
 
 
 def _refine(near: dict, surface, grid, grid_s, values, pick, d_theta, end):
-    """(depth, θ, s) of the deepest point found by a golden-section search in θ over the
-    grid cells either side of the pose `pick` of each row; depth 0 where it is outside."""
+    """(depth, θ, s) of the deepest point found on a profile by a golden-section search in θ
+    over the grid cells either side of the pose `pick` of each row; depth 0 where it is
+    outside."""
     rows_index = np.arange(pick.size)
     theta0, s0 = grid[rows_index, pick], grid_s[rows_index, pick]
-    if surface is None:
+    local = _local(near, surface, theta0, s0, values[rows_index, pick])
+    column = _column(near)
 
-        def deepest_at(theta):
-            return _deepest_along_line(near, theta)
-
-    else:
-        local = _local(near, surface, theta0, s0, values[rows_index, pick])
-        column = _column(near)
-
-        def deepest_at(theta):
-            s, value = _deepest_along(column, theta[:, None], *local)
-            return s[:, 0], value[:, 0]
+    def deepest_at(theta):
+        return _deepest_along(column, theta[:, None], *local)[1][:, 0]
 
     low = np.maximum(0.0, theta0 - d_theta)
     high = np.minimum(end, theta0 + d_theta)
-    theta, _ = _golden_max(lambda theta: deepest_at(theta)[1], low, high, GOLDEN_STEPS)
-    if surface is None:
-        s, _ = deepest_at(theta)
-    else:  # the deepest point along the body at that θ, against every piece and corner
-        s, _ = _deepest_whole(near, surface, theta)
+    theta, _ = _golden_max(deepest_at, low, high, GOLDEN_STEPS)
+    # the deepest point along the body at that θ, against every piece and corner
+    s, _ = _deepest_whole(near, surface, theta)
     # the depth found, against the whole boundary
     value = car_depth(near, surface, *body_point(near, theta, s))
     return np.where(value > TOUCH, value, 0.0), theta, s
@@ -549,61 +678,68 @@ def body_penetration(
         return Penetration(depth, time, height)
     rows = _take(flight_rows(c, speeds), contact)
     end = theta_hc[contact]
-    grid, grid_s, values = _coarse(rows, surface, end)
-    best = values.argmax(-1)
-    top = values[np.arange(end.size), best]
-    # within a grid cell a point of the body moves at most d_θ × travel (and, on a
-    # profile, the grid along the body misses at most half a cell)
-    d_theta = end / (TIME_STEPS - 1)
-    slack = d_theta * _travel(rows, end)
-    if surface is not None:
-        slack = slack + 0.5 * (rows["head"] - rows["feet"]) / (BODY_STEPS - 1)
-    deepest = np.zeros(end.size)
-    at_theta, at_s = np.full(end.size, np.nan), np.full(end.size, np.nan)
-    row = np.nonzero(top > -slack)[0]
-    if row.size:
-        # the grid's best poses, each refined: one on the secant line (exact along the
-        # body), PROFILE_STARTS on a profile, where the grid along the body can rank the
-        # poses wrongly; all in one search, each row once per start
-        starts = 1 if surface is None else PROFILE_STARTS
-        order = np.argsort(-values[row], axis=-1)[:, :starts]
-        each = np.repeat(row, starts)
-        found, theta, s = (
-            part.reshape(row.size, starts)
-            for part in _refine(
-                _take(rows, each),
-                surface,
-                grid[each],
-                grid_s[each],
-                values[each],
-                order.ravel(),
-                d_theta[each],
-                end[each],
-            )
-        )
-        index = np.arange(row.size)
-        pick = found.argmax(-1)
-        found, theta, s = found[index, pick], theta[index, pick], s[index, pick]
-        inside = found > 0
-        deepest[row[inside]] = found[inside]
-        at_theta[row[inside]], at_s[row[inside]] = theta[inside], s[inside]
+    if surface is None:
+        deepest, at_theta, at_s = _line_search(rows, end)
+    else:
+        deepest, at_theta, at_s = _profile_search(rows, surface, end)
+    at_theta, at_s = np.where(deepest > 0, at_theta, np.nan), np.where(deepest > 0, at_s, np.nan)
     depth[contact] = deepest
     time[contact] = at_theta / rows["omega"]
     height[contact] = at_s - rows["feet"]
     return Penetration(depth, time, height)
 
 
+def _profile_search(rows: dict, surface: ProfileSurface, end):
+    """(depth [m], θ [rad], s [m]) of the deepest point of the body inside the car over θ in
+    [0, end] on a profile, per row: the grid of `_coarse`, then PROFILE_STARTS of its best
+    poses refined by `_refine` (the grid along the body can rank the poses wrongly), for the
+    rows whose grid maximum could be inside the car."""
+    grid, grid_s, values = _coarse(rows, surface, end)
+    top = values.max(-1)
+    # within a grid cell a point of the body moves at most d_θ × travel, and the grid
+    # along the body misses at most half a cell
+    d_theta = end / (TIME_STEPS - 1)
+    slack = d_theta * _travel(rows, end) + 0.5 * (rows["head"] - rows["feet"]) / (BODY_STEPS - 1)
+    deepest = np.zeros(end.size)
+    at_theta, at_s = np.full(end.size, np.nan), np.full(end.size, np.nan)
+    row = np.nonzero(top > -slack)[0]
+    if row.size == 0:
+        return deepest, at_theta, at_s
+    order = np.argsort(-values[row], axis=-1)[:, :PROFILE_STARTS]
+    each = np.repeat(row, PROFILE_STARTS)
+    found, theta, s = (
+        part.reshape(row.size, PROFILE_STARTS)
+        for part in _refine(
+            _take(rows, each),
+            surface,
+            grid[each],
+            grid_s[each],
+            values[each],
+            order.ravel(),
+            d_theta[each],
+            end[each],
+        )
+    )
+    index = np.arange(row.size)
+    pick = found.argmax(-1)
+    deepest[row] = found[index, pick]
+    at_theta[row], at_s[row] = theta[index, pick], s[index, pick]
+    return deepest, at_theta, at_s
+
+
 def penetration_steps(c: Collision, speeds, theta_hc, surface=None, chunks: int = 4):
     """`body_penetration` as a step generator (for a worker thread, dashboard/jobs.py): the
-    speeds in `chunks` parts, yielding the share done (0–1) after each; returns the depths
-    [m] (`Penetration.depth`), the same as one call over every speed."""
+    speeds in `chunks` parts, yielding the share done (0–1) after each; returns the
+    `Penetration`, the same as one call over every speed."""
     speeds, theta_hc = np.asarray(speeds, float), np.asarray(theta_hc, float)
-    depth = np.full(speeds.shape, np.nan)
+    found = [np.full(speeds.shape, np.nan) for _ in range(3)]
     parts = np.array_split(np.arange(speeds.size), chunks)
     for done, part in enumerate(parts, 1):
-        depth[part] = body_penetration(c, speeds[part], theta_hc[part], surface).depth
+        deepest = body_penetration(c, speeds[part], theta_hc[part], surface)
+        for whole, value in zip(found, (deepest.depth, deepest.time, deepest.height), strict=True):
+            whole[part] = value
         yield done / len(parts)
-    return depth
+    return Penetration(*found)
 
 
 def body_part(height, stature) -> np.ndarray:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import enum
 import math
 from contextlib import nullcontext
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields, replace
 
 import numpy as np
 
@@ -431,6 +431,19 @@ def solve_curves(
         h=c.h,
         warnings=explain(c, speeds, status, surface, penetration, out["t_hc"]),
     )
+
+
+def with_penetration(
+    c: Collision,
+    curves: ImpactCurves,
+    penetration: Penetration,
+    surface: ProfileSurface | None = None,
+) -> ImpactCurves:
+    """Curves of `solve_curves(..., penetration=False)` completed with the `penetration`
+    found later for their speeds (`penetration_steps`): its depths and its warning, the
+    curves `solve_curves` gives with it."""
+    warnings = explain(c, curves.impact_speed, curves.status, surface, penetration, curves.t_hc)
+    return replace(curves, body_penetration=penetration.depth, warnings=warnings)
 
 
 def solve_point(

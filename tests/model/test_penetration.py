@@ -27,7 +27,7 @@ from model.penetration import (
 from model.presets import car_presets, preset_inputs, preset_profile
 from model.profile_io import load_profile
 from model.simulate import flight_penetration
-from model.solution import CONTACT
+from model.solution import CONTACT, with_penetration
 
 AGREEMENT = 1e-6
 """Closed form against brute force [m]."""
@@ -270,10 +270,14 @@ def test_the_steps_give_the_curves_own_depths_and_curves_can_leave_it_out():
         try:
             shares.append(next(steps))
         except StopIteration as stop:
-            depth = stop.value
+            found = stop.value
             break
     assert shares == [1 / 3, 2 / 3, 1.0]
-    np.testing.assert_array_equal(depth, full.body_penetration)
+    np.testing.assert_array_equal(found.depth, full.body_penetration)
+    completed = with_penetration(model.collision(), without, found, model.surface())
+    np.testing.assert_array_equal(completed.body_penetration, full.body_penetration)
+    assert completed.warnings == full.warnings
+    assert any("into the car" in w for w in completed.warnings)
 
 
 @pytest.mark.parametrize("car", [None, "suv", "saloon_1980s"])
@@ -306,3 +310,13 @@ def test_a_subnormal_dive_overflows_nothing_and_changes_nothing(car):
     np.testing.assert_allclose(depth, expected, atol=1e-12)
     flat = still.curves(np.array([3.0, 5.0, 12.0]))
     np.testing.assert_allclose(curves.body_penetration, flat.body_penetration, atol=1e-9)
+
+
+def test_a_flat_bonnet_whose_depth_barely_changes_over_the_flight_agrees_with_it():
+    """Regression (found by hypothesis): on a flat bonnet at 2 m/s the body stays nearly
+    as deep over a stretch of the flight; the secant line's search kept halving every cell
+    of that stretch, ran out of memory and was killed."""
+    model = ImpactModel(
+        pedestrian_height=2.0, bonnet_height=0.5, bonnet_angle=0.0, braking=0.0, dive=False
+    )
+    assert assert_agrees(model, np.array([2.0, 2.5])) == 2
