@@ -1,13 +1,17 @@
 """What `body_penetration` costs: `curves()` with it against the same evaluation without it
 (`model.solution.evaluate(..., penetration=False)`), on the secant line and on car profiles,
-timed in turn in the same run (``python -m benchmarks penetration``)."""
+and `sweep()` against the same batch without it (`solve_batch(False, ...)`), timed in turn in
+the same run (``python -m benchmarks penetration``)."""
 
 from __future__ import annotations
 
 import statistics
 import time
 
+import numpy as np
+
 from model import ImpactModel
+from model.batch import solve_batch
 from model.impact_model import DEFAULT_SPEEDS
 from model.profile_io import load_profile
 from model.solution import evaluate
@@ -15,6 +19,8 @@ from model.solution import evaluate
 CARS = (None, "saloon_1980s", "suv")
 """The secant line, the default profile and the profile the body enters most."""
 REPEATS = 21
+SWEPT = ("pedestrian_height", np.linspace(1.0, 2.1, 500))
+"""The sweep timed: 500 values of one input (its target: at most 5 ms on the secant line)."""
 
 
 def _interleaved(first, second, repeats: int = REPEATS) -> tuple[float, float]:
@@ -31,15 +37,17 @@ def _interleaved(first, second, repeats: int = REPEATS) -> tuple[float, float]:
 
 
 def penetration_benchmarks() -> list[str]:
-    """Markdown lines: per car, `curves()` (default speeds) with and without the depth."""
+    """Markdown lines: per car, `curves()` (default speeds) with and without the depth; then
+    `sweep()` (SWEPT) with and without it, on the secant line and the default profile."""
     lines = [
         "## Body penetration",
         "",
         f"`curves()` over its {DEFAULT_SPEEDS.size} default speeds, which computes",
         "`body_penetration`, against the same evaluation without it; CPU-time medians of "
-        f"{REPEATS}, the two timed in turn. Target: at most about 2×.",
+        f"{REPEATS}, the two timed in turn; and `sweep()` against the same batch without it. "
+        "Targets on the secant line: `curves()` at most 2 ms, `sweep()` at most 5 ms.",
         "",
-        "| car | without | with `body_penetration` | ratio |",
+        "| what | without | with `body_penetration` | ratio |",
         "|---|---|---|---|",
     ]
     for car in CARS:
@@ -53,7 +61,20 @@ def penetration_benchmarks() -> list[str]:
         )
         name = "secant line" if car is None else f"`{car}` profile"
         lines.append(
-            f"| {name} | {without * 1e3:.2f} ms | {with_it * 1e3:.2f} ms | "
+            f"| `curves()`, {name} | {without * 1e3:.2f} ms | {with_it * 1e3:.2f} ms | "
             f"{with_it / without:.1f}× |"
+        )
+    name, values = SWEPT
+    for car in CARS[:2]:
+        model = ImpactModel(profile=car and load_profile(car))
+        held = model.inputs()
+        with_it, without = _interleaved(
+            lambda m=model: m.sweep(name, values),
+            lambda i=held: solve_batch(False, **{**i, name: values}),
+        )
+        where = "secant line" if car is None else f"`{car}` profile"
+        lines.append(
+            f"| `sweep()` over {values.size} values of {name}, {where} | {without * 1e3:.2f} ms | "
+            f"{with_it * 1e3:.2f} ms | {with_it / without:.1f}× |"
         )
     return [*lines, ""]

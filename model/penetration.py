@@ -23,13 +23,14 @@ body crosses the bisector of two pieces' lines (a linear equation in s) or, at a
 corner of the car (the base of a windscreen), the parabola between a line and the corner
 (a quadratic). These few candidates give the deepest point along the body exactly.
 
-Over time the depth is taken on a grid of TIME_STEPS poses, then refined by a
-golden-section search in θ about the best pose, for the rows whose grid maximum could be
-inside the car. On a profile, the refinement uses the NEAREST pieces of the boundary to the
-grid's deepest point and, where the car turns back on itself, its nearest REFLEX corners,
-within the ball about that point in which no other piece can be nearer; at the θ found, the
-deepest point along the body is taken against the whole boundary (`_deepest_whole`), and its
-depth recomputed there.
+Over time, on the secant line, `_line_search` finds the deepest pose by a branch and bound
+on cells of θ, every row in lock-step, proven to within CERTAIN. On a profile the depth is
+taken on a grid of TIME_STEPS poses, then refined by a golden-section search in θ about the
+best poses, for the rows whose grid maximum could be inside the car; the refinement uses
+the NEAREST pieces of the boundary to the grid's deepest point and, where the car turns
+back on itself, its nearest REFLEX corners, within the ball about that point in which no
+other piece can be nearer; at the θ found, the deepest point along the body is taken
+against the whole boundary (`_deepest_whole`), and its depth recomputed there.
 """
 
 from __future__ import annotations
@@ -424,15 +425,26 @@ def _line_terms(rows: dict, theta):
     return np.stack(np.broadcast_arrays(*offsets)), np.stack(np.broadcast_arrays(*slopes))
 
 
-def _crossings(offsets, slopes, low, high):
+def _crossings(offsets, slopes, low, high, pairs=None):
     """The ends `low`, `high` and the points s where two of the lines offsets + slopes s
-    (lines first) cross, clipped to [low, high]; (2 + pairs, ...). Parallel lines give an
-    end (no crossing, nor an overflow warning)."""
-    i, j = np.triu_indices(offsets.shape[0], 1)
+    (lines first) cross, each pair of `pairs` (index arrays; every pair when None), clipped
+    to [low, high]; (2 + pairs, ...). Parallel lines give an end (no crossing, nor an
+    overflow warning)."""
+    i, j = np.triu_indices(offsets.shape[0], 1) if pairs is None else pairs
     with np.errstate(all="ignore"):
         cross = (offsets[j] - offsets[i]) / (slopes[i] - slopes[j])
     low, high = np.broadcast_arrays(low, high, cross[0])[:2]
     return np.concatenate([low[None], high[None], np.fmax(np.fmin(cross, high), low)])
+
+
+_OTHERS = tuple(
+    np.array(pair)
+    for pair in zip(
+        *((i, j) for i in range(6) for j in range(i + 1, 6) if i % 3 != j % 3), strict=True
+    )
+)
+"""Pairs of the six lines of `_cell_bound` (three functions at two poses) that belong to
+different functions."""
 
 
 def _line_best(offsets, slopes, low, high):
@@ -460,12 +472,15 @@ def _cell_bound(start, stop, low, high, bend):
     For each point s, each function f_i(θ, s) is smooth in θ with |∂²f_i/∂θ²| ≤ `bend`, so
     over the cell it is at most the larger of its two end values plus bend (b − a)² / 8
     (included in `bend` here), and the depth at most the least over i of those: the largest
-    over s of a least of maxima of lines, at an end or where two of the six lines cross.
+    over s of a least of three convex functions (each the larger of two lines), at an end
+    or where lines of two different functions cross.
     """
     offsets, slopes = (np.concatenate([a, b]) for a, b in zip(start, stop, strict=True))
-    s = _crossings(offsets, slopes, low, high)
-    at = offsets[:, None] + slopes[:, None] * s
-    return np.maximum(at[:3], at[3:]).min(0).max(0) + bend
+    s = _crossings(offsets, slopes, low, high, _OTHERS)
+    at = [
+        np.maximum(offsets[i] + slopes[i] * s, offsets[i + 3] + slopes[i + 3] * s) for i in range(3)
+    ]
+    return np.minimum(np.minimum(at[0], at[1]), at[2]).max(0) + bend
 
 
 def _speed(rows: dict, theta, row):
