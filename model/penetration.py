@@ -502,7 +502,10 @@ def _line_search(rows: dict, end):
     the body moves at most `_travel` per radian and the depth changes by at most as much,
     so within a cell the depth is at most the mean of its ends' plus travel × half the
     width) and the bound of `_cell_bound`. The cells left are halved, their middles
-    evaluated, and so on, at most BISECTIONS times.
+    evaluated, and so on, at most BISECTIONS times. The proof holds unless a row has more
+    than OPEN_CELLS cells left at once (a depth nearly the deepest over a stretch of θ):
+    then only those of the highest bounds are halved, and the deepest is found as by a
+    search, not proven.
     """
     column = _column(rows)
     fraction = np.sort(

@@ -18,6 +18,7 @@ from model.penetration import (
     WARNING_DEPTH,
     _deepest_along,
     _pieces,
+    _travel,
     body_part,
     body_point,
     car_depth,
@@ -320,3 +321,21 @@ def test_a_flat_bonnet_whose_depth_barely_changes_over_the_flight_agrees_with_it
         pedestrian_height=2.0, bonnet_height=0.5, bonnet_angle=0.0, braking=0.0, dive=False
     )
     assert assert_agrees(model, np.array([2.0, 2.5])) == 2
+
+
+@settings(max_examples=30)
+@given(MODELS)
+def test_the_secant_lines_search_finds_the_deepest_of_a_dense_sweep_of_poses(inputs):
+    """The search over θ against the exact depth along the body (`pose_depth`) at 20,001
+    poses: never below their deepest, and above it by no more than a body point can move
+    in half their spacing (the depth changes no faster)."""
+    model = ImpactModel(**inputs)
+    result = model.solve()
+    if result.status != CONTACT:
+        return
+    collision, speed = model.collision(), inputs["impact_speed"]
+    theta = np.linspace(0.0, result.theta, 20001)
+    dense = max(pose_depth(collision, speed, theta).max(), 0.0)
+    travel = _travel(flight_rows(collision, np.array([speed])), np.array([result.theta]))[0]
+    assert result.body_penetration >= dense - 1e-9
+    assert result.body_penetration <= dense + travel * (theta[1] - theta[0]) / 2 + 1e-9
