@@ -44,6 +44,7 @@ from .style import (
     REGION_COLOURS,
     SHADE,
     add_legend,
+    row_legend,
     show_drawn_items,
     style_figure,
 )
@@ -63,22 +64,29 @@ class PlotSpec:
     y_label: str
     unit: str
     digits: int
+    words: str | None = None
+    """What the plot shows in words (its description, the data table's header), when its
+    title, kept short for a narrow plot, gives only symbols; else the title's part after
+    its colon."""
 
 
 PLOTS = (
     # titles short enough for a plot 300 px wide (two beside the readout at 1366 × 768)
     PlotSpec("C_h", "Where: head contact C_h", "C_h (m)", "m", 3),
     PlotSpec("t_hc", "When: head contact t_hc", "t_hc (s)", "s", 3),
-    PlotSpec("V_t_ratio", "How hard: head / car speed", "V_t / V_ci", "", 2),
+    PlotSpec("V_t_ratio", "How hard: V_t / V_ci", "V_t / V_ci", "", 2, "Head / car speed"),
     PlotSpec("wrap", "Wrap-around distance", "WAD (m)", "m", 3),
 )
 KEYS = tuple(spec.key for spec in PLOTS)
 LEGEND_PLOT = "V_t_ratio"
-"""The plot that carries the legend: its curves fall away from the top right corner."""
+"""The plot whose key names the current curve, the grey bands and the hatching."""
+REGION_LEGEND_PLOT = "C_h"
+"""The plot whose key names the struck regions' shades (where the head strikes)."""
+SPREAD_LEGEND_PLOT = "t_hc"
+"""The plot whose key names the Monte Carlo bands. The key is shared out among three plots so
+that each plot's band above its frame holds few entries and, wrapped, takes few lines."""
 PIN_KEY = "pin-key"
 """Name of each plot's legend of the pins, which only a saved image shows."""
-SPREAD_LEGEND_PLOT = "t_hc"
-"""The plot that carries the legend of the Monte Carlo bands (the same free corner)."""
 
 
 def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
@@ -254,7 +262,7 @@ def plot_quantity(spec: PlotSpec, mode: str) -> tuple[str, str]:
     by its mode): 'Head contact distance C_h', 'm'."""
     if spec.key == "wrap" and mode == "ratio":
         return "Wrap-around ratio WAD / height", ""
-    words = spec.title.split(": ")[-1]
+    words = spec.words or spec.title.split(": ")[-1]
     return words[0].upper() + words[1:], spec.unit
 
 
@@ -307,7 +315,7 @@ class CurvePlots:
         self.hovers = {}
         self.spans = []
         self.notes = {}
-        self.legends = []
+        self.legends = {}  # the keys above the frames, by plot
         self._region_strips = {}
         self._reference = None  # the last curves with head contact
         self.axis = SPEED_AXIS  # the input the curves run over (dashboard/xaxis.py)
@@ -407,33 +415,24 @@ class CurvePlots:
         fig.left[0].axis_label = spec.y_label
         fig.xaxis.axis_label = "Impact speed (m/s)"
         style_figure(fig)
-        # the keys in a row above the frame, where they cover no curve
-        legend = add_legend(
-            fig,
-            [
-                ("current", line),  # the pins' key is a list in the side bar (board.py)
-                ("no head contact", strips),
-                (INSIDE_LABEL, inside),
-                ({"field": "label"}, regions),
+        # the key above the frames, where it covers no curve, each entry on one plot; the
+        # pins' key is a list in the side bar (board.py)
+        entries = {
+            LEGEND_PLOT: [("current", line), ("no head contact", strips), (INSIDE_LABEL, inside)],
+            REGION_LEGEND_PLOT: [({"field": "label"}, regions)],
+            SPREAD_LEGEND_PLOT: [
+                (label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)
             ],
-            "above",
-        )
-        legend.orientation = "horizontal"
-        legend.visible = spec.key == LEGEND_PLOT
-        self.legends.append(legend)
+        }
+        if spec.key in entries:
+            self.legends[spec.key] = row_legend(fig, entries[spec.key], "above")
         # the pins' key (a list in the side bar on the page), shown in a saved image only
         # (dashboard/figure_export.js): each pin's swatch, number and label under the plot
         pin_key = add_legend(fig, [({"field": "label"}, pinned)], "below")
         pin_key.update(visible=False, name=PIN_KEY)
         if spec.key == SPREAD_LEGEND_PLOT:
-            self.spread_legend = add_legend(
-                fig,
-                [(label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)],
-                "above",
-            )
-            self.spread_legend.orientation = "horizontal"
+            self.spread_legend = self.legends[spec.key]
             self.spread_legend.visible = False
-            self.legends.append(self.spread_legend)
         return fig
 
     def show_penetration(self, curves: ImpactCurves, unit: str) -> None:
@@ -530,7 +529,7 @@ class CurvePlots:
         self._show_legend_items()
 
     def _show_legend_items(self) -> None:
-        for legend in self.legends:
+        for legend in self.legends.values():
             show_drawn_items(legend)
 
     def _label(self, unit: str, mode: str) -> None:

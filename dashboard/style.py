@@ -213,6 +213,27 @@ def add_legend(fig, items: list[tuple[str | dict, object]], place: str = "center
     return legend
 
 
+ROW_LEGEND_CSS = """
+:host { max-width: 100%; }
+.bk-grid {
+  display: flex; flex-wrap: wrap; justify-content: center; width: auto; column-gap: 0.7em;
+}
+"""
+"""A legend's entries on as many lines as they need within its band's width (the frame's,
+beside it), not one row wider than a narrow plot: BokehJS lays a legend out as a CSS grid of
+`ncols` columns in its element (class `bk-grid`), here a wrapping row instead."""
+
+
+def row_legend(fig, items: list[tuple[str | dict, object]], place: str) -> Legend:
+    """A legend in a band beside the frame ("above", "below"), its entries side by side and
+    wrapped onto further lines when the frame is too narrow for them in one
+    (ROW_LEGEND_CSS): each entry stays whole, with its swatch, and the band as tall as its
+    lines (BokehJS measures the legend's element)."""
+    legend = add_legend(fig, items, place)
+    legend.update(orientation="horizontal", stylesheets=[ROW_LEGEND_CSS])
+    return legend
+
+
 COORDINATES = ("x", "y", "xs", "ys", "x0", "x1", "y0", "y1", "y2")
 """Names of the glyph properties that place a glyph (its data columns, when fields)."""
 JOINED = (Line, Patch, VArea)

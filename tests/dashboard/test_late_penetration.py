@@ -20,7 +20,7 @@ def hold_jobs(board, monkeypatch) -> list:
 
 def keyed_inside(board) -> bool:
     """Whether a plot's key shows the hatching's entry."""
-    items = [item for legend in board.plots.legends for item in legend.items]
+    items = [item for legend in board.plots.legends.values() for item in legend.items]
     return any(item.visible and INSIDE_LABEL in str(item.label) for item in items)
 
 

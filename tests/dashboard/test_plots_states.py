@@ -8,7 +8,7 @@ import pytest
 from bokeh.core.property.vectorization import Field
 from bokeh.models import GlyphRenderer, HSpan
 
-from dashboard.plots import INSIDE_LABEL, KEYS, NO_CONTACT_NOTE, empty_note
+from dashboard.plots import INSIDE_LABEL, KEYS, LEGEND_PLOT, NO_CONTACT_NOTE, empty_note
 from model import ImpactModel
 from model.profile_io import shipped_profiles
 from model.solution import CAR_STOPPED, NO_CONTACT, OUTSIDE_MODEL
@@ -52,7 +52,7 @@ def shown_labels(legend) -> set[str]:
 
 
 def legend_of(board):
-    return next(legend for legend in board.plots.legends if legend.visible)
+    return board.plots.legends[LEGEND_PLOT]
 
 
 @pytest.mark.parametrize("inputs", OUTSIDE)
@@ -131,7 +131,7 @@ def test_every_shown_legend_entry_has_a_visible_renderer_with_data(board):
     for state in [{}, NO_CONTACT_AT_SPEED, *OUTSIDE, hatchback]:
         board.controls.reset()
         board.model.param.update(**state)
-        legends = [*board.plots.legends, board.side_view.legend]
+        legends = [*board.plots.legends.values(), board.side_view.legend]
         for legend in legends:
             for item in legend.items:
                 if not item.visible:
