@@ -13,6 +13,7 @@ import numpy as np
 from bokeh.models import (
     Circle,
     ColumnDataSource,
+    CustomJS,
     DataRange1d,
     HSpan,
     Line,
@@ -35,6 +36,7 @@ from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
 from .car_drawing import profile_car, secant_car
+from .page import PHONE_WIDTH, off_phone, on_phone
 from .playback import PLAY_SECONDS, Player
 from .sources import replace_data
 from .style import (
@@ -46,9 +48,24 @@ from .style import (
     REGION_COLOURS,
     add_legend,
     label_glyph,
+    row_legend,
     show_drawn_items,
     style_figure,
 )
+
+X_TITLE = "distance behind the bonnet edge, car frame (m)"
+"""The side view's x-axis title (on a phone on two lines, broken after its comma)."""
+PHONE_TITLE_JS = f"""
+const phone = window.matchMedia('(max-width: {PHONE_WIDTH}px)').matches
+const shown = phone ? title.replace(', ', ',\\n') : title
+if (axis.axis_label !== shown) axis.axis_label = shown
+"""
+"""The side view's x-axis title on one line, or on two in a window at most PHONE_WIDTH wide
+(a phone), where one line was cut at 390 px; set again when the figure's width changes."""
+HIDDEN_CSS = ":host { display: none !important; }"
+"""A legend left out of the page (and so of its figure's layout: BokehJS sizes the band
+beside the frame by the legend's element)."""
+
 
 FRAMES = 121
 """Frames per flight; played over PLAY_SECONDS whatever the flight time (slow motion)."""
@@ -256,7 +273,7 @@ class SideView:
         box = fig.add_glyph(corners, Scatter(x="x", y="y", size=0, fill_alpha=0, line_alpha=0))
         fig.x_range.renderers = fig.y_range.renderers = [box]
         style_figure(fig)
-        fig.xaxis.axis_label = "distance behind the bonnet edge, car frame (m)"
+        fig.xaxis.axis_label = X_TITLE
         fig.yaxis.axis_label = "height (m)"
         ground = ColumnDataSource({"y": [0.0]})
         fig.add_glyph(ground, HSpan(y="y", line_color="#555555", line_width=2))
@@ -355,17 +372,23 @@ class SideView:
             self.clock,
             label_glyph(x=X_RANGE[0] + 0.08, y=Y_RANGE[1] - 0.08, text_baseline="top"),
         )
-        self.legend = add_legend(
-            fig,
-            [
-                ("bonnet secant line", secant),
-                ("wrap-around distance", wrap),
-                ("head centre path", trace),
-                ({"field": "text"}, car_note),
-                ("deepest point of the body inside the car", deepest),
-            ],
-            "right",  # beside the frame: never over the clock or the figure
-        )
+        entries = [
+            ("bonnet secant line", secant),
+            ("wrap-around distance", wrap),
+            ("head centre path", trace),
+            ({"field": "text"}, car_note),
+            ("deepest point of the body inside the car", deepest),
+        ]
+        # beside the frame, never over the clock or the figure: at its right, and on a phone,
+        # where that column would squeeze the frame, under it, wrapped to its width. Both are
+        # in the figure from the start and one is left out of the page by CSS (HIDDEN_CSS):
+        # a legend moved from the browser had no view in BokehJS
+        self.legend = add_legend(fig, entries, "right")
+        self.legend.stylesheets = [on_phone(HIDDEN_CSS)]
+        self.phone_legend = row_legend(fig, entries, "below")
+        self.phone_legend.stylesheets = [*self.phone_legend.stylesheets, off_phone(HIDDEN_CSS)]
+        title = CustomJS(args={"axis": fig.xaxis[0], "title": X_TITLE}, code=PHONE_TITLE_JS)
+        fig.js_on_change("outer_width", title)
         return fig
 
     def show(
@@ -403,6 +426,7 @@ class SideView:
             "head": {name: shown["head"][name][0] for name in ("x", "y", "radius")},
         }
         show_drawn_items(self.legend)
+        show_drawn_items(self.phone_legend)
 
     def contact_pose(self) -> dict:
         """The figure shown at head contact (the last frame): body segments and head."""

@@ -407,6 +407,9 @@ class DriversTab(param.Parameterized):
         fig.yaxis.formatter = CustomJSTickFormatter(code=PHONE_TICK_JS)
         fig.xaxis.ticker.desired_num_ticks = 4  # the plot is narrow at 1366 × 768
         style_figure(fig)
+        # the title ends at the frame's right, over the inputs' names: from the frame's left
+        # (Bokeh's default) it ran past the figure, the frame being narrow beside them
+        fig.title.align = "right"
         return fig
 
     def _statures_title(self) -> str:

@@ -50,6 +50,11 @@ def on_phone(css: str) -> str:
     return f"@media (max-width: {PHONE_WIDTH}px) {{\n{css}\n}}\n"
 
 
+def off_phone(css: str) -> str:
+    """CSS rules that apply only in a window wider than PHONE_WIDTH (on_phone's others)."""
+    return f"@media (min-width: {PHONE_WIDTH + 1}px) {{\n{css}\n}}\n"
+
+
 def phone_stack_css(item_height: str | None = None) -> str:
     """A Panel Row's or GridBox's stylesheet that, on a phone, puts its items one under
     another, each the window's width (whatever width it has elsewhere) and, if given,

@@ -432,7 +432,6 @@ class CurvePlots:
         pin_key.update(visible=False, name=PIN_KEY)
         if spec.key == SPREAD_LEGEND_PLOT:
             self.spread_legend = self.legends[spec.key]
-            self.spread_legend.visible = False
         return fig
 
     def show_penetration(self, curves: ImpactCurves, unit: str) -> None:
@@ -509,7 +508,6 @@ class CurvePlots:
         """Draw the Monte Carlo bands (model.uncertainty.bands, with wrap_distance and
         wrap_ratio), or none."""
         replace_data(self.spread, spread_columns(bands, unit, mode))
-        self.spread_legend.visible = bands is not None
         for strips in self._region_strips.values():  # paler under the bands, to read them
             strips.glyph.fill_alpha = 0.3 if bands is None else 0.15
         self._show_legend_items()
@@ -531,6 +529,11 @@ class CurvePlots:
     def _show_legend_items(self) -> None:
         for legend in self.legends.values():
             show_drawn_items(legend)
+            # a legend showing no entry is hidden itself, and shown again with its first:
+            # BokehJS takes a legend whose entries are all hidden out of the layout and puts
+            # it back only when the legend itself changes, not when an entry is shown again
+            # (the bands' key, shown with the bands, had stayed unseen)
+            legend.visible = any(item.visible for item in legend.items)
 
     def _label(self, unit: str, mode: str) -> None:
         x_name, x_shown = X_AXES[self.axis].lower(), x_unit(self.axis, unit)

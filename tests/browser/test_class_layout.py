@@ -26,7 +26,9 @@ JS_FRAMES = """() => {
     const place = (item) => ['center', 'above', 'below', 'left', 'right']
       .find((side) => model[side].includes(item))
     const legends = [...model.center, ...model.above, ...model.below, ...model.right]
-      .filter((item) => item.type === 'Legend' && item.visible).map(place)
+      .filter((item) => item.type === 'Legend' && item.visible)
+      // shown in this window: the side view has a key for a phone and one for wider windows
+      .filter((item) => view.renderer_views.get(item).el.getClientRects().length > 0).map(place)
     found[model.name] = {frame: [view.frame.bbox.width, view.frame.bbox.height], legends}
   }
   return found
