@@ -184,29 +184,24 @@ def profile_points(c: Collision, surface: ProfileSurface) -> np.ndarray:
 
 
 def region_lines(points: np.ndarray, segments, struck: str) -> dict:
-    """One line per run of segments of the same region, the struck one thick, with a label
-    above its middle: columns of the `regions` and `region_labels` sources."""
+    """One line per run of segments of the same region, the struck one thick, each named in
+    the key (not by a label on the car, where the body lay over it at head contact): the
+    columns of the `regions` source."""
     runs, start = [], 0
     for k in range(1, len(segments) + 1):
         if k == len(segments) or segments[k] != segments[start]:
             runs.append((segments[start], start, k))
             start = k
-    lines = {"xs": [], "ys": [], "colour": [], "width": []}
-    labels = {"x": [], "y": [], "text": [], "colour": []}
+    lines = {"xs": [], "ys": [], "colour": [], "width": [], "label": []}
     for name, first, stop in runs:
         part = points[first : stop + 1]
         lines["xs"].append(part[:, 0].tolist())
         lines["ys"].append(part[:, 1].tolist())
         lines["colour"].append(REGION_COLOURS[name])
         lines["width"].append(9 if name == struck else 4)
-        if name != "bumper":
-            middle = part.mean(axis=0)
-            labels["x"].append(float(middle[0]))
-            labels["y"].append(float(middle[1]))
-            # the struck region said in words, not only by a thicker line and darker text
-            labels["text"].append(f"{name} (struck)" if name == struck else name)
-            labels["colour"].append("#000000" if name == struck else "#4D4D4D")
-    return {"regions": lines, "region_labels": labels}
+        # the struck region said in words, not only by a thicker line
+        lines["label"].append(f"{name} (struck)" if name == struck else name)
+    return {"regions": lines}
 
 
 class SideView:
@@ -230,10 +225,8 @@ class SideView:
             data={name: [] for name in NO_CONTACT_SCENE["contact"]}, name="contact"
         )
         self.regions = ColumnDataSource(
-            data={"xs": [], "ys": [], "colour": [], "width": []}, name="regions"
-        )
-        self.region_labels = ColumnDataSource(
-            data={"x": [], "y": [], "text": [], "colour": []}, name="region-labels"
+            data={"xs": [], "ys": [], "colour": [], "width": [], "label": []},
+            name="car-regions",
         )
         self.pinned_bodies = ColumnDataSource(
             data={"xs": [], "ys": [], "colour": []}, name="pinned-bodies"
@@ -290,12 +283,8 @@ class SideView:
             Scatter(x="x", y="y", marker="triangle", size=13, fill_color="#4D4D4D",
                     line_color="white"),
         )  # fmt: skip
-        fig.add_glyph(
+        regions = fig.add_glyph(
             self.regions, MultiLine(xs="xs", ys="ys", line_color="colour", line_width="width")
-        )
-        fig.add_glyph(
-            self.region_labels,
-            label_glyph(text_color="colour", text_align="center", y_offset=-10),
         )
         secant = fig.add_glyph(
             self.secant,
@@ -377,6 +366,7 @@ class SideView:
             ("wrap-around distance", wrap),
             ("head centre path", trace),
             ({"field": "text"}, car_note),
+            ({"field": "label"}, regions),
             ("deepest point of the body inside the car", deepest),
         ]
         # beside the frame, never over the clock or the figure: at its right, and on a phone,
@@ -497,8 +487,7 @@ def secant_scene(result, d_b: float, tan_a: float) -> dict[str, dict]:
     reach = max(1.3, result.C_h + 0.3) if result.head_contact else 1.3
     scene = {
         "secant": {"x": [0.0, reach], "y": [d_b, d_b + reach * tan_a]},
-        "regions": {"xs": [], "ys": [], "colour": [], "width": []},
-        "region_labels": {"x": [], "y": [], "text": [], "colour": []},
+        "regions": {"xs": [], "ys": [], "colour": [], "width": [], "label": []},
     }
     if not result.head_contact:
         return scene | NO_CONTACT_SCENE

@@ -108,7 +108,7 @@ def test_no_serious_or_critical_axe_violation(dashboard, state):
     query, action = STATES[state]
     page = dashboard.open(query)
     if state == "car-profile":
-        page.wait_for_rows("region-labels", "text")  # the struck regions are drawn
+        page.wait_for_rows("car-regions", "label")  # the struck regions are drawn
     if action is not None:
         action(page)
     run_axe(page, state)

@@ -94,6 +94,8 @@ def open_at(browser, server, size: str, query: str = ""):
     context = browser.new_context(
         viewport={"width": width, "height": height}, device_scale_factor=scale
     )
+    if extra and not query:  # the size's own key is the query's first
+        extra = "?" + extra.removeprefix("&")
     page = Page(context.new_page(), server).open(query + extra)
     return context, page
 
@@ -155,14 +157,20 @@ def assert_keyed_clear(found: dict, name: str, width: float, size: str) -> None:
 
 @pytest.mark.parametrize("size", ["1366x768", "phone"])
 def test_the_side_views_key_is_beside_its_frame_and_under_it_on_a_phone(browser, server, size):
-    """Before: on a phone the key at the frame's right took a third of the figure's width."""
+    """Before: on a phone the key at the frame's right took a third of the figure's width;
+    on a profile "windscreen (struck)" lay over "bonnet" and the body at head contact."""
     context, page = open_at(browser, server, size, STATE)
     try:
         page.wait_for_rows("pins", "label")
+        page.wait_for_rows("car-regions", "label")
         page.settle()
         layout = page.page.evaluate(JS_LAYOUT, ["animation"])
         found = layout["found"]["animation"]
-        assert {"bonnet secant line", "head centre path"} <= {e["label"] for e in found["entries"]}
+        shown = {entry["label"] for entry in found["entries"]}
+        assert {"bonnet secant line", "head centre path"} <= shown, shown
+        # the car's regions named in the key, not by labels on the car (the body lay on them)
+        regions = set(page.source("car-regions")["label"])
+        assert "windscreen (struck)" in regions and regions <= shown, (regions, shown)
         assert_keyed_clear(layout["found"], "animation", layout["width"], size)
         frame, figure = found["frame"], found["figure"]
         if size == "phone":

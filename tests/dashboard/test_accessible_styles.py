@@ -73,11 +73,11 @@ def test_the_two_bands_differ_by_pattern_not_only_by_shade():
     assert len(set(hatches)) == len(hatches)
 
 
-def test_the_struck_region_is_named_in_its_label():
+def test_the_struck_region_is_named_in_its_key_entry():
     points = np.array([[0.0, 0.3], [0.1, 0.7], [0.8, 0.8], [1.5, 1.2], [2.0, 1.4]])
     segments = ["bumper", "bonnet", "windscreen", "roof"]
-    labels = region_lines(points, segments, struck="windscreen")["region_labels"]["text"]
-    assert labels == ["bonnet", "windscreen (struck)", "roof"]  # the bumper is not labelled
+    labels = region_lines(points, segments, struck="windscreen")["regions"]["label"]
+    assert labels == ["bumper", "bonnet", "windscreen (struck)", "roof"]
 
 
 def test_card_titles_are_level_two_headings_holding_the_title(board):
