@@ -21,7 +21,7 @@ JS_FIXES_INSTALLED = """() => [
   Bokeh.require("models/widgets/file_input").FileInputView.prototype.load_files,
 ].map((method) => method.__pedimpact_fixed === true || method.__pedimpact_limited === true)"""
 JS_LEGEND = """(() => {
-  const plot = window.__pedimpactModel("plot-V_t_ratio")
+  const plot = window.__pedimpactModel("plot-C_h")  // its key names the struck regions
   const panels = [...plot.center, ...plot.above, ...plot.right, ...plot.below, ...plot.left]
   return panels.find((m) => m.type === "Legend" && m.visible)  // the key sits above the frame
 })()"""
