@@ -176,7 +176,7 @@ def region_bands(curves: ImpactCurves, unit: str) -> dict:
         "x0": speed[starts] - step,
         "x1": speed[stops] + step,
         "colour": [REGION_COLOURS[name] for name in names],
-        "label": [f"head strikes {name}" for name in names],
+        "label": names,  # in the "Where" plot's key: where the head strikes
     }
 
 

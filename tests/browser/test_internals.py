@@ -34,7 +34,7 @@ JS_SWATCH = f"""(label) => {{
     if (pixels[i + 3] > most[3]) most = Array.from(pixels.slice(i, i + 4))
   return most
 }}"""
-REGION = "head strikes bonnet"
+REGION = "bonnet"
 """A legend item of the car profile's regions, whose strips turn paler under the bands."""
 
 

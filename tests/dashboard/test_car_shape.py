@@ -32,7 +32,7 @@ def test_choosing_a_profile_solves_on_it_and_shows_its_regions(board):
         expected.wrap_distance, rel=1e-12
     )
     labels = board.plots.regions.data["label"]
-    assert labels == ["head strikes bonnet", "head strikes windscreen"]
+    assert labels == ["bonnet", "windscreen"]
     first_windscreen = expected.impact_speed[expected.region == "windscreen"][0]
     assert board.plots.regions.data["x0"][1] < first_windscreen < board.plots.regions.data["x1"][1]
     board.model.impact_speed = 12.0
