@@ -13,6 +13,11 @@ if (view == null) return
 const keys = [...figure.below, ...figure.right].filter(
   (item) => item.name === "pin-key" && item.items.length > 0 &&
     item.items[0].renderers[0].data_source.get_length() > 0)
+// A legend the page's CSS leaves out in this window (the side view's key for a phone, or the
+// one for wider windows) is left out of the image too: BokehJS would draw it off the image.
+const unseen = [...figure.right, ...figure.below].filter(
+  (item) => item.type === "Legend" && item.visible &&
+    view.renderer_views.get(item)?.el.getClientRects().length === 0)
 const saved = () => {
   const own = Object.getOwnPropertyDescriptor(window, "devicePixelRatio")
   const screen = window.devicePixelRatio || 1
@@ -24,10 +29,12 @@ const saved = () => {
     if (own != null) Object.defineProperty(window, "devicePixelRatio", own)
     else delete window.devicePixelRatio
     for (const key of keys) key.visible = false
+    for (const legend of unseen) legend.visible = true
   }
 }
 const painted = () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))
 for (const key of keys) key.visible = true
+for (const legend of unseen) legend.visible = false
 const inputs = choice.tags.length ? choice.tags[0] : "default"
 const name = `pedimpact_${choice.value}_${inputs}.${format}`
 ;(keys.length ? painted() : Promise.resolve()).then(saved).then((layer) => layer.to_blob()).then((blob) => {

@@ -9,12 +9,14 @@ Browser zoom z is a viewport of 1366/z × 768/z CSS pixels drawn at z device pix
 from __future__ import annotations
 
 from itertools import combinations
+from xml.etree import ElementTree
 
 import pytest
 
 from dashboard.plots import SPREADS
 
 from .conftest import Page
+from .test_classroom import download
 from .test_presenting import overlap
 
 STATE = "?scenario=saturation&car=Small+hatchback&bands=true&bands_samples=500"
@@ -178,6 +180,14 @@ def test_the_side_views_key_is_beside_its_frame_and_under_it_on_a_phone(browser,
             assert frame["right"] - frame["left"] >= 0.75 * (figure["right"] - figure["left"])
         else:
             assert all(e["box"]["left"] >= frame["right"] for e in found["entries"]), found
+        # a saved image holds the key this window shows, once, inside the image: the other
+        # (left out by CSS) was drawn off the image
+        page.page.evaluate("() => { window.__pedimpactModel('export-choice').value = 'side-view' }")
+        button = page.page.locator(".bk-btn", has_text="⬇ SVG").first
+        _, svg = download(page, lambda: button.evaluate("(b) => b.click()"))
+        root = ElementTree.fromstring(svg)
+        xs = {float(node.get("x")) for node in root.iter() if node.text == "bonnet secant line"}
+        assert len(xs) == 1 and 0 <= min(xs) < float(root.get("width")), xs
         assert page.console_errors == []
     finally:
         context.close()
