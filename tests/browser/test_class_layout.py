@@ -72,13 +72,14 @@ def no_scroll(page) -> dict:
 
 
 @pytest.mark.parametrize(
-    ("query", "lowest", "highest"), [("", 115, 135), ("?present=true", 80, 100)]
+    ("query", "lowest", "highest"), [("", 100, 135), ("?present=true", 80, 100)]
 )
 def test_the_plots_data_areas_at_1366_by_768_with_no_scroll(
     browser, server, query, lowest, highest
 ):
     """Before: 51 px (normal) and 53 px (presenting). The plot with the legend band above
-    its frame is the lowest; the others reach `highest`."""
+    its frame is the lowest; the others reach `highest`. (At a desk the V_t plot's key takes
+    two lines of its 206 px frame, which its one row overran: 105 px left, not 115.)"""
     context, page = open_at(browser, server, (VIEWPORT["width"], VIEWPORT["height"]), query)
     try:
         no_scroll(page)

@@ -20,13 +20,13 @@ JS_FIXES_INSTALLED = """() => [
   Bokeh.require("models/annotations/legend").LegendView.prototype._render_items,
   Bokeh.require("models/widgets/file_input").FileInputView.prototype.load_files,
 ].map((method) => method.__pedimpact_fixed === true || method.__pedimpact_limited === true)"""
-JS_LEGEND = """(() => {
-  const plot = window.__pedimpactModel("plot-C_h")  // its key names the struck regions
+JS_LEGEND = """((name) => {
+  const plot = window.__pedimpactModel(name)
   const panels = [...plot.center, ...plot.above, ...plot.right, ...plot.below, ...plot.left]
   return panels.find((m) => m.type === "Legend" && m.visible)  // the key sits above the frame
-})()"""
-JS_SWATCH = f"""(label) => {{
-  const view = Bokeh.index.find_one({JS_LEGEND})
+})"""
+JS_SWATCH = f"""([plot, label]) => {{
+  const view = Bokeh.index.find_one({JS_LEGEND}(plot))
   const canvas = view.entries.find((entry) => entry.label === label).glyph.canvas
   const pixels = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data
   let most = [0, 0, 0, 0]  // the most opaque pixel: the swatch's line or fill
@@ -34,8 +34,9 @@ JS_SWATCH = f"""(label) => {{
     if (pixels[i + 3] > most[3]) most = Array.from(pixels.slice(i, i + 4))
   return most
 }}"""
-REGION = "bonnet"
-"""A legend item of the car profile's regions, whose strips turn paler under the bands."""
+REGION = ["plot-C_h", "bonnet"]
+"""A legend item of the car profile's regions, whose strips turn paler under the bands: its
+plot and label."""
 
 
 def rgb(colour: str) -> list[int]:
@@ -99,12 +100,12 @@ def test_legend_swatches_follow_a_glyphs_look(dashboard):
     (dashboard/plots.py halves their fill_alpha) and so do their legend swatches."""
     page = dashboard.open("?car=Small+hatchback")
     assert page.page.evaluate(JS_FIXES_INSTALLED)[2], "the legend rebuild skip is installed"
-    assert page.page.evaluate(JS_SWATCH, "current")[:3] == rgb(CURRENT)
+    assert page.page.evaluate(JS_SWATCH, ["plot-V_t_ratio", "current"])[:3] == rgb(CURRENT)
     alpha = page.page.evaluate(JS_SWATCH, REGION)[3]
     page.page.get_by_text("Bands: spread of real pedestrians").click()
     page.wait_for_rows("spread", "speed", timeout=120_000)
     page.page.wait_for_function(
-        f"([label, alpha]) => ({JS_SWATCH})(label)[3] < 0.75 * alpha", arg=[REGION, alpha]
+        f"([entry, alpha]) => ({JS_SWATCH})(entry)[3] < 0.75 * alpha", arg=[REGION, alpha]
     )
     assert page.page.evaluate(JS_SWATCH, REGION)[3] == pytest.approx(alpha / 2, abs=2)
     assert dashboard.console_errors == []
@@ -116,7 +117,7 @@ def test_the_page_works_without_any_internal(browser, servers):
     try:
         assert page.page.evaluate(JS_FIXES_INSTALLED) == [False] * 4
         moves_and_redraws(page)
-        assert page.page.evaluate(JS_SWATCH, "current")[:3] == rgb(CURRENT)
+        assert page.page.evaluate(JS_SWATCH, ["plot-V_t_ratio", "current"])[:3] == rgb(CURRENT)
         page.page.wait_for_function("() => location.search.includes('car_mass=')")
         assert page.console_errors == [] and page.console_warnings == []
     finally:

@@ -131,15 +131,19 @@ def test_every_shown_legend_entry_has_a_visible_renderer_with_data(board):
     for state in [{}, NO_CONTACT_AT_SPEED, *OUTSIDE, hatchback]:
         board.controls.reset()
         board.model.param.update(**state)
-        legends = [*board.plots.legends.values(), board.side_view.legend]
+        legends = [
+            *board.plots.legends.values(),
+            board.side_view.legend,
+            board.side_view.phone_legend,
+        ]
         for legend in legends:
             for item in legend.items:
                 if not item.visible:
                     continue
                 for renderer in item.renderers:
                     assert renderer.visible
-                    numbers = [
-                        np.asarray(column, dtype=float)
+                    numbers = [  # each row's values, one or a line's list
+                        np.asarray([x for row in column for x in np.ravel(row)], dtype=float)
                         for name, column in renderer.data_source.data.items()
                         if name not in ("label", "colour", "text")
                     ]
