@@ -13,6 +13,7 @@ import numpy as np
 from bokeh.models import (
     Circle,
     ColumnDataSource,
+    CustomJS,
     DataRange1d,
     HSpan,
     Line,
@@ -35,6 +36,7 @@ from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
 from .car_drawing import profile_car, secant_car
+from .page import PHONE_WIDTH, off_phone, on_phone
 from .playback import PLAY_SECONDS, Player
 from .sources import replace_data
 from .style import (
@@ -46,9 +48,24 @@ from .style import (
     REGION_COLOURS,
     add_legend,
     label_glyph,
+    row_legend,
     show_drawn_items,
     style_figure,
 )
+
+X_TITLE = "distance behind the bonnet edge, car frame (m)"
+"""The side view's x-axis title (on a phone on two lines, broken after its comma)."""
+PHONE_TITLE_JS = f"""
+const phone = window.matchMedia('(max-width: {PHONE_WIDTH}px)').matches
+const shown = phone ? title.replace(', ', ',\\n') : title
+if (axis.axis_label !== shown) axis.axis_label = shown
+"""
+"""The side view's x-axis title on one line, or on two in a window at most PHONE_WIDTH wide
+(a phone), where one line was cut at 390 px; set again when the figure's width changes."""
+HIDDEN_CSS = ":host { display: none !important; }"
+"""A legend left out of the page (and so of its figure's layout: BokehJS sizes the band
+beside the frame by the legend's element)."""
+
 
 FRAMES = 121
 """Frames per flight; played over PLAY_SECONDS whatever the flight time (slow motion)."""
@@ -167,29 +184,24 @@ def profile_points(c: Collision, surface: ProfileSurface) -> np.ndarray:
 
 
 def region_lines(points: np.ndarray, segments, struck: str) -> dict:
-    """One line per run of segments of the same region, the struck one thick, with a label
-    above its middle: columns of the `regions` and `region_labels` sources."""
+    """One line per run of segments of the same region, the struck one thick, each named in
+    the key (not by a label on the car, where the body lay over it at head contact): the
+    columns of the `regions` source."""
     runs, start = [], 0
     for k in range(1, len(segments) + 1):
         if k == len(segments) or segments[k] != segments[start]:
             runs.append((segments[start], start, k))
             start = k
-    lines = {"xs": [], "ys": [], "colour": [], "width": []}
-    labels = {"x": [], "y": [], "text": [], "colour": []}
+    lines = {"xs": [], "ys": [], "colour": [], "width": [], "label": []}
     for name, first, stop in runs:
         part = points[first : stop + 1]
         lines["xs"].append(part[:, 0].tolist())
         lines["ys"].append(part[:, 1].tolist())
         lines["colour"].append(REGION_COLOURS[name])
         lines["width"].append(9 if name == struck else 4)
-        if name != "bumper":
-            middle = part.mean(axis=0)
-            labels["x"].append(float(middle[0]))
-            labels["y"].append(float(middle[1]))
-            # the struck region said in words, not only by a thicker line and darker text
-            labels["text"].append(f"{name} (struck)" if name == struck else name)
-            labels["colour"].append("#000000" if name == struck else "#4D4D4D")
-    return {"regions": lines, "region_labels": labels}
+        # the struck region said in words, not only by a thicker line
+        lines["label"].append(f"{name} (struck)" if name == struck else name)
+    return {"regions": lines}
 
 
 class SideView:
@@ -213,10 +225,8 @@ class SideView:
             data={name: [] for name in NO_CONTACT_SCENE["contact"]}, name="contact"
         )
         self.regions = ColumnDataSource(
-            data={"xs": [], "ys": [], "colour": [], "width": []}, name="regions"
-        )
-        self.region_labels = ColumnDataSource(
-            data={"x": [], "y": [], "text": [], "colour": []}, name="region-labels"
+            data={"xs": [], "ys": [], "colour": [], "width": [], "label": []},
+            name="car-regions",
         )
         self.pinned_bodies = ColumnDataSource(
             data={"xs": [], "ys": [], "colour": []}, name="pinned-bodies"
@@ -256,7 +266,7 @@ class SideView:
         box = fig.add_glyph(corners, Scatter(x="x", y="y", size=0, fill_alpha=0, line_alpha=0))
         fig.x_range.renderers = fig.y_range.renderers = [box]
         style_figure(fig)
-        fig.xaxis.axis_label = "distance behind the bonnet edge, car frame (m)"
+        fig.xaxis.axis_label = X_TITLE
         fig.yaxis.axis_label = "height (m)"
         ground = ColumnDataSource({"y": [0.0]})
         fig.add_glyph(ground, HSpan(y="y", line_color="#555555", line_width=2))
@@ -273,12 +283,8 @@ class SideView:
             Scatter(x="x", y="y", marker="triangle", size=13, fill_color="#4D4D4D",
                     line_color="white"),
         )  # fmt: skip
-        fig.add_glyph(
+        regions = fig.add_glyph(
             self.regions, MultiLine(xs="xs", ys="ys", line_color="colour", line_width="width")
-        )
-        fig.add_glyph(
-            self.region_labels,
-            label_glyph(text_color="colour", text_align="center", y_offset=-10),
         )
         secant = fig.add_glyph(
             self.secant,
@@ -355,17 +361,24 @@ class SideView:
             self.clock,
             label_glyph(x=X_RANGE[0] + 0.08, y=Y_RANGE[1] - 0.08, text_baseline="top"),
         )
-        self.legend = add_legend(
-            fig,
-            [
-                ("bonnet secant line", secant),
-                ("wrap-around distance", wrap),
-                ("head centre path", trace),
-                ({"field": "text"}, car_note),
-                ("deepest point of the body inside the car", deepest),
-            ],
-            "right",  # beside the frame: never over the clock or the figure
-        )
+        entries = [
+            ("bonnet secant line", secant),
+            ("wrap-around distance", wrap),
+            ("head centre path", trace),
+            ({"field": "text"}, car_note),
+            ({"field": "label"}, regions),
+            ("deepest point of the body inside the car", deepest),
+        ]
+        # beside the frame, never over the clock or the figure: at its right, and on a phone,
+        # where that column would squeeze the frame, under it, wrapped to its width. Both are
+        # in the figure from the start and one is left out of the page by CSS (HIDDEN_CSS):
+        # a legend moved from the browser had no view in BokehJS
+        self.legend = add_legend(fig, entries, "right")
+        self.legend.stylesheets = [on_phone(HIDDEN_CSS)]
+        self.phone_legend = row_legend(fig, entries, "below")
+        self.phone_legend.stylesheets = [*self.phone_legend.stylesheets, off_phone(HIDDEN_CSS)]
+        title = CustomJS(args={"axis": fig.xaxis[0], "title": X_TITLE}, code=PHONE_TITLE_JS)
+        fig.js_on_change("outer_width", title)
         return fig
 
     def show(
@@ -403,6 +416,7 @@ class SideView:
             "head": {name: shown["head"][name][0] for name in ("x", "y", "radius")},
         }
         show_drawn_items(self.legend)
+        show_drawn_items(self.phone_legend)
 
     def contact_pose(self) -> dict:
         """The figure shown at head contact (the last frame): body segments and head."""
@@ -473,8 +487,7 @@ def secant_scene(result, d_b: float, tan_a: float) -> dict[str, dict]:
     reach = max(1.3, result.C_h + 0.3) if result.head_contact else 1.3
     scene = {
         "secant": {"x": [0.0, reach], "y": [d_b, d_b + reach * tan_a]},
-        "regions": {"xs": [], "ys": [], "colour": [], "width": []},
-        "region_labels": {"x": [], "y": [], "text": [], "colour": []},
+        "regions": {"xs": [], "ys": [], "colour": [], "width": [], "label": []},
     }
     if not result.head_contact:
         return scene | NO_CONTACT_SCENE

@@ -26,7 +26,9 @@ JS_FRAMES = """() => {
     const place = (item) => ['center', 'above', 'below', 'left', 'right']
       .find((side) => model[side].includes(item))
     const legends = [...model.center, ...model.above, ...model.below, ...model.right]
-      .filter((item) => item.type === 'Legend' && item.visible).map(place)
+      .filter((item) => item.type === 'Legend' && item.visible)
+      // shown in this window: the side view has a key for a phone and one for wider windows
+      .filter((item) => view.renderer_views.get(item).el.getClientRects().length > 0).map(place)
     found[model.name] = {frame: [view.frame.bbox.width, view.frame.bbox.height], legends}
   }
   return found
@@ -70,13 +72,14 @@ def no_scroll(page) -> dict:
 
 
 @pytest.mark.parametrize(
-    ("query", "lowest", "highest"), [("", 115, 135), ("?present=true", 80, 100)]
+    ("query", "lowest", "highest"), [("", 100, 135), ("?present=true", 80, 100)]
 )
 def test_the_plots_data_areas_at_1366_by_768_with_no_scroll(
     browser, server, query, lowest, highest
 ):
     """Before: 51 px (normal) and 53 px (presenting). The plot with the legend band above
-    its frame is the lowest; the others reach `highest`."""
+    its frame is the lowest; the others reach `highest`. (At a desk the V_t plot's key takes
+    two lines of its 206 px frame, which its one row overran: 105 px left, not 115.)"""
     context, page = open_at(browser, server, (VIEWPORT["width"], VIEWPORT["height"]), query)
     try:
         no_scroll(page)
