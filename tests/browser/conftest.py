@@ -34,12 +34,12 @@ def free_port() -> int:
         return sock.getsockname()[1]
 
 
-@contextlib.contextmanager
 def static_file(url: str) -> str:
     """The address of BokehJS on the server of the page at `url`."""
     return url.rsplit("/", 1)[0] + "/static/js/bokeh.min.js"
 
 
+@contextlib.contextmanager
 def served(command: list[str], cwd: Path, log: Path, url: str, env: dict | None = None):
     """Runs a server command in `cwd` (with `env`, if given), its output in `log`, until its
     page at `url` answers; stops it on leaving."""
