@@ -7,10 +7,11 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 PORT ?= 5006
 PROCS ?= $(shell nproc 2>/dev/null || echo 1)
-# pytest-xdist is installed: `make test PARALLEL="-n auto --dist loadgroup"` runs on every
-# core (tests on fixed ports in one group). Not the default: on 2 cores the browser tests of
-# two workers slow each other past their waits, and the run took as long (30 min)
-PARALLEL ?=
+# `make test` runs the tests without a browser on every core (pytest-xdist; the longest
+# start first, tests/conftest.py), then the browser, snapshot and deployment tests (marked
+# slow) in one process: on 2 cores two workers' browser tests slowed each other past their
+# waits. PARALLEL= runs the first part in one process too
+PARALLEL ?= -n auto --dist worksteal
 
 .PHONY: serve serve-class test test-fast test-long test-latest lock snapshots bench clean
 
@@ -39,7 +40,8 @@ test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 	@$(BIN)/python -m benchmarks.chromium --ensure >/dev/null
-	$(BIN)/python -m pytest $(PARALLEL)
+	$(BIN)/python -m pytest -m "not slow" $(PARALLEL)
+	$(BIN)/python -m pytest -m slow
 
 # everything but the browser and snapshot tests (marked slow)
 test-fast: $(STAMP)

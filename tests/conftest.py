@@ -20,6 +20,15 @@ settings.register_profile(
 settings.load_profile(os.environ.get("PEDIMPACT_HYPOTHESIS", "pedimpact"))
 
 
+STARTED_FIRST = ("tests/dashboard/test_states.py",)
+"""Tests of minutes, started before the rest: `make test` spreads the tests without a browser
+over pytest-xdist's workers, and a long test started last would keep one working alone."""
+
+
+def pytest_collection_modifyitems(items):
+    items.sort(key=lambda item: not item.nodeid.startswith(STARTED_FIRST))  # stable
+
+
 def pytest_addoption(parser):
     parser.addoption(
         "--update-snapshots",

@@ -251,3 +251,22 @@ def dashboard(browser, server):
     page = Page(context.new_page(), server)
     yield page
     context.close()
+
+
+@pytest.fixture(scope="module")
+def shared_page(browser, server):
+    """shared_page(query, size): the page at `query` in a window of `size` (width, height),
+    opened once per test module, for the tests that only read it: they move no slider,
+    press no button but a tab's, and change nothing a later test reads. A test that acts on
+    the page takes `dashboard` (a page of its own)."""
+    opened: dict[tuple[str, tuple[int, int]], Page] = {}
+
+    def shared(query: str = "", size: tuple[int, int] = (VIEWPORT["width"], VIEWPORT["height"])):
+        if (query, size) not in opened:
+            context = browser.new_context(viewport={"width": size[0], "height": size[1]})
+            opened[query, size] = Page(context.new_page(), server).open(query)
+        return opened[query, size]
+
+    yield shared
+    for page in opened.values():
+        page.page.context.close()

@@ -14,7 +14,7 @@ from dashboard.style import look_for
 
 from .conftest import VIEWPORT
 from .test_classroom import download
-from .test_presenting import JS_BOXES, open_at
+from .test_presenting import JS_BOXES, open_at, shared_at
 
 JS_FRAMES = """() => {
   // each figure's data area (Bokeh's frame) and where its legends are placed
@@ -72,66 +72,48 @@ def no_scroll(page) -> dict:
 @pytest.mark.parametrize(
     ("query", "lowest", "highest"), [("", 115, 135), ("?present=true", 80, 100)]
 )
-def test_the_plots_data_areas_at_1366_by_768_with_no_scroll(
-    browser, server, query, lowest, highest
-):
+def test_the_plots_data_areas_at_1366_by_768_with_no_scroll(shared_page, query, lowest, highest):
     """Before: 51 px (normal) and 53 px (presenting). The plot with the legend band above
     its frame is the lowest; the others reach `highest`."""
-    context, page = open_at(browser, server, (VIEWPORT["width"], VIEWPORT["height"]), query)
-    try:
-        no_scroll(page)
-        frames = page.page.evaluate(JS_FRAMES)
-        heights = [frames[name]["frame"][1] for name in PLOTS]
-        assert min(heights) >= lowest and sorted(heights)[1] >= highest, frames
-        assert min(frames[name]["frame"][0] for name in PLOTS) >= 110, frames
-        if not query:
-            assert page.page.evaluate(JS_BOXES)["sidebar"] > 300, "measured with the sidebar open"
-        assert page.console_errors == []
-    finally:
-        context.close()
+    page = shared_at(shared_page, (VIEWPORT["width"], VIEWPORT["height"]), query)
+    no_scroll(page)
+    frames = page.page.evaluate(JS_FRAMES)
+    heights = [frames[name]["frame"][1] for name in PLOTS]
+    assert min(heights) >= lowest and sorted(heights)[1] >= highest, frames
+    assert min(frames[name]["frame"][0] for name in PLOTS) >= 110, frames
+    if not query:
+        assert page.page.evaluate(JS_BOXES)["sidebar"] > 300, "measured with the sidebar open"
+    assert page.console_errors == []
 
 
-def test_the_plots_grow_with_a_1920_by_1080_window(browser, server):
-    context, page = open_at(browser, server, (1920, 1080))
-    try:
-        frames = page.page.evaluate(JS_FRAMES)
-        assert min(frames[name]["frame"][1] for name in PLOTS) >= 200, frames
-        assert frames["animation"]["frame"][1] >= 240, frames
-    finally:
-        context.close()
+def test_the_plots_grow_with_a_1920_by_1080_window(shared_page):
+    frames = shared_at(shared_page, (1920, 1080)).page.evaluate(JS_FRAMES)
+    assert min(frames[name]["frame"][1] for name in PLOTS) >= 200, frames
+    assert frames["animation"]["frame"][1] >= 240, frames
 
 
 @pytest.mark.parametrize(
     ("size", "query"),
     [((1366, 768), ""), ((1366, 768), "?present=true"), ((911, 512), ""), ((1093, 614), "")],
 )
-def test_no_legend_lies_in_a_data_area(browser, server, size, query):
+def test_no_legend_lies_in_a_data_area(shared_page, size, query):
     """The legends of the four plots and the side view sit in a band beside the frame, so
     that none covers a curve or the side view's clock (at 150 % zoom it did)."""
-    context, page = open_at(browser, server, size, query)
-    try:
-        frames = page.page.evaluate(JS_FRAMES)
-        assert frames["plot-V_t_ratio"]["legends"] == ["above"], frames
-        assert frames["animation"]["legends"] == ["right"], frames
-        assert all("center" not in found["legends"] for found in frames.values()), frames
-    finally:
-        context.close()
+    frames = shared_at(shared_page, size, query).page.evaluate(JS_FRAMES)
+    assert frames["plot-V_t_ratio"]["legends"] == ["above"], frames
+    assert frames["animation"]["legends"] == ["right"], frames
+    assert all("center" not in found["legends"] for found in frames.values()), frames
 
 
-def test_zone_labels_that_would_touch_are_left_out(browser, server):
+def test_zone_labels_that_would_touch_are_left_out(shared_page):
     """In presenting mode's short wrap plot WAD 1500 and WAD 1700 touched: the labels drawn
     are at least a line apart."""
-    context, page = open_at(
-        browser, server, (VIEWPORT["width"], VIEWPORT["height"]), "?present=true"
-    )
-    try:
-        found = page.page.evaluate(JS_ZONE_LABELS)
-        ys = sorted(label["y"] for label in found["labels"])
-        assert len(ys) >= 2, found
-        assert all(b - a >= found["size"] for a, b in pairwise(ys)), found
-        assert {"WAD 1000", "WAD 2100"} <= {label["text"] for label in found["labels"]}, found
-    finally:
-        context.close()
+    page = shared_at(shared_page, (VIEWPORT["width"], VIEWPORT["height"]), "?present=true")
+    found = page.page.evaluate(JS_ZONE_LABELS)
+    ys = sorted(label["y"] for label in found["labels"])
+    assert len(ys) >= 2, found
+    assert all(b - a >= found["size"] for a, b in pairwise(ys)), found
+    assert {"WAD 1000", "WAD 2100"} <= {label["text"] for label in found["labels"]}, found
 
 
 def test_a_saved_plot_carries_the_pins_key(dashboard):

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import os
 import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import pytest
 
@@ -44,9 +46,10 @@ def rgb(colour: str) -> list[int]:
 
 @pytest.fixture(scope="module")
 def servers(tmp_path_factory):
-    """Servers of the page in other set-ups, started on first use, each with its log:
-    `servers("no internals")`, `servers("no _connected")`, `servers("no <name>")` for each
-    of dashboard/internals.py's NAMES."""
+    """Servers of the page in other set-ups, each with its log: `servers("no internals")`,
+    `servers("no _connected")`, `servers("no <name>")` for each of dashboard/internals.py's
+    NAMES. The first use starts them all at once: each start is seconds of imports, which
+    the machine's cores then share instead of taking in turn."""
     started, stack = {}, []
     setups = {
         "no internals": ("dashboard/app.py", {SWITCH: "1"}),
@@ -54,26 +57,30 @@ def servers(tmp_path_factory):
         **{f"no {name}": ("dashboard/app.py", {SWITCH: name}) for name in NAMES},
     }
 
-    def start(setup: str):
-        if setup not in started:
-            app, env = setups[setup]
-            port = free_port()
-            command = [
-                sys.executable, "-m", "panel", "serve", app,
-                "--address", "127.0.0.1", "--port", str(port),
-                "--allow-websocket-origin", f"127.0.0.1:{port}",
-                "--auth-module", "dashboard/serve_guard.py",
-            ]  # fmt: skip
-            name = app.rsplit("/", 1)[1].removesuffix(".py")
-            url = f"http://127.0.0.1:{port}/{name}"
-            log = tmp_path_factory.mktemp("served") / "panel-serve.log"
-            server = served(command, ROOT, log, url, env={**os.environ, **env})
-            stack.append(server)
-            server.__enter__()
-            started[setup] = url, log
+    def start(setup: str, log: Path) -> None:
+        app, env = setups[setup]
+        port = free_port()
+        command = [
+            sys.executable, "-m", "panel", "serve", app,
+            "--address", "127.0.0.1", "--port", str(port),
+            "--allow-websocket-origin", f"127.0.0.1:{port}",
+            "--auth-module", "dashboard/serve_guard.py",
+        ]  # fmt: skip
+        name = app.rsplit("/", 1)[1].removesuffix(".py")
+        url = f"http://127.0.0.1:{port}/{name}"
+        server = served(command, ROOT, log, url, env={**os.environ, **env})
+        stack.append(server)
+        server.__enter__()
+        started[setup] = url, log
+
+    def server(setup: str):
+        if not started:
+            logs = [tmp_path_factory.mktemp("served") / "panel-serve.log" for _ in setups]
+            with ThreadPoolExecutor(len(setups)) as pool:
+                list(pool.map(start, setups, logs))  # raises a start's failure
         return started[setup]
 
-    yield start
+    yield server
     for server in reversed(stack):
         server.__exit__(None, None, None)
 

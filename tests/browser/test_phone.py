@@ -33,17 +33,31 @@ JS_BOX = """(name) => {
 JS_ATTRIBUTE = "([name, key]) => window.__pedimpactViews[name].getAttribute(key)"
 
 
-@pytest.fixture(params=list(PHONES), ids=list(PHONES))
-def phone(request, browser, server):
-    viewport = PHONES[request.param]
+def open_phone(browser, server, viewport: dict) -> Page:
     context = browser.new_context(
         viewport=viewport, has_touch=True, is_mobile=True, device_scale_factor=2
     )
     context.set_default_timeout(120_000)  # waits long enough for a loaded machine
     page = Page(context.new_page(), server).open()
     page.page.evaluate(JS_VIEWS)
+    return page
+
+
+@pytest.fixture(params=list(PHONES), ids=list(PHONES))
+def phone(request, browser, server):
+    viewport = PHONES[request.param]
+    page = open_phone(browser, server, viewport)
     yield page, viewport
-    context.close()
+    page.page.context.close()
+
+
+@pytest.fixture(scope="module", params=list(PHONES), ids=list(PHONES))
+def phone_for_tabs(request, browser, server):
+    """One page per phone for the tab tests, which only show a tab and read it."""
+    viewport = PHONES[request.param]
+    page = open_phone(browser, server, viewport)
+    yield page, viewport
+    page.page.context.close()
 
 
 def touch_drag(page, start: tuple[float, float], end: tuple[float, float], steps: int = 8):
@@ -191,8 +205,8 @@ JS_SCROLL_BOXES = """() => {
 
 
 @pytest.mark.parametrize("tab", TABS)
-def test_every_tab_is_one_column_without_sideways_scroll(phone, tab):
-    page, viewport = phone
+def test_every_tab_is_one_column_without_sideways_scroll(phone_for_tabs, tab):
+    page, viewport = phone_for_tabs
     width = viewport["width"]
     page.page.locator(".bk-tab", has_text=tab).first.tap()
     if tab == "What drives it":

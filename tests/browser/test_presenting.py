@@ -86,13 +86,17 @@ def open_at(browser, server, size: tuple[int, int], query: str = ""):
     return context, page
 
 
+def shared_at(shared_page, size: tuple[int, int], query: str = ""):
+    """open_at's page for the tests that only read it, opened once per module
+    (conftest.py's shared_page)."""
+    page = shared_page(query, size)
+    page.page.wait_for_timeout(700)  # the sidebar's fold and the layout settle
+    return page
+
+
 @pytest.fixture
-def presenting(browser, server):
-    context, page = open_at(
-        browser, server, (VIEWPORT["width"], VIEWPORT["height"]), "?present=true"
-    )
-    yield page
-    context.close()
+def presenting(shared_page):
+    return shared_at(shared_page, (VIEWPORT["width"], VIEWPORT["height"]), "?present=true")
 
 
 def overlap(a: dict, b: dict) -> bool:
@@ -136,8 +140,8 @@ def test_presenting_mode_text_is_18_px_or_more_in_the_page_and_on_the_figures(pr
     assert len(sizes["title"]) == 5
 
 
-def test_at_a_desk_no_text_is_under_14_px(dashboard):
-    page = dashboard.open()
+def test_at_a_desk_no_text_is_under_14_px(shared_page):
+    page = shared_page()
     small = [
         found
         for found in page.page.evaluate(JS_TEXT_SIZES)
@@ -220,18 +224,17 @@ def test_the_side_view_keeps_one_scale_and_its_contact_label_inside(browser, ser
         context.close()
 
 
-def test_the_side_view_grows_with_the_window(browser, server):
+def test_the_side_view_grows_with_the_window(shared_page):
     frames = []
     for size in ((1366, 768), (1920, 1080)):
-        context, page = open_at(browser, server, size)
+        page = shared_at(shared_page, size)
         frames.append(page.page.evaluate(JS_SIDE_VIEW)["frame"])
-        context.close()
     (small_w, small_h), (large_w, large_h) = frames
     assert large_w > 1.3 * small_w and large_h > 1.2 * small_h, frames
 
 
-def test_the_wrap_plots_zone_labels_are_outside_its_data(dashboard):
-    page = dashboard.open()
+def test_the_wrap_plots_zone_labels_are_outside_its_data(shared_page):
+    page = shared_page()
     axis = page.page.evaluate(
         """() => {
           const fig = window.__pedimpactModel('plot-wrap')
