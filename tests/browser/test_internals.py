@@ -48,8 +48,9 @@ def rgb(colour: str) -> list[int]:
 def servers(tmp_path_factory):
     """Servers of the page in other set-ups, each with its log: `servers("no internals")`,
     `servers("no _connected")`, `servers("no <name>")` for each of dashboard/internals.py's
-    NAMES. The first use starts them all at once: each start is seconds of imports, which
-    the machine's cores then share instead of taking in turn."""
+    NAMES. The first use starts them all, one per core at a time: each start is seconds of
+    imports, which the cores then share instead of taking in turn (more at once, on a loaded
+    machine, could each miss the 60 s a start is given)."""
     started, stack = {}, []
     setups = {
         "no internals": ("dashboard/app.py", {SWITCH: "1"}),
@@ -76,7 +77,7 @@ def servers(tmp_path_factory):
     def server(setup: str):
         if not started:
             logs = [tmp_path_factory.mktemp("served") / "panel-serve.log" for _ in setups]
-            with ThreadPoolExecutor(len(setups)) as pool:
+            with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
                 list(pool.map(start, setups, logs))  # raises a start's failure
         return started[setup]
 
