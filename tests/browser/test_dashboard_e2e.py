@@ -276,5 +276,8 @@ def test_slow_bands_show_progress_and_the_page_keeps_answering(dashboard):
     assert progress.is_visible(), "the bands were still being sampled"
     page.page.get_by_text("Shading: 5–95 %").wait_for(timeout=60_000)
     assert not progress.is_visible()
+    # the job's callback sets the note, then draws the bands (dashboard/variability.py), in
+    # messages of their own: the note can reach the browser first
+    page.wait_for_rows("spread", "speed")
     assert len(page.source("spread")["speed"]) > 0
     assert not page.console_errors
