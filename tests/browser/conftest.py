@@ -253,12 +253,12 @@ def dashboard(browser, server):
     context.close()
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def shared_page(browser, server):
     """shared_page(query, size): the page at `query` in a window of `size` (width, height),
-    opened once per test module, for the tests that only read it: they move no slider,
-    press no button but a tab's, and change nothing a later test reads. A test that acts on
-    the page takes `dashboard` (a page of its own)."""
+    opened once per run, for the tests that only read it: they move no slider, press no
+    button but a tab's or a download's, and change nothing another test reads. A test that
+    acts on the page takes `dashboard` (a page of its own)."""
     opened: dict[tuple[str, tuple[int, int]], Page] = {}
 
     def shared(query: str = "", size: tuple[int, int] = (VIEWPORT["width"], VIEWPORT["height"])):

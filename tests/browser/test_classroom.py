@@ -106,13 +106,8 @@ def test_loop_restarts_and_speed_sets_the_clock_factor(dashboard):
 
 
 @pytest.mark.parametrize("size", [(1366, 768), (1920, 1080)])
-def test_screenshot_of_the_animation_controls(browser, server, size):
-    from .conftest import Page
-
-    context = browser.new_context(viewport={"width": size[0], "height": size[1]})
-    page = Page(context.new_page(), server).open()
-    page.page.screenshot(path=f"/work/shots/classroom/controls-{size[0]}.png")
-    context.close()
+def test_screenshot_of_the_animation_controls(shared_page, size):
+    shared_page("", size).page.screenshot(path=f"/work/shots/classroom/controls-{size[0]}.png")
 
 
 JS_SIZE = """
@@ -135,8 +130,8 @@ def download(page, click) -> tuple[str, bytes]:
     ("choice", "figure"),
     [("side-view", "animation"), ("where-C_h", "plot-C_h"), ("wrap-around-WAD", "plot-wrap")],
 )
-def test_figures_save_as_png_at_twice_their_pixels_and_as_svg(dashboard, choice, figure):
-    page = dashboard.open("?braking=7.85")
+def test_figures_save_as_png_at_twice_their_pixels_and_as_svg(shared_page, choice, figure):
+    page = shared_page("?braking=7.85")  # each test picks its figure before saving it
     page.page.wait_for_function(
         "() => window.__pedimpactModel('export-choice').tags[0] !== 'default'"
     )
