@@ -70,7 +70,7 @@ def run_axe(page: Page, state: str) -> None:
 
 
 def open_reconstruct(page: Page) -> None:
-    page.page.get_by_text("Reconstruct: head strike → speed").click()
+    page.page.get_by_text("Reconstruct: head strike → speed", exact=True).click()
     box = page.page.locator(".bk-input-group", has_text="Wrap-around distance (m)")
     box.locator("input").fill("1.45")
     box.locator("input").press("Enter")
@@ -84,7 +84,7 @@ def open_about(page: Page) -> None:
 
 
 def open_drivers(page: Page) -> None:
-    page.page.get_by_text("What drives it").click()
+    page.page.get_by_text("What drives it", exact=True).click()
     page.wait_for_rows("tornado", "label", timeout=60_000)
 
 

@@ -229,7 +229,7 @@ def test_csv_download_matches_the_model(dashboard):
 
 def test_bands_switch_draws_the_sampled_bands_and_a_slider_move_redraws_them(dashboard):
     page = dashboard.open()
-    page.page.get_by_text("Bands: spread of real pedestrians").click()
+    page.page.get_by_text("Bands: spread of real pedestrians", exact=True).click()
     page.wait_for_rows("spread", "speed")
     expected = bands(ImpactModel().inputs(), n=2000, seed=0, outputs=["C_h"])
     spread = page.source("spread")
@@ -249,7 +249,7 @@ def test_bands_switch_draws_the_sampled_bands_and_a_slider_move_redraws_them(das
 
 def test_reconstruction_tab_answers_from_a_typed_wrap_distance(dashboard):
     page = dashboard.open()
-    page.page.get_by_text("Reconstruct: head strike → speed").click()
+    page.page.get_by_text("Reconstruct: head strike → speed", exact=True).click()
     box = page.page.locator(".bk-input-group", has_text="Wrap-around distance (m)").locator("input")
     box.fill("1.45")
     box.press("Enter")
@@ -267,7 +267,7 @@ def test_slow_bands_show_progress_and_the_page_keeps_answering(dashboard):
     """On a car profile 2,000 samples take seconds: a progress bar shows while a worker
     thread samples, and a slider moved meanwhile still redraws at once."""
     page = dashboard.open("?car=Small+hatchback&contact=surface")
-    page.page.get_by_text("Bands: spread of real pedestrians").click()
+    page.page.get_by_text("Bands: spread of real pedestrians", exact=True).click()
     progress = page.page.locator("progress.bands-progress")
     progress.wait_for(state="visible", timeout=10_000)
     marker = page.source("marker")["C_h"]

@@ -27,7 +27,7 @@ def download(page, label: str) -> str:
 
 def test_the_tab_follows_a_slider_and_its_csvs_download(dashboard):
     page = dashboard.open()
-    page.page.get_by_text("What drives it").click()
+    page.page.get_by_text("What drives it", exact=True).click()
     page.wait_for_rows("tornado", "label")
     ranked = sensitivity(ImpactModel().inputs(), "C_h")
     shown = page.source("tornado")

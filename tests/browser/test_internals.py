@@ -110,7 +110,7 @@ def test_legend_swatches_follow_a_glyphs_look(dashboard):
     assert page.page.evaluate(JS_FIXES_INSTALLED)[2], "the legend rebuild skip is installed"
     assert page.page.evaluate(JS_SWATCH, ["plot-V_t_ratio", "current"])[:3] == rgb(CURRENT)
     alpha = page.page.evaluate(JS_SWATCH, REGION)[3]
-    page.page.get_by_text("Bands: spread of real pedestrians").click()
+    page.page.get_by_text("Bands: spread of real pedestrians", exact=True).click()
     page.wait_for_rows("spread", "speed", timeout=120_000)
     page.page.wait_for_function(
         f"([entry, alpha]) => ({JS_SWATCH})(entry)[3] < 0.75 * alpha", arg=[REGION, alpha]

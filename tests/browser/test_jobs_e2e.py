@@ -11,8 +11,10 @@ STOPPED = "a background computation of a closed page stopped"
 
 def start_bands(page: Page, samples: str | None = None) -> None:
     if samples is not None:
-        page.page.get_by_text("Band options").click()
-        page.page.locator("#sidebar").get_by_label("Samples").select_option(label=samples)
+        page.page.get_by_text("Band options", exact=True).click()
+        page.page.locator("#sidebar").get_by_label("Samples", exact=True).select_option(
+            label=samples
+        )
     page.page.get_by_text(BANDS_ROW).click()
 
 

@@ -58,7 +58,9 @@ def test_out_of_model_states_keep_axes_and_layout_without_console_warnings(dashb
         page.settle()
         assert bottom_row_inside_viewport(page) == bottom, f"the plots moved after {label}"
         for sentence in ("outside this model", "No head contact"):
-            shown = page.page.get_by_text(sentence)
+            # the warnings' paragraphs, not the plots' key, which names the grey bands
+            # "no head contact" whenever they are drawn
+            shown = page.page.locator("p", has_text=sentence)
             assert (shown.count() > 0 and shown.first.is_visible()) == (sentence == warning)
         marker = page.source("marker")["C_h"][0]
         for plot in ("plot-C_h", "plot-t_hc", "plot-V_t_ratio", "plot-wrap"):

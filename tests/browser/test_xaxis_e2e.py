@@ -25,7 +25,7 @@ def axis_titles(page) -> set:
 def test_choosing_an_x_axis_redraws_the_plots_against_it(dashboard):
     page = dashboard.open()
     before = page.source("curve")["speed"]
-    page.page.locator("#sidebar").get_by_label("Plots against").select_option(
+    page.page.locator("#sidebar").get_by_label("Plots against", exact=True).select_option(
         label="Pedestrian height"
     )
     page.wait_for_change("curve", "speed", before)
