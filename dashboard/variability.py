@@ -146,9 +146,10 @@ class Variability(param.Parameterized):
     def plots_shown(self, shown: bool) -> None:
         """The plots shown or hidden (their tab opened or left): bands follow the inputs
         only while shown; on a hidden tab each sampling would take the server's time for
-        nothing."""
-        self.on_view = shown
-        self.update()
+        nothing. Moving between two other tabs changes nothing."""
+        if shown != self.on_view:
+            self.on_view = shown
+            self.update()
 
     def show_seed(self, *_events) -> None:
         """The seed box shows the seed in use (after a link or a reset), unless it already
