@@ -331,7 +331,7 @@ def test_help_icons_show_their_text_on_focus_and_hide_it_on_escape(dashboard):
 
 
 def open_about(page: Page, keys: Keyboard) -> None:
-    """Opens the About box from the keyboard, until Bootstrap has drawn it in place."""
+    """Opens the About box from the keyboard, until Bootstrap has drawn it at rest."""
     keys.to("About the model")
     page.page.evaluate(
         "() => { window.__aboutShown = false; document.addEventListener('shown.bs.modal',"
@@ -339,6 +339,12 @@ def open_about(page: Page, keys: Keyboard) -> None:
     )
     keys.press("Enter")  # it opens once the server has heard the key
     page.page.wait_for_function("() => window.__aboutShown")
+    # Bootstrap sends 'shown' from a timer at the end of the slide-in; on a busy machine the
+    # browser may not have drawn the slide's end by then (CI saw the Close button at y = -21)
+    page.page.wait_for_function(
+        "() => getComputedStyle(document.querySelector('#pn-Modal .modal-dialog')).transform"
+        " === 'none'"
+    )
 
 
 def test_the_about_box_takes_keeps_and_gives_back_the_focus(dashboard):
