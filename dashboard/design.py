@@ -3,7 +3,7 @@ every component.
 
 Panel's Bootstrap design puts bootstrap.min.css into the shadow root of every component
 (81 on this page). The browser parses it once per root and matches its rules at every
-restyle: a fifth of a redraw's cost during a slider drag, and 0.5 s of the first load. Inside
+restyle (what leaving it out saves is measured in docs/performance.md). Inside
 a component our widgets are drawn by Panel's own stylesheets and its Bootstrap theme; what
 they take from Bootstrap itself is its reboot (box sizing, headings, paragraphs, tables). So
 each component gets just that part of the same file, as one small stylesheet shared by all
