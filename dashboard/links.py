@@ -18,6 +18,7 @@ from model import ImpactModel
 from model.impact_model import INPUT_UNITS, Quantity
 from model.numbers import plain_float
 from model.presets import car_presets, preset_inputs
+from model.profile_io import shipped_profiles
 from model.sensitivity import SENSITIVITY_OUTPUTS
 
 from .drivers import DEFAULT_OUTPUT
@@ -89,9 +90,15 @@ def _number(text: str, low: float, high: float, unit: str) -> float:
 
 
 def _choice(text: str, options) -> str:
-    if text not in options:
-        raise ValueError("must be one of " + ", ".join(str(option) for option in options))
-    return text
+    """The option `text` names, in its own spelling: a link typed by hand may differ in case
+    (``car=suv`` for "SUV"), so a choice is matched without regard to case."""
+    names = [str(option) for option in options]
+    if text in names:
+        return text
+    same = [name for name in names if name.casefold() == text.casefold()]
+    if len(same) != 1:
+        raise ValueError("must be one of " + ", ".join(names))
+    return same[0]
 
 
 def _boolean(text: str) -> bool:
@@ -157,7 +164,9 @@ def _read_pair(link: LinkState, key: str, value: str, car_names: list[str]) -> N
     elif key == "car":
         if value.startswith("Uploaded"):
             raise ValueError("an uploaded car cannot come from a link; upload its file again")
-        link.car = _choice(value, car_names)
+        shipped = {key: profile.name for key, profile in shipped_profiles().items()}
+        name = shipped.get(value.casefold())  # the command line's name, e.g. car=suv
+        link.car = name if name in car_names else _choice(value, car_names)
     elif key == "unit":
         link.display["speed_unit"] = _choice(value, list(SPEED_UNITS))
     elif key == "wrap":

@@ -39,7 +39,7 @@ def rejected(query: str) -> list[str]:
         ("car_mass=-5", "car_mass=-5 ignored: must be between 300 and 5000 kg"),
         ("impact_speed=61", "impact_speed=61 ignored: must be between 1 and 30 m/s"),
         ("braking=11", "braking=11 ignored: must be between 0 and 10 m/s²"),
-        ("orientation=FRONT", "orientation=FRONT ignored: must be one of side, front"),
+        ("orientation=frontal", "orientation=frontal ignored: must be one of side, front"),
         ("dive=yes", "dive=yes ignored: must be true or false"),
         ("unit=knots", "unit=knots ignored: must be one of m/s, km/h, mph"),
         ("car=Uploaded%3A+x", "an uploaded car cannot come from a link"),
@@ -51,6 +51,23 @@ def test_a_bad_key_is_said_in_one_line_and_not_used(query, reason):
     link = read_link(query, CARS)
     assert len(link.rejected) == 1 and reason in link.rejected[0]
     assert "car_mass" not in link.inputs or link.inputs["car_mass"] == 1200.0
+
+
+def test_a_choice_typed_in_another_case_is_read_in_the_pages_spelling():
+    suv = shipped_profiles()["suv"].name
+    link = read_link(f"car={quote(suv.upper())}&orientation=FRONT&unit=KM/H", CARS)
+    assert link.rejected == []
+    assert (link.car, link.inputs["orientation"], link.display["speed_unit"]) == (
+        suv,
+        "front",
+        "km/h",
+    )
+
+
+def test_a_shipped_car_is_read_by_its_command_line_name_too():
+    for key, profile in shipped_profiles().items():
+        assert read_link(f"car={key}", CARS).car == profile.name
+        assert read_link(f"car={key.upper()}", CARS).car == profile.name
 
 
 def test_the_valid_keys_apply_whatever_their_order():
