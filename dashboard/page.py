@@ -12,7 +12,11 @@ soon as it is in, and fills no page's deferred parts (dashboard/deferred.py) whi
 page's first view is pending (built, put in, or sent but not yet shown by its browser): pages
 built side by side shared the core and were all ready late, near the last of them; and
 deferred parts filled as soon as the last page was put in had kept the last students' pulls of
-their documents and first updates waiting behind everyone's deferred parts.
+their documents and first updates waiting behind everyone's deferred parts. The deferred parts
+of all the process's pages then come one part per tick of the server's event loop, first shown
+first (`FillQueue`): one chain of parts per page had the loop run one part of every page
+between two reads of the sockets, and a student's first slider move, which takes the server a
+few such turns, waited behind all the pages' parts.
 
 This relies on one Panel internal, `pn.state._connected` (docs/architecture.md). Without it, or
 with PEDIMPACT_NO_INTERNALS=1 (dashboard/internals.py), the dashboard is built within the
@@ -24,7 +28,9 @@ from __future__ import annotations
 import asyncio
 import base64
 import contextlib
+import functools
 import time
+from collections import deque
 from collections.abc import Collection, MutableMapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -221,6 +227,59 @@ def first_views_pending(connected: Collection[str] = ()) -> bool:
     return bool(FIRST_VIEW_PENDING)
 
 
+class FillQueue:
+    """The pages of this server process whose deferred parts are still to be sent, first
+    shown first, filled one part per tick of the event loop for the whole process: between
+    two parts the loop reads and answers every session's messages. Parts of the front page
+    are filled until none is left, while no page waits for its first view
+    (`first_views_pending`)."""
+
+    def __init__(self):
+        self.pages: deque[SessionPage] = deque()
+        self.scheduled: SessionPage | None = None
+        """The page whose document holds the one fill callback of the process, or None."""
+
+    def add(self, page: SessionPage) -> None:
+        self.pages.append(page)
+        if self.scheduled is None:
+            self._schedule(0)
+
+    def remove(self, page: SessionPage) -> None:
+        """Forget `page` (its session is closing); the chain goes on with the next page."""
+        with contextlib.suppress(ValueError):
+            self.pages.remove(page)
+        if self.scheduled is page:
+            self.scheduled = None
+            self._schedule(0)
+
+    def _schedule(self, wait_ms: int) -> None:
+        """The next fill, on the front page's document (run with it locked): at once on the
+        loop's next tick, or after `wait_ms`."""
+        if not self.pages:
+            return
+        page = self.scheduled = self.pages[0]
+        fill = functools.partial(self._fill, page)
+        if wait_ms:
+            page._doc.add_timeout_callback(fill, wait_ms)
+        else:
+            page._doc.add_next_tick_callback(fill)
+
+    def _fill(self, page: SessionPage) -> None:
+        if self.scheduled is not page:  # its session closed meanwhile; the chain went on
+            return
+        self.scheduled = None
+        if first_views_pending(connected_sessions(page._doc)):
+            self._schedule(IDLE_WAIT_MS)
+            return
+        if page.closed or page.dashboard is None or not page.dashboard.deferred.fill_next():
+            self.remove(page)
+        self._schedule(0)
+
+
+DEFERRED = FillQueue()
+"""The one queue of deferred parts of this server process."""
+
+
 def page_template(
     presenting: bool = False,
 ) -> tuple[AccessibleTemplate, pn.Column, pn.Column]:
@@ -369,18 +428,7 @@ class SessionPage:
         self.fixes_report.placeholder = "report"
         if self.dashboard is not None:
             self.dashboard.show_link()
-            self._doc.add_next_tick_callback(self._fill_deferred)
-
-    def _fill_deferred(self) -> None:
-        """One deferred part, then the next on a later tick, so that the other sessions'
-        updates are served in between; none while another page waits for its first view: a
-        class opening the page at once gets every first view before any deferred part."""
-        if self.closed or self.dashboard is None:
-            return
-        if first_views_pending(connected_sessions(self._doc)):
-            self._doc.add_timeout_callback(self._fill_deferred, IDLE_WAIT_MS)
-        elif self.dashboard.deferred.fill_next():
-            self._doc.add_next_tick_callback(self._fill_deferred)
+            DEFERRED.add(self)
 
     def _fixes_missing(self, _attribute, _old, new) -> None:
         names = " ".join(str(new).split())[:300]  # one line, whatever a browser sends
@@ -390,6 +438,7 @@ class SessionPage:
     def close(self, session_context) -> None:
         self.closed = True
         FIRST_VIEW_PENDING.pop(self._id, None)
+        DEFERRED.remove(self)
         if self._id in LIVE_SESSIONS:
             LIVE_SESSIONS.discard(self._id)
             if self.dashboard is not None:

@@ -1,5 +1,6 @@
 """The page's Bokeh document as the server builds it for a new session."""
 
+import asyncio
 import base64
 import time
 import types
@@ -10,11 +11,13 @@ from bokeh.document import Document
 
 from dashboard import page as page_module
 from dashboard.board import RECONSTRUCT_TAB, Dashboard
+from dashboard.deferred import Deferred
 from dashboard.design import LeanBootstrap
 from dashboard.page import (
     CONNECT_WAIT_S,
     FIRST_VIEW_WAIT_S,
     IDLE_WAIT_MS,
+    FillQueue,
     PendingView,
     SessionPage,
     connected_sessions,
@@ -128,16 +131,27 @@ def test_deferred_parts_are_filled_one_at_a_time_and_none_twice():
 
 
 class Ticks:
-    """A session document's scheduling, recorded: ('next',) or ('later', ms) per callback."""
+    """A session document's scheduling, recorded: ('next',) or ('later', ms) per callback,
+    the callbacks kept in `waiting` to be run by hand."""
 
     def __init__(self):
         self.asked: list[tuple] = []
+        self.waiting: list = []
 
-    def add_next_tick_callback(self, _callback) -> None:
+    def add_next_tick_callback(self, callback) -> None:
         self.asked.append(("next",))
+        self.waiting.append(callback)
 
-    def add_timeout_callback(self, _callback, ms) -> None:
+    def add_timeout_callback(self, callback, ms) -> None:
         self.asked.append(("later", ms))
+        self.waiting.append(callback)
+
+
+def stand_in(dashboard, doc) -> SessionPage:
+    """A SessionPage of `dashboard` whose server session is stood in for by `doc`."""
+    session = SessionPage.__new__(SessionPage)
+    session.closed, session.dashboard, session._doc = False, dashboard, doc
+    return session
 
 
 def test_deferred_parts_wait_while_another_page_waits_for_its_first_view(monkeypatch):
@@ -148,19 +162,106 @@ def test_deferred_parts_wait_while_another_page_waits_for_its_first_view(monkeyp
     dashboard = Dashboard()
     served(dashboard)
     parts = [dashboard.tabs[1], dashboard.tabs[2], *dashboard.template.sidebar[0].select(pn.Card)]
-    session = SessionPage.__new__(SessionPage)  # its server session stood in for
-    session.closed, session.dashboard, session._doc = False, dashboard, Ticks()
+    queue, doc = FillQueue(), Ticks()
     empty = sum(not part.objects for part in parts)
     page_module.FIRST_VIEW_PENDING["another page"] = PendingView(asked=time.monotonic())
     assert first_views_pending()
-    session._fill_deferred()
-    assert session._doc.asked == [("later", IDLE_WAIT_MS)]
+    queue.add(stand_in(dashboard, doc))
+    doc.waiting.pop()()
+    assert doc.asked == [("next",), ("later", IDLE_WAIT_MS)]
     assert sum(not part.objects for part in parts) == empty
     page_module.FIRST_VIEW_PENDING["another page"].asked -= FIRST_VIEW_WAIT_S + 1
-    session._fill_deferred()  # that browser never said it had shown its page
-    assert session._doc.asked[-1] == ("next",)
+    doc.waiting.pop()()  # that browser never said it had shown its page
+    assert doc.asked[-1] == ("next",)
     assert sum(not part.objects for part in parts) == empty - 1
     assert not first_views_pending() and not page_module.FIRST_VIEW_PENDING
+
+
+class LoopDocument:
+    """A session document whose callbacks run on an asyncio event loop, as the server runs
+    them: a next-tick callback on the loop's next turn."""
+
+    def __init__(self, loop):
+        self.loop = loop
+
+    def add_next_tick_callback(self, callback) -> None:
+        self.loop.call_soon(callback)
+
+    def add_timeout_callback(self, callback, ms) -> None:
+        self.loop.call_later(ms / 1000, callback)
+
+
+def few_parts(count: int) -> types.SimpleNamespace:
+    """A stand-in dashboard: `count` deferred parts, each one Markdown pane."""
+    deferred, parts = Deferred(), [pn.Column() for _ in range(count)]
+    for column in parts:
+        deferred.part(column, lambda: [pn.pane.Markdown("part")], opened_by=(column, "name"))
+    return types.SimpleNamespace(deferred=deferred, parts=parts)
+
+
+def test_a_first_update_is_answered_before_the_other_pages_deferred_parts_end(monkeypatch):
+    """Regression: each page's deferred parts were a chain of their own, one part per page
+    at each turn of the server's event loop; a student's first slider move, which takes the
+    server a few turns (its websocket frames read, the change applied, the answer written),
+    was answered only after every page's parts (a class of 10: 13 s after its document, the
+    last parts just before). Now the process fills one part per turn, first shown first: an
+    update taking as many turns as a page has parts is answered before the last page's
+    parts have begun."""
+    monkeypatch.setattr(page_module, "FIRST_VIEW_PENDING", {})
+    loop = asyncio.new_event_loop()
+    queue, pages = FillQueue(), [few_parts(4) for _ in range(3)]
+    filled: list[int] = []  # the page of each part filled, in order
+    for number, dashboard in enumerate(pages):
+        for part in dashboard.parts:
+            part.param.watch(lambda _e, n=number: filled.append(n), "objects")
+    answered_after: list[int] = []
+
+    async def first_update(turns: int) -> None:
+        for _ in range(turns):
+            await asyncio.sleep(0)  # one turn of the loop
+        answered_after.append(len(filled))
+
+    async def arrive() -> None:
+        for dashboard in pages:
+            queue.add(stand_in(dashboard, LoopDocument(loop)))
+        await first_update(turns=4)
+        while queue.pages:
+            await asyncio.sleep(0)
+
+    loop.run_until_complete(arrive())
+    loop.close()
+    assert filled == sorted(filled) == [0] * 4 + [1] * 4 + [2] * 4
+    assert answered_after[0] < filled.index(2)  # the last page's parts not yet begun
+    assert queue.scheduled is None
+
+
+def test_one_part_is_scheduled_in_the_process_and_a_closed_page_hands_the_chain_on(
+    monkeypatch,
+):
+    """dashboard/page.py `FillQueue`: however many pages have parts left, one fill callback
+    is waiting in the process; a page whose session closes before its turn is skipped, and
+    one closing while it holds the callback passes it to the next page."""
+    monkeypatch.setattr(page_module, "FIRST_VIEW_PENDING", {})
+    queue = FillQueue()
+    pages = [stand_in(few_parts(2), Ticks()) for _ in range(3)]
+    for page in pages:
+        queue.add(page)
+    assert [len(page._doc.waiting) for page in pages] == [1, 0, 0]
+    pages[0]._doc.waiting.pop()()  # its first part
+    assert [len(page._doc.waiting) for page in pages] == [1, 0, 0]
+    pages[0].closed = True
+    queue.remove(pages[0])  # as SessionPage.close does
+    assert [len(page._doc.waiting) for page in pages] == [1, 1, 0]
+    pages[0]._doc.waiting.pop()()  # the closed page's callback, if the server still runs it
+    assert [len(page._doc.waiting) for page in pages] == [0, 1, 0]
+    assert not any(part.objects for part in pages[1].dashboard.parts)
+    for _ in range(2):
+        pages[1]._doc.waiting.pop()()
+    assert all(part.objects for part in pages[1].dashboard.parts)
+    assert [len(page._doc.waiting) for page in pages] == [0, 0, 1]
+    pages[2].closed = True
+    pages[2]._doc.waiting.pop()()  # closed before its turn: dropped
+    assert queue.scheduled is None and not queue.pages
 
 
 class Sessions:
