@@ -3,10 +3,13 @@ in the load test at a small fraction of a browser's CPU cost.
 
 It does what the page's JavaScript does to get server-side updates: loads the page over HTTP
 (so the server builds the session as for a browser), opens the websocket with the page's
-token, pulls the document and sends the `document_ready` event. Panel marks a session as
-connected only on that event and until then drops the events of `pn.io.hold()`, so without it
-no source update would ever be sent. A slider step sends `value` then `value_throttled`, as
-the browser does; it does not render, so it sends none of the browser's echoes (ranges, URL).
+token, pulls the document, sends the messages a browser sends once it has rendered the first
+view (`browser_echoes`: the page's address, the browser's settings, each plot's size, one
+message each) and then the `document_ready` event. Panel marks a session as connected only on
+that event and runs its onload callbacks (the page's deferred parts start then,
+dashboard/page.py); until then it drops the events of `pn.io.hold()`, so without it no source
+update would ever be sent. A slider step sends `value` then `value_throttled`, as the browser
+does; it does not render, so it sends none of the echoes of later redraws.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import json
 import re
 import time
 import uuid
+from urllib.parse import urlsplit
 
 from bokeh.protocol import Protocol
 from bokeh.protocol.receiver import Receiver
@@ -29,23 +33,86 @@ DOCUMENT_READY = {
 }
 
 
-def find_models(doc: dict, names: list[str], title: str) -> tuple[dict[str, str], dict]:
-    """In a serialized document: the ids of the models named `names`, and the attributes
-    (with its id) of the widget titled `title`."""
-    ids, widget = {}, None
+BROWSER_SETTINGS = {
+    "dark_mode": False,
+    "device_pixel_ratio": 1,
+    "language": "en-US",
+    "webdriver": False,
+    "timezone": "UTC",
+    "timezone_offset": 0,
+    "webgl": True,
+}
+"""What Panel's BrowserInfo model reports from a student's browser (its attributes)."""
+PLOT_FRAME = (60, 50)
+"""What a plot's frame is narrower and shorter [px] than the plot (axes, title): stand-in
+inner sizes for the echoes, which the server stores and does not use."""
+
+
+def models_by_type(doc: dict) -> dict[str, list[dict]]:
+    """The serialized models of a document, by type name (e.g. "Figure")."""
+    found: dict[str, list[dict]] = {}
     stack = [doc]
     while stack:
         item = stack.pop()
         if isinstance(item, list):
             stack.extend(item)
         elif isinstance(item, dict):
-            attributes = item.get("attributes", {})
             if item.get("type") == "object" and "id" in item:
-                if attributes.get("name") in names:
-                    ids[attributes["name"]] = item["id"]
-                if attributes.get("title") == title:
-                    widget = {**attributes, "id": item["id"]}
+                found.setdefault(item.get("name", ""), []).append(item)
             stack.extend(item.values())
+    return found
+
+
+def changed(model: dict, values: dict) -> list[dict]:
+    """ModelChanged events setting `values` (attribute: value) on `model`."""
+    return [
+        {"kind": "ModelChanged", "model": {"id": model["id"]}, "attr": attr, "new": new}
+        for attr, new in values.items()
+    ]
+
+
+def browser_echoes(doc: dict, url: str) -> list[list[dict]]:
+    """The PATCH-DOC messages (their events) a browser sends after rendering the page's
+    first view of `doc`, before its `document_ready`, as BokehJS and Panel's models send
+    them: the page's address (one message per attribute of Panel's Location), the browser's
+    settings (one per attribute of BrowserInfo), and each plot's inner and outer sizes."""
+    models = models_by_type(doc)
+    address = urlsplit(url)
+    place = {
+        "pathname": address.path,
+        "href": url,
+        "hostname": address.hostname,
+        "protocol": f"{address.scheme}:",
+        "port": str(address.port or ""),
+    }
+    messages = []
+    for location in models.get("panel.models.location.Location", []):
+        messages += [[event] for event in changed(location, place)]
+    for info in models.get("panel.models.browser.BrowserInfo", []):
+        messages += [[event] for event in changed(info, BROWSER_SETTINGS)]
+    for plot in models.get("Figure", []):
+        width = plot["attributes"].get("width") or 600
+        height = plot["attributes"].get("height") or 300
+        sizes = {
+            "inner_width": width - PLOT_FRAME[0],
+            "inner_height": height - PLOT_FRAME[1],
+            "outer_width": width,
+            "outer_height": height,
+        }
+        messages.append(changed(plot, sizes))
+    return messages
+
+
+def find_models(doc: dict, names: list[str], title: str) -> tuple[dict[str, str], dict]:
+    """In a serialized document: the ids of the models named `names`, and the attributes
+    (with its id) of the widget titled `title`."""
+    ids, widget = {}, None
+    for model in (m for same in models_by_type(doc).values() for m in same):
+        attributes = model.get("attributes", {})
+        if attributes.get("name") in names:
+            ids[attributes["name"]] = model["id"]
+        if attributes.get("title") == title:
+            widget = {**attributes, "id": model["id"]}
     if widget is None or set(ids) != set(names):
         raise LookupError(f"no widget {title!r} or no source among {names} in the document")
     return ids, widget
@@ -98,6 +165,8 @@ class ProtocolSession:
         await _send(socket, "PULL-DOC-REQ", {})
         doc = (await _receive(socket, receiver)).content["doc"]
         ids, widget = find_models(doc, watched, slider)
+        for events in browser_echoes(doc, url):
+            await _send(socket, "PATCH-DOC", {"events": events})
         await _send(socket, "PATCH-DOC", {"events": [DOCUMENT_READY]})
         upstream = page.headers.get("X-Upstream")
         return cls(socket, set(ids.values()), widget, upstream and upstream.split(", ")[-1])
