@@ -821,9 +821,9 @@ class Dashboard(param.Parameterized):
         text sizes and the collision tab's sizes, as CSS properties on the side bar and the
         main area)."""
         look = self.look()
-        drivers = (self.drivers.tornado_figure, self.drivers.statures_figure)
-        for fig in (*self.plots.figures.values(), self.side_view.figure, *drivers):
+        for fig in (*self.plots.figures.values(), self.side_view.figure):
             apply_look(fig, look)
+        self.drivers.show_look(look)
         self.reconstruction.show_look(look)
         if self.template is not None:
             for part in (self.sidebar_column, self.template.header[0]):

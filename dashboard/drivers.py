@@ -9,6 +9,7 @@ progress bar, like the bands (dashboard/jobs.py).
 
 from __future__ import annotations
 
+import functools
 import html
 import io
 import math
@@ -43,7 +44,7 @@ from .data_table import scroll_box
 from .jobs import Job
 from .page import PHONE_COLUMN_CSS, PHONE_WIDTH, on_phone, phone_height_css, phone_stack_css
 from .reconstruction import OUT_OF_DATE
-from .style import OKABE_ITO, add_legend, label_glyph, style_figure
+from .style import OKABE_ITO, Look, add_legend, apply_look, label_glyph, style_figure
 from .units import DEFAULT_UNIT, SPEED_UNITS, speed_in
 
 
@@ -266,9 +267,8 @@ class DriversTab(param.Parameterized):
             "", stylesheets=[TABLE_CSS, PHONE_TEXT_CSS], sizing_mode="stretch_width",
             name="statures-table",
         )  # fmt: skip
-        self.tornado_figure = self._tornado_figure()
-        self.tornado_pane = pn.pane.Bokeh(self.tornado_figure, sizing_mode="stretch_both")
-        self.statures_figure = self._statures_figure()
+        self.look: Look | None = None
+        """The page's look, put on the figures when they are made (`show_look`)."""
         self.param.watch(lambda *_: self.update(), "output")
         self.choose = None  # the output's Select, once the tab is built
         self.param.watch(self._unit_changed, "unit")
@@ -371,6 +371,37 @@ class DriversTab(param.Parameterized):
         return statures_to_csv(statures_table(inputs), inputs)
 
     # --- figures ---------------------------------------------------------------------------
+    # made when first used (the tab's content, deferred, or a change they show): not in the
+    # page's first view, whose build they would lengthen by a sixth of the Dashboard's
+    @functools.cached_property
+    def tornado_figure(self):
+        return self._with_look(self._tornado_figure())
+
+    @functools.cached_property
+    def tornado_pane(self) -> pn.pane.Bokeh:
+        return pn.pane.Bokeh(self.tornado_figure, sizing_mode="stretch_both")
+
+    @functools.cached_property
+    def statures_figure(self):
+        return self._with_look(self._statures_figure())
+
+    def figures_made(self) -> list:
+        """The tab's figures made so far."""
+        return [
+            vars(self)[name] for name in ("tornado_figure", "statures_figure") if name in vars(self)
+        ]
+
+    def show_look(self, look: Look) -> None:
+        """Put `look` on the figures made, and on those made later."""
+        self.look = look
+        for fig in self.figures_made():
+            apply_look(fig, look)
+
+    def _with_look(self, fig):
+        if self.look is not None:
+            apply_look(fig, self.look)
+        return fig
+
     def _tornado_figure(self):
         fig = figure(
             y_range=FactorRange(factors=[]),

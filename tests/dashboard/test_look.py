@@ -187,3 +187,39 @@ def test_tick_labels_that_would_touch_are_left_out_on_every_axis():
     for axis in axes:
         assert isinstance(axis.major_label_policy, NoOverlap), axis
         assert axis.major_label_policy.min_distance >= 2
+
+
+def test_the_drivers_figures_are_made_with_the_tab_and_carry_the_look_chosen_before():
+    """The What-drives-it tab's figures are not in the page's first view (made when the tab
+    is filled, dashboard/drivers.py); made after a change of look, they carry it, as the
+    figures made before the change do: the same fonts as a figure of the same kind given
+    that look by `apply_look`."""
+    board = Dashboard()
+    doc = Document()
+    board.page().server_doc(doc)
+    assert not board.drivers.figures_made()
+    assert not [model for model in doc.models if model.name == "statures-figure"]
+    board.header_controls["present"].value = True
+    board.header_controls["larger"].clicks += 1
+    look = board.look()
+    assert look != NORMAL
+    board.deferred.fill_all()
+    made = board.drivers.figures_made()
+    assert len(made) == 2 and [model for model in doc.models if model.name == "statures-figure"]
+    for fig, fresh in zip(
+        made, (board.drivers._tornado_figure(), board.drivers._statures_figure())
+    ):
+        apply_look(fresh, look)
+        assert font_sizes(fig) == font_sizes(fresh)
+        assert px(fig.title.text_font_size) == look.title
+    board.release()
+
+
+def font_sizes(fig) -> list[str]:
+    """Every font size of a figure's parts, in a fixed order."""
+    return [
+        getattr(model, name)
+        for model in figure_parts(fig)
+        for name in sorted(model.properties())
+        if name.endswith("font_size") and isinstance(getattr(model, name), str)
+    ]
