@@ -13,10 +13,11 @@ page's first view is pending (built, put in, or sent but not yet shown by its br
 built side by side shared the core and were all ready late, near the last of them; and
 deferred parts filled as soon as the last page was put in had kept the last students' pulls of
 their documents and first updates waiting behind everyone's deferred parts. The deferred parts
-of all the process's pages then come one part per tick of the server's event loop, first shown
-first (`FillQueue`): one chain of parts per page had the loop run one part of every page
-between two reads of the sockets, and a student's first slider move, which takes the server a
-few such turns, waited behind all the pages' parts.
+of all the process's pages then come one part at a time, first shown first, with the event
+loop left to the sessions' messages between two parts (`FillQueue`): one chain of parts per
+page had the loop run one part of every page between two reads of the sockets, and a
+student's first slider move, which takes the server a few such turns, waited behind all the
+pages' parts.
 
 This relies on one Panel internal, `pn.state._connected` (docs/architecture.md). Without it, or
 with PEDIMPACT_NO_INTERNALS=1 (dashboard/internals.py), the dashboard is built within the
@@ -202,6 +203,9 @@ its scripts (a link preview, a crawler, a health check, a test's wait for the se
 connects, and the server frees its session only after its unused-session lifetime."""
 IDLE_WAIT_MS = 250
 """How long a page's deferred parts wait, each time, for the other pages' first views."""
+PART_GAP_MS = 20
+"""Least time [ms] the server's event loop is left to the sessions' messages after a deferred
+part: as long as the part took, and at least this."""
 
 
 def connected_sessions(doc) -> set[str]:
@@ -229,9 +233,11 @@ def first_views_pending(connected: Collection[str] = ()) -> bool:
 
 class FillQueue:
     """The pages of this server process whose deferred parts are still to be sent, first
-    shown first, filled one part per tick of the event loop for the whole process: between
-    two parts the loop reads and answers every session's messages. Parts of the front page
-    are filled until none is left, while no page waits for its first view
+    shown first, filled one part at a time for the whole process, each followed by a pause
+    as long as it took (PART_GAP_MS at least): in the pause the event loop reads and answers
+    every session's messages, each of which takes it a few turns (a message waiting only for
+    the loop's next turn between two parts was answered after several parts). Parts of the
+    front page are filled until none is left, while no page waits for its first view
     (`first_views_pending`)."""
 
     def __init__(self):
@@ -271,9 +277,11 @@ class FillQueue:
         if first_views_pending(connected_sessions(page._doc)):
             self._schedule(IDLE_WAIT_MS)
             return
+        began = time.perf_counter()
         if page.closed or page.dashboard is None or not page.dashboard.deferred.fill_next():
             self.remove(page)
-        self._schedule(0)
+        took_ms = round(1000 * (time.perf_counter() - began))
+        self._schedule(max(PART_GAP_MS, took_ms))
 
 
 DEFERRED = FillQueue()

@@ -207,7 +207,7 @@ def test_the_drivers_figures_are_made_with_the_tab_and_carry_the_look_chosen_bef
     made = board.drivers.figures_made()
     assert len(made) == 2 and [model for model in doc.models if model.name == "statures-figure"]
     for fig, fresh in zip(
-        made, (board.drivers._tornado_figure(), board.drivers._statures_figure())
+        made, (board.drivers._tornado_figure(), board.drivers._statures_figure()), strict=True
     ):
         apply_look(fresh, look)
         assert font_sizes(fig) == font_sizes(fresh)

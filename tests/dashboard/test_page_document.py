@@ -17,6 +17,7 @@ from dashboard.page import (
     CONNECT_WAIT_S,
     FIRST_VIEW_WAIT_S,
     IDLE_WAIT_MS,
+    PART_GAP_MS,
     FillQueue,
     PendingView,
     SessionPage,
@@ -172,7 +173,7 @@ def test_deferred_parts_wait_while_another_page_waits_for_its_first_view(monkeyp
     assert sum(not part.objects for part in parts) == empty
     page_module.FIRST_VIEW_PENDING["another page"].asked -= FIRST_VIEW_WAIT_S + 1
     doc.waiting.pop()()  # that browser never said it had shown its page
-    assert doc.asked[-1] == ("next",)
+    assert doc.asked[-1][0] == "later" and doc.asked[-1][1] >= PART_GAP_MS  # the loop's pause
     assert sum(not part.objects for part in parts) == empty - 1
     assert not first_views_pending() and not page_module.FIRST_VIEW_PENDING
 
@@ -204,9 +205,9 @@ def test_a_first_update_is_answered_before_the_other_pages_deferred_parts_end(mo
     at each turn of the server's event loop; a student's first slider move, which takes the
     server a few turns (its websocket frames read, the change applied, the answer written),
     was answered only after every page's parts (a class of 10: 13 s after its document, the
-    last parts just before). Now the process fills one part per turn, first shown first: an
-    update taking as many turns as a page has parts is answered before the last page's
-    parts have begun."""
+    last parts just before). Now the process fills one part at a time, first shown first,
+    and leaves the loop to the messages between two parts: an update taking as many turns
+    as a page has parts is answered after one part at most."""
     monkeypatch.setattr(page_module, "FIRST_VIEW_PENDING", {})
     loop = asyncio.new_event_loop()
     queue, pages = FillQueue(), [few_parts(4) for _ in range(3)]
@@ -231,7 +232,7 @@ def test_a_first_update_is_answered_before_the_other_pages_deferred_parts_end(mo
     loop.run_until_complete(arrive())
     loop.close()
     assert filled == sorted(filled) == [0] * 4 + [1] * 4 + [2] * 4
-    assert answered_after[0] < filled.index(2)  # the last page's parts not yet begun
+    assert answered_after[0] <= 1
     assert queue.scheduled is None
 
 
