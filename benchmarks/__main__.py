@@ -488,6 +488,7 @@ def seconds(times: dict) -> str:
     return f"first {first:.1f} s, median {median:.1f} s, last {last:.1f} s"
 
 
+TWO_STEP_OFF = "ours, two-step page off"
 ARRIVAL_PORTS = (5117, 5118, 8092, 5123)
 """Ports of the arrival benchmark: the bare Bokeh page, ours, the proxy, its first process."""
 
@@ -503,25 +504,40 @@ def arrival_benchmarks(
 
     rows, loads = {}, []
     floor_port, our_port, proxy_port, backend_port = ports
-    for name, page, port in ((BOKEH_FLOOR, FLOOR, floor_port), (OURS, DASHBOARD, our_port)):
-        with served(page[0], port=port) as (url, process, _):
+    pages = (
+        (BOKEH_FLOOR, FLOOR, floor_port, None),
+        (OURS, DASHBOARD, our_port, None),
+        (TWO_STEP_OFF, DASHBOARD, our_port, {SWITCH: "two_step"}),
+    )
+    for name, page, port, env in pages:
+        with served(page[0], port=port, env=env) as (url, process, _):
             wait_for_http(url, process)  # one session first: the server's imports are done
             rows[name] = at_once(url, page, students)
             loads.append(load_average())
     floor, ours = rows[BOKEH_FLOOR]["working"]["last"], rows[OURS]["working"]["last"]
+    two_step_off = rows[TWO_STEP_OFF]["working"]["last"]
+
+    def first(name: str) -> float:
+        return rows[name]["working"]["first"]
+
     deployment = Deployment(os.cpu_count() or 1, port=proxy_port, backend_port=backend_port)
     try:
+        for index in range(deployment.procs):  # each process's imports done, as before a class
+            wait_for_http(f"http://{deployment.upstream(index)}/app", deployment.process)
         proxied = run_arrival(deployment, proxy_students, proxy_over)
     finally:
         deployment.stop()
     lines = [
         "## A class arriving at once",
         "",
-        f"{students} students open the page together on one `panel serve` process, each a",
-        "Bokeh-protocol client (benchmarks/arrival.py): it loads the page, pulls the document",
-        "and moves a slider once. Timed from its arrival to the document received and to the",
-        "slider's first update answered (a working page); the same class on the bare Bokeh",
-        "page (one slider, five plots) in the same run.",
+        f"Scale: {students} students open the page together on one `panel serve` process, each a",
+        "Bokeh-protocol client (benchmarks/arrival.py): it loads the page, pulls the document,",
+        "sends what a browser sends once it has drawn the first view (the page's address, the",
+        "browser's settings, each plot's size, then `document_ready`) and moves a slider once.",
+        "Timed from its arrival to the document received and to the slider's first update",
+        "answered (a working page); the same class on the bare Bokeh page (one slider, five",
+        "plots) and on ours with the two-step page turned off (`PEDIMPACT_NO_INTERNALS=two_step`:",
+        "each dashboard built within its page's request) in the same run.",
         "",
         "| page | errors | document received | working page |",
         "|---|---|---|---|",
@@ -535,8 +551,12 @@ def arrival_benchmarks(
         "",
         f"- Last working page: {ours / floor:.2f}× the bare Bokeh page's (target ≤ 1.5×); "
         f"machine: {'; then '.join(loads)}.",
-        f"- Through the proxy (deploy/, {deployment.procs} processes): {proxy_students} "
-        f"students arriving evenly over {proxy_over:g} s, errors "
+        f"- The two-step page: the first working page {first(OURS):.1f} s with it, "
+        f"{first(TWO_STEP_OFF):.1f} s without (without it every page waits for the last "
+        f"dashboard's build); the last {ours:.1f} s with it, {two_step_off:.1f} s without "
+        f"({two_step_off / ours:.1f}×).",
+        f"- Through the proxy (deploy/, {deployment.procs} processes, each having served one "
+        f"page first): {proxy_students} students arriving evenly over {proxy_over:g} s, errors "
         f"{len(proxied['errors'])}; working page {seconds(proxied['working'])} after each "
         f"one's arrival (target: all within 10 s); {load_average()}.",
         "",
@@ -550,7 +570,7 @@ def build_benchmarks(profile: str | None = None) -> list[str]:
     one more build saved there and their top entries printed."""
     from benchmarks.arrival import build_cost
 
-    phases, cpu, bare = build_cost(profile=profile)
+    phases, cpu, bare, where = build_cost(profile=profile)
     first_view = sum(t for name, t in phases.items() if name != "deferred parts")
     first_cpu = sum(t for name, t in cpu.items() if name != "deferred parts")
     lines = [
@@ -573,6 +593,17 @@ def build_benchmarks(profile: str | None = None) -> list[str]:
         f"- First view (all but the deferred parts): {first_view * 1e3:.0f} ms "
         f"({first_cpu * 1e3:.0f} ms of CPU), {first_view / bare:.1f}× the bare Bokeh page's "
         f"{bare * 1e3:.0f} ms; {load_average()}.",
+        f"- Where the first view goes (one more first view under cProfile, shares of its "
+        f"time): its document holds {where['models']} Bokeh models, {where['renderers']} "
+        f"renderers and {where['sources']} data sources; "
+        + "; ".join(
+            f"{name} {share:.0%}"
+            for name, share in where.items()
+            if name not in ("models", "renderers", "sources")
+        )
+        + ". Each walk and the serialization read every property of every model, and Bokeh "
+        "works out each default it reads anew (validated each time): the cost goes with the "
+        "number of models, not with what the page computes.",
         "",
     ]
     if profile is not None:

@@ -82,23 +82,40 @@ def at_once(url: str, page: tuple, students: int) -> dict:
 
 
 BUILD_PHASES = ("template", "dashboard", "put in", "document", "deferred parts")
+FIRST_VIEW_COSTS = {
+    "walks over the models (Document.models recompute, Bokeh panes' look-ups)": (
+        "bokeh/model/util.py",
+        "collect_models",
+    ),
+    "serializing the document": ("bokeh/document/document.py", "to_json"),
+    "of both and of the models' making: Bokeh property defaults read": (
+        "bokeh/core/property/descriptors.py",
+        "_get_default",
+    ),
+}
+"""Where a first view's build goes: (file ending, function) whose cumulative time in one
+profiled build is reported as a share of the first view's."""
 
 
 def build_cost(
     repeats: int = 3, profile: str | None = None
-) -> tuple[dict[str, float], dict[str, float], float]:
+) -> tuple[dict[str, float], dict[str, float], float, dict]:
     """Server time of one session's page, in this process [s], median of `repeats`: each
     phase of dashboard/page.py's build (the empty template sent first, the Dashboard made on
     the builder thread, put into the template, the document serialized for the browser's
     pull, the deferred parts filled after the first view), the same phases' CPU time (which
-    a loaded machine distorts less), and the bare Bokeh page's, made and serialized. With
-    `profile`, one more build is run under cProfile and its statistics saved to that file."""
+    a loaded machine distorts less), the bare Bokeh page's, made and serialized; and where
+    the first view goes: the shares of FIRST_VIEW_COSTS and of the physics (model/) in one
+    more first view run under cProfile, and the number of Bokeh models, renderers and
+    sources of that view. With `profile`, its statistics are saved to that file."""
     import cProfile
+    import pstats
 
     import panel as pn
     from bokeh.application import Application
     from bokeh.application.handlers import ScriptHandler
     from bokeh.document import Document
+    from bokeh.models import ColumnDataSource, GlyphRenderer
     from panel.io.state import set_curdoc
 
     import dashboard.app  # noqa: F401  the extension and design, as the server has them
@@ -106,7 +123,7 @@ def build_cost(
     from dashboard.board import Dashboard
     from dashboard.page import applied_at_once, connected_marks, page_template
 
-    def ours() -> tuple[list[float], list[float]]:
+    def ours(deferred: bool = True, made: list | None = None) -> tuple[list[float], list[float]]:
         doc, marks = Document(), connected_marks()
         times, cpu = [time.perf_counter()], [time.process_time()]
 
@@ -126,9 +143,12 @@ def build_cost(
             phase_done()
             doc.to_json()
             phase_done()
-            with doc.models.freeze():
-                board.deferred.fill_all()
-            phase_done()
+            if made is not None:
+                made.extend(doc.models)
+            if deferred:
+                with doc.models.freeze():
+                    board.deferred.fill_all()
+                phase_done()
         board.release()
         return [b - a for a, b in itertools.pairwise(times)], [
             b - a for a, b in itertools.pairwise(cpu)
@@ -144,10 +164,35 @@ def build_cost(
 
     ours(), bare()  # imports and first-use caches
     runs = [ours() for _ in range(repeats)]
+    profiler, models = cProfile.Profile(), []
+    profiler.runcall(ours, deferred=False, made=models)
+    stats = pstats.Stats(profiler)
     if profile is not None:
-        profiler = cProfile.Profile()
-        profiler.runcall(ours)
-        profiler.dump_stats(profile)
+        stats.dump_stats(profile)
+    total = sum(row[2] for row in stats.stats.values())  # every function's own time
+    where = {
+        name: sum(
+            row[3]
+            for (file, _, function), row in stats.stats.items()
+            if file.endswith(ending) and function == wanted
+        )
+        / total
+        for name, (ending, wanted) in FIRST_VIEW_COSTS.items()
+    }
+    physics = str(ROOT / "model")
+    where["the physics (model/)"] = (
+        sum(  # the calls into model/ from outside it, NumPy's work within included
+            timing[3]
+            for (file, _, _), row in stats.stats.items()
+            if file.startswith(physics)
+            for (caller, _, _), timing in row[4].items()
+            if not caller.startswith(physics)
+        )
+        / total
+    )
+    where["models"] = len(models)
+    where["renderers"] = sum(isinstance(model, GlyphRenderer) for model in models)
+    where["sources"] = sum(isinstance(model, ColumnDataSource) for model in models)
 
     def medians(which: int) -> dict[str, float]:
         return {
@@ -155,4 +200,4 @@ def build_cost(
             for i, name in enumerate(BUILD_PHASES)
         }
 
-    return medians(0), medians(1), statistics.median(bare() for _ in range(repeats))
+    return medians(0), medians(1), statistics.median(bare() for _ in range(repeats)), where
