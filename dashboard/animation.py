@@ -65,6 +65,18 @@ if (axis.axis_label !== shown) axis.axis_label = shown
 HIDDEN_CSS = ":host { display: none !important; }"
 """A legend left out of the page (and so of its figure's layout: BokehJS sizes the band
 beside the frame by the legend's element)."""
+SIDE_CONTAINER = "side"
+"""The CSS container name of the side view's box (dashboard/board.py, COLLISION_CSS)."""
+KEY_BESIDE_WIDTH = 560
+"""The narrowest side view [CSS px] whose key stands at the frame's right: in a narrower one
+(a browser zoomed to 150 % at 1366 × 768, a phone) the key's column left the frame too
+narrow for the car at its equal x and y scale, and the key goes under the frame."""
+NARROW_SIDE = f"@container {SIDE_CONTAINER} (max-width: {KEY_BESIDE_WIDTH - 1}px)"
+WIDE_SIDE = f"@container {SIDE_CONTAINER} (min-width: {KEY_BESIDE_WIDTH}px)"
+BESIDE_KEY_CSS = on_phone(HIDDEN_CSS) + f"{NARROW_SIDE} {{ {HIDDEN_CSS} }}"
+"""The key at the frame's right, left out on a phone and in a narrow side view."""
+UNDER_KEY_CSS = f"{WIDE_SIDE} {{ {off_phone(HIDDEN_CSS)} }}"
+"""The key under the frame, left out but on a phone or in a narrow side view."""
 
 
 FRAMES = 121
@@ -76,6 +88,9 @@ ground, a strip for the contact label."""
 LABEL_STRIP = (X_RANGE[0] + 0.08, -0.06)
 """Where the contact label sits [m]: its left end and its top, in the strip below the ground,
 where no body part, wheel or curve is ever drawn."""
+SCENE_MARGIN = 0.15
+"""Metres the side view keeps clear beyond the car and the flight when they reach past
+X_RANGE or Y_RANGE (scene_extent)."""
 FRAME_SIZE = (520, 291)
 """The frame's smallest size [px], at which X_RANGE and Y_RANGE fit it exactly."""
 BORDERS = {"left": 70, "right": 10, "top": 8, "bottom": 50}
@@ -127,6 +142,31 @@ def body_points(path: Trajectory, bonnet_height: float) -> tuple[dict, dict]:
     }
     poses = {"x": points[..., 0].ravel(), "y": points[..., 1].ravel()}
     return frames, poses
+
+
+def scene_extent(poses: dict, frames: dict, head_radius: float, outline: dict) -> dict:
+    """The `corners` the side view's ranges fit [m]: X_RANGE and Y_RANGE widened, with
+    SCENE_MARGIN, to the whole car (`outline`: car_outline's columns) and the body and head
+    over the whole flight (body_points' `poses` and `frames`), so that no window's aspect
+    cuts either off."""
+    wheels = outline["wheels"]
+    low_x = np.concatenate([poses["x"], np.asarray(frames["head_x"]) - head_radius])
+    high_x = np.concatenate(
+        [
+            poses["x"],
+            np.asarray(frames["head_x"]) + head_radius,
+            outline["car"]["x"],
+            np.add(wheels["x"], wheels["radius"]),
+        ]
+    )
+    high_y = np.concatenate([poses["y"], np.asarray(frames["head_y"]) + head_radius])
+    return {
+        "x": [
+            min(X_RANGE[0], float(np.min(low_x)) - SCENE_MARGIN),
+            max(X_RANGE[1], float(np.max(high_x)) + SCENE_MARGIN),
+        ],
+        "y": [Y_RANGE[0], max(Y_RANGE[1], float(np.max(high_y)) + SCENE_MARGIN)],
+    }
 
 
 def frame_data(frames: dict, poses: dict, i: int) -> dict[str, dict]:
@@ -262,8 +302,8 @@ class SideView:
             **{f"min_border_{side}": size for side, size in BORDERS.items()},
         )
         # the ranges fit these two unseen corners, widened to the frame's aspect
-        corners = ColumnDataSource({"x": list(X_RANGE), "y": list(Y_RANGE)})
-        box = fig.add_glyph(corners, Scatter(x="x", y="y", size=0, fill_alpha=0, line_alpha=0))
+        self.corners = ColumnDataSource({"x": list(X_RANGE), "y": list(Y_RANGE)}, name="corners")
+        box = fig.add_glyph(self.corners, Scatter(x="x", y="y", size=0, fill_alpha=0, line_alpha=0))
         fig.x_range.renderers = fig.y_range.renderers = [box]
         style_figure(fig)
         fig.xaxis.axis_label = X_TITLE
@@ -369,14 +409,15 @@ class SideView:
             ({"field": "label"}, regions),
             ("deepest point of the body inside the car", deepest),
         ]
-        # beside the frame, never over the clock or the figure: at its right, and on a phone,
-        # where that column would squeeze the frame, under it, wrapped to its width. Both are
+        # beside the frame, never over the clock or the figure: at its right, and on a phone
+        # or in a narrow side view, where that column would squeeze the frame, under it,
+        # wrapped to its width. Both are
         # in the figure from the start and one is left out of the page by CSS (HIDDEN_CSS):
         # a legend moved from the browser had no view in BokehJS
         self.legend = add_legend(fig, entries, "right")
-        self.legend.stylesheets = [on_phone(HIDDEN_CSS)]
+        self.legend.stylesheets = [BESIDE_KEY_CSS]
         self.phone_legend = row_legend(fig, entries, "below")
-        self.phone_legend.stylesheets = [*self.phone_legend.stylesheets, off_phone(HIDDEN_CSS)]
+        self.phone_legend.stylesheets = [*self.phone_legend.stylesheets, UNDER_KEY_CSS]
         title = CustomJS(args={"axis": fig.xaxis[0], "title": X_TITLE}, code=PHONE_TITLE_JS)
         fig.js_on_change("outer_width", title)
         return fig
@@ -407,6 +448,7 @@ class SideView:
             **shown,
             **outline,
             **scene,
+            "corners": scene_extent(poses, frames, path.pedestrian.head_radius, outline),
         }
         for name, data in everything.items():
             replace_data(getattr(self, name), data)

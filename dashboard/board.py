@@ -24,14 +24,14 @@ from model.presets import preset_inputs
 from model.profile import CarProfile
 from model.sweep import Sweep
 
-from .animation import FRAMES, SideView
+from .animation import FRAMES, SIDE_CONTAINER, SideView
 from .animation_file import animation_caption, animation_gif
 from .car_shape import SECANT
 from .controls import DEFAULT_PRESET, Controls
 from .data_table import DataTable
 from .deferred import Deferred
 from .describe import figure_labels, side_view_description
-from .drivers import DEFAULT_OUTPUT, DriversTab
+from .drivers import DEFAULT_OUTPUT, DRIVERS_TAB_CSS, DriversTab
 from .exports import FigureExport, file_name
 from .late_penetration import LatePenetration, found_later
 from .links import (
@@ -61,12 +61,16 @@ TAB_CSS = (
 )
 """Compact tab headers (they take height from the plots at 1366 × 768), on two lines when
 the three do not fit (a browser zoomed to 150 %)."""
-COLLISION_CSS = """
+COLLISION_CSS = (
+    """
 :host {
   display: grid !important; grid-template-columns: minmax(0, 1fr); align-content: start;
   grid-template-areas: "side" "readout" "plots"; gap: 0 10px;
 }
-.pi-side { grid-area: side; height: max(var(--pi-side-height), 40vh) !important; }
+.pi-side {
+  grid-area: side; height: max(var(--pi-side-height), 40vh) !important;
+  container: SIDE_CONTAINER / inline-size;
+}
 .pi-readout {
   grid-area: readout; width: auto !important; height: auto !important; min-height: 27em;
 }
@@ -83,6 +87,7 @@ COLLISION_CSS = """
   .pi-readout { height: 100% !important; min-height: 0; }
 }
 """
+).replace("SIDE_CONTAINER", SIDE_CONTAINER)
 """The collision tab's grid: the side view over the four plots and the readout in a column
 at their right, the plots getting what the side view's smallest height leaves; in a narrow
 tab (a zoomed browser, a phone) the three under one another, the readout at least 27 em tall
@@ -764,7 +769,9 @@ class Dashboard(param.Parameterized):
         )
         collision = pn.Column(grid, sizing_mode="stretch_both", styles=COLLISION_CONTAINER)
         reconstruct = pn.Column(sizing_mode="stretch_both", stylesheets=[PHONE_COLUMN_CSS])
-        drivers = pn.Column(sizing_mode="stretch_both", stylesheets=[PHONE_COLUMN_CSS])
+        drivers = pn.Column(
+            sizing_mode="stretch_both", stylesheets=[PHONE_COLUMN_CSS, DRIVERS_TAB_CSS]
+        )
         self.tabs = pn.Tabs(
             ("Collision: speed → head strike", collision),
             ("Reconstruct: head strike → speed", reconstruct),

@@ -41,7 +41,14 @@ from model.statures import PROTOCOL_SPEED, StaturesTable, statures_table
 
 from .data_table import scroll_box
 from .jobs import Job
-from .page import PHONE_COLUMN_CSS, PHONE_WIDTH, on_phone, phone_height_css, phone_stack_css
+from .page import (
+    PHONE_COLUMN_CSS,
+    PHONE_WIDTH,
+    off_phone,
+    on_phone,
+    phone_height_css,
+    phone_stack_css,
+)
 from .reconstruction import OUT_OF_DATE
 from .style import OKABE_ITO, add_legend, label_glyph, style_figure
 from .units import DEFAULT_UNIT, SPEED_UNITS, speed_in
@@ -96,6 +103,50 @@ return phone ? tick.replace(/ +e = /, '\\ne = ') : tick
 """The tornado's tick labels, "Pedestrian height   e = 2.8", on two lines on a phone (the input,
 then its elasticity): on one line they took all but 30 px of a 390 px wide plot."""
 
+DRIVERS_TAB_CSS = off_phone(":host { container: drivers / size; overflow-y: auto; }")
+"""The tab's box, whose size DRIVERS_CSS queries, scrolled when its parts stand one under the
+other (on a phone the page's one column scrolls instead)."""
+WIDE_TAB = "(min-width: 900px) and (min-height: 600px)"
+"""A tab with room for its two parts side by side (a container query on DRIVERS_TAB_CSS's
+box)."""
+DRIVERS_CSS = (
+    """
+:host {
+  display: grid !important; grid-template-columns: minmax(0, 1fr); align-content: start;
+  height: auto !important; gap: 10px;
+}
+.pi-tornado { height: 36em !important; }
+.pi-statures { height: auto !important; }
+@container drivers WIDE_TAB {
+  :host {
+    grid-template-columns: minmax(0, 5fr) minmax(0, 4fr); grid-template-rows: minmax(0, 1fr);
+    height: 100% !important; gap: 0 10px;
+  }
+  .pi-tornado, .pi-statures { height: auto !important; min-height: 0; }
+}
+"""
+).replace("WIDE_TAB", WIDE_TAB)
+"""The tab's two parts side by side in a tab wide and tall enough for both (WIDE_TAB; the tornado
+wider, its labels taking half its width), else
+the statures under the tornado, the tornado as tall as its eleven rows of labels need: at
+125 % zoom side by side squeezed the tornado's frame to 18 px."""
+
+
+def stacked(css: str) -> str:
+    """CSS rules that apply only when the tab's parts stand one under the other off a phone
+    (the tab not WIDE_TAB): each part as tall as what it holds, as on a phone."""
+    return f"@container drivers not ({WIDE_TAB}) {{ {css} }}"
+
+
+STACKED_TEXT_CSS = stacked(
+    ":host, :host > div { height: auto !important; max-height: none !important; flex: none; }"
+)
+"""Under the tornado, an HTML pane as tall as its text."""
+STACKED_PLOT_CSS = stacked(
+    ":host { height: max(var(--pi-plot-height), 260px) !important; max-height: none !important;"
+    " flex: none !important; }"
+)
+"""Under the tornado, the statures plot its own height."""
 PHONE_TEXT_CSS = on_phone(":host, :host > div { height: auto !important; flex: none; }")
 """On a phone, an HTML pane as tall as its text, which takes more lines there (a pane's height
 is on its box and on the box's content)."""
@@ -263,7 +314,8 @@ class DriversTab(param.Parameterized):
             name="drivers-status", stylesheets=[PHONE_TEXT_CSS],
         )  # fmt: skip
         self.statures = pn.pane.HTML(
-            "", stylesheets=[TABLE_CSS, PHONE_TEXT_CSS], sizing_mode="stretch_width",
+            "", stylesheets=[TABLE_CSS, PHONE_TEXT_CSS, STACKED_TEXT_CSS],
+            sizing_mode="stretch_width",
             name="statures-table",
         )  # fmt: skip
         self.tornado_figure = self._tornado_figure()
@@ -427,7 +479,7 @@ class DriversTab(param.Parameterized):
             x_axis_label="WAD (m)",
             y_axis_label="t_hc (ms)",
             name="statures-figure",
-            stylesheets=[phone_height_css("var(--pi-plot-height)")],
+            stylesheets=[phone_height_css("var(--pi-plot-height)"), STACKED_PLOT_CSS],
         )
         line = fig.line("x", "y", source=self.fit_line, line_color=OKABE_ITO["blue"], line_width=2)
         dots = fig.scatter(
@@ -442,7 +494,7 @@ class DriversTab(param.Parameterized):
         style_figure(fig)
         return fig
 
-    def panel(self) -> pn.Row:
+    def panel(self) -> pn.Column:
         """The tab's content: the tornado on the left, the statures on the right."""
         choose = self.choose = pn.widgets.Select.from_param(
             self.param.output, options=output_choices(self.unit), name="Output ranked", width=300
@@ -469,23 +521,23 @@ class DriversTab(param.Parameterized):
             self.tornado_pane,
             self.status,
             sizing_mode="stretch_both",
+            css_classes=["pi-tornado"],
             stylesheets=[PHONE_COLUMN_CSS],
         )
         statures = pn.Column(
             pn.FlexBox(pn.pane.HTML("<b>Test-protocol statures</b>", margin=(12, 10)),
-                       downloads["statures"], flex_wrap="wrap"),
+                       downloads["statures"], flex_wrap="wrap", stylesheets=[STACKED_TEXT_CSS]),
             self.statures,
             pn.pane.Bokeh(self.statures_figure, sizing_mode="stretch_both", min_height=230),
             sizing_mode="stretch_both",
             max_width=620,
+            css_classes=["pi-statures"],
             stylesheets=[PHONE_COLUMN_CSS],
         )  # fmt: skip
         # side by side, or the statures under the tornado when two columns do not fit
-        return pn.GridBox(
+        return pn.Column(
             tornado,
             statures,
-            ncols=2,
             sizing_mode="stretch_both",
-            styles={"grid-template-columns": "repeat(auto-fit, minmax(330px, 1fr))"},
-            stylesheets=[phone_stack_css()],
+            stylesheets=[DRIVERS_CSS, PHONE_COLUMN_CSS],
         )
