@@ -13,7 +13,7 @@ import panel as pn
 from model import DEFAULT_SPEEDS, ImpactCurves, ImpactModel
 
 from .page import PHONE_COLUMN_CSS
-from .plots import PLOTS, plot_quantity, wrap_values
+from .plots import PLOTS, plot_quantity, plotted_values
 from .units import speed_from, speed_in
 
 ROW_STEPS = {"m/s": 1.0, "km/h": 5.0, "mph": 2.0}
@@ -38,12 +38,7 @@ def data_table_html(curves: ImpactCurves, unit: str, mode: str) -> str:
     """The table of `curves` (solved at row_speeds), speeds in `unit`, the wrap-around in
     `mode` (distance or ratio), every column headed with its unit."""
     heads = [f"Impact speed ({html.escape(unit)})"]
-    columns = {
-        "C_h": curves.C_h,
-        "t_hc": curves.t_hc,
-        "V_t_ratio": curves.V_t_ratio,
-        "wrap": wrap_values(curves, mode),
-    }
+    columns = plotted_values(curves, mode)  # in the plots' units (t_hc in ms)
     for spec in PLOTS:
         quantity, y_unit = plot_quantity(spec, mode)
         heads.append(html.escape(f"{quantity} ({y_unit or 'ratio'})"))

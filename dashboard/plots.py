@@ -48,7 +48,7 @@ from .style import (
     show_drawn_items,
     style_figure,
 )
-from .units import speed_in
+from .units import MS_PER_S, speed_in
 from .xaxis import SPEED_AXIS, STATURE_AXIS, X_AXES, x_in, x_title, x_unit, x_values
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
@@ -68,16 +68,21 @@ class PlotSpec:
     """What the plot shows in words (its description, the data table's header), when its
     title, kept short for a narrow plot, gives only symbols; else the title's part after
     its colon."""
+    scale: float = 1.0
+    """The plotted value per model value: the model's output [SI] times `scale` is in
+    `unit` (t_hc in ms, as the readout gives it)."""
 
 
 PLOTS = (
     # titles short enough for a plot 300 px wide (two beside the readout at 1366 × 768)
     PlotSpec("C_h", "Where: head contact C_h", "C_h (m)", "m", 3),
-    PlotSpec("t_hc", "When: head contact t_hc", "t_hc (s)", "s", 3),
+    PlotSpec("t_hc", "When: head contact t_hc", "t_hc (ms)", "ms", 1, scale=MS_PER_S),
     PlotSpec("V_t_ratio", "How hard: V_t / V_ci", "V_t / V_ci", "", 2, "Head / car speed"),
     PlotSpec("wrap", "Wrap-around distance", "WAD (m)", "m", 3),
 )
 KEYS = tuple(spec.key for spec in PLOTS)
+SCALES = {spec.key: spec.scale for spec in PLOTS}
+"""The plotted value per model value, per plot (PlotSpec.scale)."""
 LEGEND_PLOT = "V_t_ratio"
 """The plot whose key names the current curve, the grey bands and the hatching."""
 REGION_LEGEND_PLOT = "C_h"
@@ -97,13 +102,18 @@ def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
 def curve_columns(curves: ImpactCurves, unit: str, mode: str) -> dict:
     """Columns of a curve source: the x values (`x_values`: speed in the display unit, or
     the swept input's values) in the column named "speed", and one column per plot."""
-    return {
-        "speed": x_values(curves, unit),
-        "C_h": curves.C_h,
-        "t_hc": curves.t_hc,
-        "V_t_ratio": curves.V_t_ratio,
-        "wrap": wrap_values(curves, mode),
+    return {"speed": x_values(curves, unit), **plotted_values(curves, mode)}
+
+
+def plotted_values(values: ImpactCurves | ImpactResult, mode: str) -> dict:
+    """Each plot's value (or array) of `values` in the plot's unit (PlotSpec.scale)."""
+    outputs = {
+        "C_h": values.C_h,
+        "t_hc": values.t_hc,
+        "V_t_ratio": values.V_t_ratio,
+        "wrap": wrap_values(values, mode),
     }
+    return {key: np.multiply(outputs[key], SCALES[key]) for key in KEYS}
 
 
 SPREADS = (
@@ -132,7 +142,7 @@ def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
     return {
         "speed": x_in(bands.over, bands.values, unit),
         **{
-            spread_column(key, level): bands.quantile(output, level)
+            spread_column(key, level): bands.quantile(output, level) * SCALES[key]
             for key, output in outputs.items()
             for level in levels
         },
@@ -486,10 +496,7 @@ class CurvePlots:
         speed = float(speed_in(result.impact_speed, unit)) if at is None else at
         data = {
             "speed": [speed],
-            "C_h": [result.C_h],
-            "t_hc": [result.t_hc],
-            "V_t_ratio": [result.V_t_ratio],
-            "wrap": [wrap_values(result, mode)],
+            **{key: [float(value)] for key, value in plotted_values(result, mode).items()},
         }
         replace_data(self.marker, data)
         for key, span in zip(KEYS, self.spans, strict=True):

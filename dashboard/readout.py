@@ -8,7 +8,7 @@ import math
 from model import OUTPUT_DESCRIPTIONS, ImpactResult
 from model.profile import NO_REGION, SECANT_REGION
 
-from .units import speed_in
+from .units import MS_PER_S, speed_in
 
 # (label, output name, kind, digits): kind "speed" follows the display unit; the body's
 # penetration first, where the warning box over the readout's foot never hides it
@@ -33,7 +33,7 @@ def format_value(value: float, kind: str, digits: int, unit: str) -> tuple[str, 
     if kind == "speed":
         value, kind = speed_in(value, unit), unit
     elif kind == "ms":
-        value = value * 1e3
+        value = value * MS_PER_S
     if value is None or math.isnan(value):
         return "—", kind
     return f"{value:.{digits}f}", kind

@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from dashboard.animation import FRAMES, SEGMENT_POINTS
 from dashboard.board import PIN_LABEL_CHARS, Dashboard, pin_label
+from dashboard.units import MS_PER_S
 from model import ImpactModel
 from model.presets import preset_inputs
 
@@ -21,7 +22,7 @@ def curve(board, key):
 def test_initial_sources_show_the_default_model(board):
     expected = ImpactModel().curves()
     assert curve(board, "C_h") == pytest.approx(expected.C_h, rel=1e-12)
-    assert curve(board, "t_hc") == pytest.approx(expected.t_hc, rel=1e-12)
+    assert curve(board, "t_hc") == pytest.approx(expected.t_hc * MS_PER_S, rel=1e-12)  # ms
     assert curve(board, "speed") == pytest.approx(expected.impact_speed)
     assert board.plots.marker.data["C_h"] == pytest.approx([ImpactModel().solve().C_h])
     assert "0.798" in board.readout.object and "m/s" in board.readout.object
@@ -32,7 +33,11 @@ def test_slider_changes_every_plot_and_the_readout(board):
     board.controls.sliders["car_mass"].value = 1500.0
     expected = ImpactModel(car_mass=1500.0)
     curves, result = expected.curves(), expected.solve()
-    for key, values in (("C_h", curves.C_h), ("t_hc", curves.t_hc), ("wrap", curves.wrap_distance)):
+    for key, values in (
+        ("C_h", curves.C_h),
+        ("t_hc", curves.t_hc * MS_PER_S),
+        ("wrap", curves.wrap_distance),
+    ):
         assert curve(board, key) == pytest.approx(values, rel=1e-12)
     assert curve(board, "V_t_ratio") == pytest.approx(curves.V_t_ratio, rel=1e-12)
     assert f"{result.C_h:.3f}" in board.readout.object

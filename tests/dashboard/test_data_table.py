@@ -8,6 +8,7 @@ import pytest
 
 from dashboard.board import DATA_TAB
 from dashboard.data_table import NO_VALUE, data_table_html, row_speeds
+from dashboard.units import MS_PER_S
 from model import DEFAULT_SPEEDS, ImpactModel
 
 LOW, HIGH = DEFAULT_SPEEDS[0], DEFAULT_SPEEDS[-1]
@@ -46,7 +47,7 @@ def test_every_value_is_the_models_solution_at_the_rows_speed():
         assert float(shown_speed) == pytest.approx(speed * 3.6)
         if np.isfinite(point.C_h):
             assert float(c_h) == pytest.approx(point.C_h, abs=5e-4)
-            assert float(t_hc) == pytest.approx(point.t_hc, abs=5e-4)
+            assert float(t_hc) == pytest.approx(point.t_hc * MS_PER_S, abs=0.05)  # in ms
             assert float(ratio) == pytest.approx(point.V_t_ratio, abs=5e-3)
             assert float(wad) == pytest.approx(point.wrap_distance, abs=5e-4)
         else:
@@ -59,7 +60,7 @@ def test_every_column_is_headed_with_its_unit():
     text = data_table_html(ImpactModel().curves([2.0, 3.0]), "mph", "ratio")
     heads = re.findall(r'<th scope="col">([^<]*)</th>', text)
     assert heads[0] == "Impact speed (mph)"
-    assert heads[1].endswith("(m)") and heads[2].endswith("(s)")
+    assert heads[1].endswith("(m)") and heads[2].endswith("(ms)")  # as the readout and the plot
     assert heads[3].endswith("(ratio)") and heads[4].startswith("Wrap-around ratio")
     assert "<caption>" in text
 

@@ -9,6 +9,7 @@ from bokeh.core.property.vectorization import Field
 from bokeh.models import GlyphRenderer, HSpan
 
 from dashboard.plots import INSIDE_LABEL, KEYS, LEGEND_PLOT, NO_CONTACT_NOTE, empty_note
+from dashboard.units import MS_PER_S
 from model import ImpactModel
 from model.profile_io import shipped_profiles
 from model.solution import CAR_STOPPED, NO_CONTACT, OUTSIDE_MODEL
@@ -65,7 +66,7 @@ def test_an_empty_plot_keeps_axes_on_the_last_good_ranges_and_says_why(board, in
         assert np.isnan(np.asarray(board.plots.curve.data[key], dtype=float)).all()
         y = y_values(fig)
         assert y.size >= 2 and y.min() < y.max(), key
-        expected = {"C_h": reference.C_h, "t_hc": reference.t_hc}.get(key)
+        expected = {"C_h": reference.C_h, "t_hc": reference.t_hc * MS_PER_S}.get(key)
         if expected is not None:  # the y range of the last good curves
             assert (y.min(), y.max()) == pytest.approx((expected.min(), expected.max()))
         note = board.plots.notes[key]

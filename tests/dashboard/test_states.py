@@ -38,7 +38,7 @@ from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
 from dashboard.data_table import NO_VALUE
 from dashboard.describe import speed_text
-from dashboard.plots import PLOTS
+from dashboard.plots import PLOTS, SCALES
 from dashboard.scenarios import SCENARIOS
 from dashboard.variability import HIDDEN_STATUS
 from dashboard.xaxis import BAND_POINTS, X_POINTS
@@ -748,7 +748,8 @@ class DashboardStates(RuleBasedStateMachine):
         def columns(c, x):
             return {
                 "speed": x,
-                **{key: getattr(c, key) for key in ("C_h", "t_hc", "V_t_ratio")},
+                # in the plots' units (t_hc in ms)
+                **{key: getattr(c, key) * SCALES[key] for key in ("C_h", "t_hc", "V_t_ratio")},
                 "wrap": getattr(c, wrap),
             }
 
@@ -844,7 +845,8 @@ class DashboardStates(RuleBasedStateMachine):
         for key in ("C_h", "t_hc", "V_t_ratio"):
             for level in (0.05, 0.95):
                 drawn = spread[f"{key}_{round(level * 100):02d}"]
-                assert nan_equal(drawn, expected.quantile(key, level)), (axis, key, self.where())
+                wanted = expected.quantile(key, level) * SCALES[key]
+                assert nan_equal(drawn, wanted), (axis, key, self.where())
 
     def animation_matches(self):
         _, _, _, path = expected_of(self.board)

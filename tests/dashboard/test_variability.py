@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from dashboard.board import COLLISION_TAB, DRIVERS_TAB
+from dashboard.units import MS_PER_S
 from dashboard.variability import HIDDEN_STATUS, Variability
 from dashboard.xaxis import SPEED_AXIS, band_grid, x_in
 from model import ImpactModel
@@ -89,7 +90,11 @@ def drawn_against(board, axis: str, inputs: dict, **options):
     return (
         np.allclose(spread(board, "speed"), x_in(axis, expected.values, board.speed_unit))
         and np.allclose(spread(board, "C_h_05"), expected.quantile("C_h", 0.05), equal_nan=True)
-        and np.allclose(spread(board, "t_hc_75"), expected.quantile("t_hc", 0.75), equal_nan=True)
+        and np.allclose(
+            spread(board, "t_hc_75"),
+            expected.quantile("t_hc", 0.75) * MS_PER_S,
+            equal_nan=True,
+        )
     )
 
 

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from dashboard.board import Dashboard
+from dashboard.units import MS_PER_S
 from dashboard.xaxis import X_AXES, X_POINTS
 from model import ImpactModel
 from model.profile_io import shipped_profiles
@@ -27,7 +28,7 @@ def assert_curve_is_solve(data: dict, xs, inputs: dict, axis: str, label=""):
         result = solved(inputs, axis, float(xs[i]))
         for key, value in (
             ("C_h", result.C_h),
-            ("t_hc", result.t_hc),
+            ("t_hc", result.t_hc * MS_PER_S),
             ("V_t_ratio", result.V_t_ratio),
             ("wrap", result.wrap_distance),
         ):
@@ -51,7 +52,7 @@ def check_against(board, axis: str) -> None:
     assert board.plots.marker.data["speed"] == [value]
     assert all(span.location == value for span in board.plots.spans)
     now = board.model.solve()
-    assert np.isclose(board.plots.marker.data["t_hc"][0], now.t_hc, equal_nan=True)
+    assert np.isclose(board.plots.marker.data["t_hc"][0], now.t_hc * MS_PER_S, equal_nan=True)
     label = ImpactModel.param[axis].label  # 'Pedestrian height (m)': its unit with it
     assert {fig.xaxis[0].axis_label for fig in board.plots.figures.values()} == {label}
     assert (board.plots.x_range.start, board.plots.x_range.end) == (low, high)
