@@ -101,10 +101,13 @@ def test_the_plots_grow_with_a_1920_by_1080_window(shared_page):
 )
 def test_no_legend_lies_in_a_data_area(shared_page, size, query):
     """The legends of the four plots and the side view sit in a band beside the frame, so
-    that none covers a curve or the side view's clock (at 150 % zoom it did)."""
+    that none covers a curve or the side view's clock (at 150 % zoom it did): the side
+    view's at the frame's right, or under it in a side view too narrow for both (150 %
+    zoom, dashboard/animation.py KEY_BESIDE_WIDTH)."""
     frames = shared_at(shared_page, size, query).page.evaluate(JS_FRAMES)
     assert frames["plot-V_t_ratio"]["legends"] == ["above"], frames
-    assert frames["animation"]["legends"] == ["right"], frames
+    side = "below" if size == (911, 512) else "right"
+    assert frames["animation"]["legends"] == [side], frames
     assert all("center" not in found["legends"] for found in frames.values()), frames
 
 

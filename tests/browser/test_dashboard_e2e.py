@@ -10,6 +10,7 @@ import pytest
 from playwright.sync_api import expect
 
 from dashboard.plots import INSIDE_LABEL
+from dashboard.units import MS_PER_S
 from model import ImpactModel
 from model.reconstruct import reconstruct
 from model.uncertainty import bands
@@ -56,14 +57,14 @@ def test_keyboard_slider_move_updates_plots_readout_and_animation(dashboard, lab
     result = model.solve()
     marker = page.source("marker")
     assert marker["C_h"][0] == pytest.approx(result.C_h, rel=1e-9)
-    assert marker["t_hc"][0] == pytest.approx(result.t_hc, rel=1e-9)
+    assert marker["t_hc"][0] == pytest.approx(result.t_hc * MS_PER_S, rel=1e-9)
     assert marker["V_t_ratio"][0] == pytest.approx(result.V_t_ratio, rel=1e-9)
     assert marker["wrap"][0] == pytest.approx(result.wrap_distance, rel=1e-9)
     curve = page.source("curve")
     expected = model.curves()
     for key, values in (
         ("C_h", expected.C_h),
-        ("t_hc", expected.t_hc),
+        ("t_hc", expected.t_hc * MS_PER_S),
         ("wrap", expected.wrap_distance),
     ):
         assert as_float(curve[key]) == pytest.approx(values, rel=1e-9, nan_ok=True)

@@ -196,8 +196,7 @@ def test_the_side_views_key_is_beside_its_frame_and_under_it_on_a_phone(browser,
 @pytest.mark.parametrize("size", ["1366x768", "presenting"])
 def test_the_what_drives_it_titles_fit_their_figures(browser, server, size):
     """Before: at 1366 × 768 the tornado's title, 313 px from its frame's left, had 185 px
-    before the figure's edge. (In a zoomed browser the tab's two columns squeeze the
-    tornado's frame to about 20 px beside its inputs' names, a layout this does not fix.)"""
+    before the figure's edge. (A zoomed browser: tests/browser/test_zoomed_layout.py.)"""
     context, page = open_at(browser, server, size)
     try:
         page.page.get_by_text("What drives it", exact=True).click()

@@ -4,6 +4,7 @@ axis titles and the marker, and the link keeps it."""
 import numpy as np
 import pytest
 
+from dashboard.units import MS_PER_S
 from dashboard.xaxis import X_POINTS, band_grid
 from model import ImpactModel
 from model.uncertainty import bands
@@ -35,7 +36,7 @@ def test_choosing_an_x_axis_redraws_the_plots_against_it(dashboard):
     model = ImpactModel()
     i = 100  # a point of the curve is solve() at its height, at the current speed
     expected = ImpactModel(pedestrian_height=heights[i]).solve()
-    assert as_float(curve["t_hc"])[i] == pytest.approx(expected.t_hc, rel=1e-9)
+    assert as_float(curve["t_hc"])[i] == pytest.approx(expected.t_hc * MS_PER_S, rel=1e-9)
     assert page.source("marker")["speed"] == [pytest.approx(model.pedestrian_height)]
     assert axis_titles(page) == {"Pedestrian height (m)"}
     page.page.wait_for_function("() => window.location.search.includes('x=pedestrian_height')")
@@ -57,13 +58,13 @@ def test_bands_against_car_mass_follow_the_speed_slider(dashboard):
 
     at_10 = expected(10.0)
     assert as_float(spread["t_hc_95"]) == pytest.approx(
-        at_10.quantile("t_hc", 0.95), rel=1e-9, nan_ok=True
+        at_10.quantile("t_hc", 0.95) * MS_PER_S, rel=1e-9, nan_ok=True
     )
     page.press("Impact speed (m/s)", "ArrowRight")
     page.wait_for_change("spread", "t_hc_95", spread["t_hc_95"], timeout=60_000)
     page.wait_for_rows("spread", "speed", 120_000)
     assert as_float(page.source("spread")["t_hc_95"]) == pytest.approx(
-        expected(10.1).quantile("t_hc", 0.95), rel=1e-9, nan_ok=True
+        expected(10.1).quantile("t_hc", 0.95) * MS_PER_S, rel=1e-9, nan_ok=True
     )
     assert page.page.get_by_text("Curves and bands at the impact speed set").count() == 1
     assert not page.console_errors
