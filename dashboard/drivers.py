@@ -119,16 +119,15 @@ DRIVERS_CSS = (
 .pi-statures { height: auto !important; }
 @container drivers WIDE_TAB {
   :host {
-    grid-template-columns: minmax(0, 5fr) minmax(0, 4fr); grid-template-rows: minmax(0, 1fr);
+    grid-template-columns: repeat(2, minmax(0, 1fr)); grid-template-rows: minmax(0, 1fr);
     height: 100% !important; gap: 0 10px;
   }
   .pi-tornado, .pi-statures { height: auto !important; min-height: 0; }
 }
 """
 ).replace("WIDE_TAB", WIDE_TAB)
-"""The tab's two parts side by side in a tab wide and tall enough for both (WIDE_TAB; the tornado
-wider, its labels taking half its width), else
-the statures under the tornado, the tornado as tall as its eleven rows of labels need: at
+"""The tab's two parts side by side in a tab wide and tall enough for both (WIDE_TAB), else the
+statures under the tornado, the tornado as tall as its eleven rows of labels need: at
 125 % zoom side by side squeezed the tornado's frame to 18 px."""
 
 

@@ -2,9 +2,11 @@
 
 import csv
 import io
+import re
 
 import numpy as np
 import pytest
+from bokeh.models import HoverTool
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -249,3 +251,23 @@ def test_tick_boxes_drive_the_model_both_ways(board):
     assert dive.widget.value == ["Apply the braking dive"]
     board.controls.body.follow.widget.value = []
     assert board.model.head_radius is not None
+
+
+@pytest.mark.parametrize("speed", [6.0, 10.0, 17.5])
+def test_the_t_hc_plot_reads_the_readouts_milliseconds(board, speed):
+    """The readout gave t_hc in ms and the plot in s: the plot's y at the marker, its axis
+    and its hover are the readout's number in the readout's unit."""
+    board.model.impact_speed = speed
+    row = re.search(
+        r"t<sub>hc</sub> time to head contact</th>"
+        r'<td role="cell" class="num">([^<]*)</td><td role="cell">([^<]*)</td>',
+        board.readout.object,
+    )
+    shown, unit = float(row.group(1)), row.group(2)
+    marked = board.plots.marker.data["t_hc"][0]
+    assert unit == "ms" and f"{marked:.0f}" == f"{shown:.0f}", (marked, shown)
+    assert marked == pytest.approx(board.model.solve().t_hc * 1e3, rel=1e-12)  # s to ms
+    fig = board.plots.figures["t_hc"]
+    assert fig.yaxis[0].axis_label == "t_hc (ms)"
+    hover = next(tool for tool in fig.tools if isinstance(tool, HoverTool))
+    assert hover.tooltips[-1][1].endswith(" ms"), hover.tooltips
