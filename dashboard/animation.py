@@ -55,13 +55,6 @@ from .style import (
 
 X_TITLE = "distance behind the bonnet edge, car frame (m)"
 """The side view's x-axis title (on a phone on two lines, broken after its comma)."""
-PHONE_TITLE_JS = f"""
-const phone = window.matchMedia('(max-width: {PHONE_WIDTH}px)').matches
-const shown = phone ? title.replace(', ', ',\\n') : title
-if (axis.axis_label !== shown) axis.axis_label = shown
-"""
-"""The side view's x-axis title on one line, or on two in a window at most PHONE_WIDTH wide
-(a phone), where one line was cut at 390 px; set again when the figure's width changes."""
 HIDDEN_CSS = ":host { display: none !important; }"
 """A legend left out of the page (and so of its figure's layout: BokehJS sizes the band
 beside the frame by the legend's element)."""
@@ -77,11 +70,21 @@ BESIDE_KEY_CSS = on_phone(HIDDEN_CSS) + f"{NARROW_SIDE} {{ {HIDDEN_CSS} }}"
 """The key at the frame's right, left out on a phone and in a narrow side view."""
 UNDER_KEY_CSS = f"{WIDE_SIDE} {{ {off_phone(HIDDEN_CSS)} }}"
 """The key under the frame, left out but on a phone or in a narrow side view."""
+PHONE_TITLE_JS = f"""
+const narrow = window.matchMedia('(max-width: {PHONE_WIDTH}px)').matches
+  || cb_obj.outer_width < {KEY_BESIDE_WIDTH}
+const shown = narrow ? title.replace(', ', ',\\n') : title
+if (axis.axis_label !== shown) axis.axis_label = shown
+"""
+"""The side view's x-axis title on one line, or on two in a window at most PHONE_WIDTH wide
+(a phone), where one line was cut at 390 px, and in a side view narrower than
+KEY_BESIDE_WIDTH (cut at 150 % zoom in presenting mode); set again when the figure's width
+changes."""
 
 
 FRAMES = 121
 """Frames per flight; played over PLAY_SECONDS whatever the flight time (slow motion)."""
-X_RANGE, Y_RANGE = (-1.3, 3.7), (-0.35, 2.45)
+X_RANGE, Y_RANGE = (-1.3, 3.7), (-0.5, 2.45)
 """Metres the side view shows at least; Bokeh widens one of them to the frame's aspect
 (match_aspect), so that both axes keep the same scale and a circle stays round. Below the
 ground, a strip for the contact label."""

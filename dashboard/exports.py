@@ -12,6 +12,7 @@ from bokeh.layouts import row
 from bokeh.models import Button, CustomJS, Select
 
 from .design import PROJECT_STYLE
+from .plots import PIN_KEY, SAVED_KEY
 
 EXPORT_JS = Path(__file__).with_name("figure_export.js").read_text(encoding="utf-8")
 """The browser's save of one figure (dashboard/figure_export.js)."""
@@ -64,7 +65,12 @@ class FigureExport:
                 name=f"export-{extension}",
                 stylesheets=[PROJECT_STYLE],
             )
-            args = {"figures": figures, "choice": self.choice, "format": extension}
+            args = {
+                "figures": figures,
+                "choice": self.choice,
+                "format": extension,
+                "saved_keys": [PIN_KEY, SAVED_KEY],
+            }
             button.js_on_event("button_click", CustomJS(args=args, code=EXPORT_JS))
             self.buttons[extension] = button
         self.layout = row(

@@ -1,18 +1,22 @@
 // Saves one figure of the page for slides (dashboard/exports.py): a CustomJS body with args
-// figures (name -> figure), choice (the Select of the figure), format ('png' or 'svg').
+// figures (name -> figure), choice (the Select of the figure), format ('png' or 'svg'),
+// saved_keys (the names of the legends shown in a saved image only).
 // PNG at SCALE times the screen's pixels (BokehJS exports at window.devicePixelRatio, which
 // is raised for the export only), SVG as vectors; saved at once, no prompt, under the name
 // file_name of dashboard/exports.py gives: pedimpact_WHAT_INPUTS.EXT, INPUTS being the part
-// of the name the server keeps in choice.tags. A plot with pins is saved with their key.
+// of the name the server keeps in choice.tags. A plot is saved with the pins' key, when there
+// are pins, and with the entries the page names once in the other plots' keys (its lines'
+// key: the current curve, the grey bands, the hatching, the regions struck, the bands).
 const SCALE = 2
 const figure = figures[choice.value]
 const view = figure == null ? null : Bokeh.index.find_one(figure)
 if (view == null) return
-// The pins' key (dashboard/plots.py PIN_KEY), hidden on the page, is shown for the save:
-// the image keeps its size and its frame makes room for the key, then all is as it was.
+// The pins' key and the other plots' entries (dashboard/plots.py PIN_KEY and SAVED_KEY),
+// hidden on the page, are shown for the save when they name something drawn: the image
+// keeps its size and its frame makes room for the keys, then all is as it was.
 const keys = [...figure.below, ...figure.right].filter(
-  (item) => item.name === "pin-key" && item.items.length > 0 &&
-    item.items[0].renderers[0].data_source.get_length() > 0)
+  (item) => saved_keys.includes(item.name) && item.items.some(
+    (entry) => entry.visible && entry.renderers[0].data_source.get_length() > 0))
 // A legend the page's CSS leaves out in this window (the side view's key for a phone, or the
 // one for wider windows) is left out of the image too: BokehJS would draw it off the image.
 const unseen = [...figure.right, ...figure.below].filter(

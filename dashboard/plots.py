@@ -92,6 +92,10 @@ SPREAD_LEGEND_PLOT = "t_hc"
 that each plot's band above its frame holds few entries and, wrapped, takes few lines."""
 PIN_KEY = "pin-key"
 """Name of each plot's legend of the pins, which only a saved image shows."""
+SAVED_KEY = "saved-key"
+"""Name of each plot's legend of the entries the other plots' keys name for it (the current
+curve, the grey bands, the hatching, the struck regions, the Monte Carlo bands), which only
+a saved image shows: a plot saved alone names every line it draws."""
 
 
 def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
@@ -326,6 +330,7 @@ class CurvePlots:
         self.spans = []
         self.notes = {}
         self.legends = {}  # the keys above the frames, by plot
+        self.saved_keys = {}  # the keys of the entries other plots name, by plot (SAVED_KEY)
         self._region_strips = {}
         self._reference = None  # the last curves with head contact
         self.axis = SPEED_AXIS  # the input the curves run over (dashboard/xaxis.py)
@@ -436,6 +441,10 @@ class CurvePlots:
         }
         if spec.key in entries:
             self.legends[spec.key] = row_legend(fig, entries[spec.key], "above")
+        # the entries the page shows once, in the other plots' keys: in a saved image only
+        others = [item for key, group in entries.items() if key != spec.key for item in group]
+        saved_key = self.saved_keys[spec.key] = row_legend(fig, others, "below")
+        saved_key.update(visible=False, name=SAVED_KEY)
         # the pins' key (a list in the side bar on the page), shown in a saved image only
         # (dashboard/figure_export.js): each pin's swatch, number and label under the plot
         pin_key = add_legend(fig, [({"field": "label"}, pinned)], "below")
@@ -534,6 +543,8 @@ class CurvePlots:
         self._show_legend_items()
 
     def _show_legend_items(self) -> None:
+        for legend in self.saved_keys.values():
+            show_drawn_items(legend)
         for legend in self.legends.values():
             show_drawn_items(legend)
             # a legend showing no entry is hidden itself, and shown again with its first:

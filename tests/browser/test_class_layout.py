@@ -10,6 +10,7 @@ from xml.etree import ElementTree
 
 import pytest
 
+from dashboard.plots import SAVED_KEY
 from dashboard.style import look_for
 
 from .conftest import VIEWPORT
@@ -159,3 +160,48 @@ def test_presenting_mode_puts_its_look_on_the_other_tabs_plots(browser, server):
             assert found == {"title": look.title, "tick": look.tick}, sizes
     finally:
         context.close()
+
+
+JS_SHOWN_ENTRIES = """(names) => {
+  // the labels of the entries the page shows in the keys above these plots' frames
+  const labels = []
+  for (const name of names) {
+    const fig = window.__pedimpactModel(name)
+    const view = Bokeh.index.find_one(fig)
+    for (const legend of fig.above.filter((item) => item.type === 'Legend' && item.visible))
+      for (const entry of view.renderer_views.get(legend).entries)
+        if (entry.item.visible) labels.push(entry.label)
+  }
+  return labels
+}"""
+
+
+@pytest.mark.parametrize(
+    ("choice", "figure"), [("when-t_hc", "plot-t_hc"), ("where-C_h", "plot-C_h")]
+)
+def test_a_saved_plot_names_every_line_it_draws(dashboard, choice, figure):
+    """The page names the current curve, the grey bands, the hatching, the struck regions
+    and the Monte Carlo bands once, in the keys of three plots: a t_hc or C_h plot saved for
+    a slide had no key for its lines. Its image carries every entry the other plots' keys
+    show, and the page hides them again."""
+    page = dashboard.open("?car=Small+hatchback&bands=true&bands_samples=500")
+    page.wait_for_rows("spread", "speed", 120_000)
+    page.wait_for_rows("car-regions", "label")
+    page.settle()
+    others = [name for name in PLOTS if name != figure]
+    wanted = set(page.page.evaluate(JS_SHOWN_ENTRIES, others))
+    assert "current" in wanted and len(wanted) >= 3, wanted
+    page.page.evaluate(
+        "(choice) => { window.__pedimpactModel('export-choice').value = choice }", choice
+    )
+    _, svg = download(page, lambda: page.page.locator(".bk-btn", has_text="⬇ SVG").first.click())
+    texts = {node.text for node in ElementTree.fromstring(svg).iter() if node.text}
+    assert wanted <= texts, (wanted - texts, texts)
+    page.settle()
+    hidden = page.page.evaluate(
+        """(name) => Array.from(Bokeh.documents[0]._all_models.values())
+             .filter((m) => m.name === name).map((m) => m.visible)""",
+        SAVED_KEY,
+    )
+    assert len(hidden) == len(PLOTS) and not any(hidden), "hidden again on the page"
+    assert page.console_errors == []
