@@ -862,6 +862,22 @@ class DashboardStates(RuleBasedStateMachine):
             assert nan_equal(frames[column], values), (column, self.where())
         assert slider.start == 0 and slider.end == max(path.time.size - 1, 1), self.where()
         assert slider.start <= slider.value <= slider.end, (slider.value, self.where())
+        # the ranges' corners hold the whole car and the whole flight, head and body, whatever
+        # the window's aspect (the car's rear was cut at 150 % zoom)
+        view = self.board.side_view
+        (x0, x1), (y0, y1) = view.corners.data["x"], view.corners.data["y"]
+        radius = path.pedestrian.head_radius
+        wheels = view.wheels.data
+        xs = [
+            *view.car.data["x"],
+            *np.add(wheels["x"], wheels["radius"]),
+            *view.poses.data["x"],
+            *(path.head_x - radius),
+            *(path.head_x + radius),
+        ]
+        ys = [*view.poses.data["y"], *(path.head_y + d_b + radius)]
+        assert x0 <= min(xs) and max(xs) <= x1, ((x0, x1), self.where())
+        assert max(ys) <= y1 and y0 < 0, ((y0, y1), self.where())
 
     def wheels_fit(self):
         view, model = self.board.side_view, self.board.model
