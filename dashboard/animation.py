@@ -70,16 +70,6 @@ BESIDE_KEY_CSS = on_phone(HIDDEN_CSS) + f"{NARROW_SIDE} {{ {HIDDEN_CSS} }}"
 """The key at the frame's right, left out on a phone and in a narrow side view."""
 UNDER_KEY_CSS = f"{WIDE_SIDE} {{ {off_phone(HIDDEN_CSS)} }}"
 """The key under the frame, left out but on a phone or in a narrow side view."""
-PHONE_TITLE_JS = f"""
-const narrow = window.matchMedia('(max-width: {PHONE_WIDTH}px)').matches
-  || cb_obj.outer_width < {KEY_BESIDE_WIDTH}
-const shown = narrow ? title.replace(', ', ',\\n') : title
-if (axis.axis_label !== shown) axis.axis_label = shown
-"""
-"""The side view's x-axis title on one line, or on two in a window at most PHONE_WIDTH wide
-(a phone), where one line was cut at 390 px, and in a side view narrower than
-KEY_BESIDE_WIDTH (cut at 150 % zoom in presenting mode); set again when the figure's width
-changes."""
 
 
 FRAMES = 121
@@ -98,6 +88,19 @@ FRAME_SIZE = (520, 291)
 """The frame's smallest size [px], at which X_RANGE and Y_RANGE fit it exactly."""
 BORDERS = {"left": 70, "right": 10, "top": 8, "bottom": 50}
 """Fixed borders around the frame (axes and labels)."""
+PHONE_TITLE_JS = f"""
+const ctx = document.createElement('canvas').getContext('2d')
+const size = axis.axis_label_text_font_size
+ctx.font = `${{typeof size === 'string' ? size : size.value}} ${{axis.axis_label_text_font}}`
+const room = cb_obj.outer_width - {BORDERS["left"] + BORDERS["right"]}
+const narrow = window.matchMedia('(max-width: {PHONE_WIDTH}px)').matches
+  || ctx.measureText(title).width > room
+const shown = narrow ? title.replace(', ', ',\\n') : title
+if (axis.axis_label !== shown) axis.axis_label = shown
+"""
+"""The side view's x-axis title on one line, or on two in a window at most PHONE_WIDTH wide
+(a phone), where one line was cut at 390 px, and where one line is wider than the frame
+(presenting mode at 150 % zoom); set again when the figure's width changes."""
 
 # Stick figure, fractions of stature measured from the ground when standing.
 _HIP, _SHOULDER, _HAND, _NECK = 0.53, 0.81, 0.46, 0.86
