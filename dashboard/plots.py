@@ -48,7 +48,7 @@ from .style import (
     show_drawn_items,
     style_figure,
 )
-from .units import speed_in
+from .units import MS_PER_S, speed_in
 from .xaxis import SPEED_AXIS, STATURE_AXIS, X_AXES, x_in, x_title, x_unit, x_values
 
 WRAP_MODES = {"distance": "WAD (m)", "ratio": "WAD / height"}
@@ -68,16 +68,21 @@ class PlotSpec:
     """What the plot shows in words (its description, the data table's header), when its
     title, kept short for a narrow plot, gives only symbols; else the title's part after
     its colon."""
+    scale: float = 1.0
+    """The plotted value per model value: the model's output [SI] times `scale` is in
+    `unit` (t_hc in ms, as the readout gives it)."""
 
 
 PLOTS = (
     # titles short enough for a plot 300 px wide (two beside the readout at 1366 × 768)
     PlotSpec("C_h", "Where: head contact C_h", "C_h (m)", "m", 3),
-    PlotSpec("t_hc", "When: head contact t_hc", "t_hc (s)", "s", 3),
+    PlotSpec("t_hc", "When: head contact t_hc", "t_hc (ms)", "ms", 1, scale=MS_PER_S),
     PlotSpec("V_t_ratio", "How hard: V_t / V_ci", "V_t / V_ci", "", 2, "Head / car speed"),
     PlotSpec("wrap", "Wrap-around distance", "WAD (m)", "m", 3),
 )
 KEYS = tuple(spec.key for spec in PLOTS)
+SCALES = {spec.key: spec.scale for spec in PLOTS}
+"""The plotted value per model value, per plot (PlotSpec.scale)."""
 LEGEND_PLOT = "V_t_ratio"
 """The plot whose key names the current curve, the grey bands and the hatching."""
 REGION_LEGEND_PLOT = "C_h"
@@ -87,6 +92,10 @@ SPREAD_LEGEND_PLOT = "t_hc"
 that each plot's band above its frame holds few entries and, wrapped, takes few lines."""
 PIN_KEY = "pin-key"
 """Name of each plot's legend of the pins, which only a saved image shows."""
+SAVED_KEY = "saved-key"
+"""Name of each plot's legend of the entries the other plots' keys name for it (the current
+curve, the grey bands, the hatching, the struck regions, the Monte Carlo bands), which only
+a saved image shows: a plot saved alone names every line it draws."""
 
 
 def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
@@ -97,13 +106,18 @@ def wrap_values(curves: ImpactCurves | ImpactResult, mode: str):
 def curve_columns(curves: ImpactCurves, unit: str, mode: str) -> dict:
     """Columns of a curve source: the x values (`x_values`: speed in the display unit, or
     the swept input's values) in the column named "speed", and one column per plot."""
-    return {
-        "speed": x_values(curves, unit),
-        "C_h": curves.C_h,
-        "t_hc": curves.t_hc,
-        "V_t_ratio": curves.V_t_ratio,
-        "wrap": wrap_values(curves, mode),
+    return {"speed": x_values(curves, unit), **plotted_values(curves, mode)}
+
+
+def plotted_values(values: ImpactCurves | ImpactResult, mode: str) -> dict:
+    """Each plot's value (or array) of `values` in the plot's unit (PlotSpec.scale)."""
+    outputs = {
+        "C_h": values.C_h,
+        "t_hc": values.t_hc,
+        "V_t_ratio": values.V_t_ratio,
+        "wrap": wrap_values(values, mode),
     }
+    return {key: np.multiply(outputs[key], SCALES[key]) for key in KEYS}
 
 
 SPREADS = (
@@ -132,7 +146,7 @@ def spread_columns(bands: Bands | None, unit: str, mode: str) -> dict:
     return {
         "speed": x_in(bands.over, bands.values, unit),
         **{
-            spread_column(key, level): bands.quantile(output, level)
+            spread_column(key, level): bands.quantile(output, level) * SCALES[key]
             for key, output in outputs.items()
             for level in levels
         },
@@ -316,6 +330,7 @@ class CurvePlots:
         self.spans = []
         self.notes = {}
         self.legends = {}  # the keys above the frames, by plot
+        self.saved_keys = {}  # the keys of the entries other plots name, by plot (SAVED_KEY)
         self._region_strips = {}
         self._reference = None  # the last curves with head contact
         self.axis = SPEED_AXIS  # the input the curves run over (dashboard/xaxis.py)
@@ -426,6 +441,10 @@ class CurvePlots:
         }
         if spec.key in entries:
             self.legends[spec.key] = row_legend(fig, entries[spec.key], "above")
+        # the entries the page shows once, in the other plots' keys: in a saved image only
+        others = [item for key, group in entries.items() if key != spec.key for item in group]
+        saved_key = self.saved_keys[spec.key] = row_legend(fig, others, "below")
+        saved_key.update(visible=False, name=SAVED_KEY)
         # the pins' key (a list in the side bar on the page), shown in a saved image only
         # (dashboard/figure_export.js): each pin's swatch, number and label under the plot
         pin_key = add_legend(fig, [({"field": "label"}, pinned)], "below")
@@ -486,10 +505,7 @@ class CurvePlots:
         speed = float(speed_in(result.impact_speed, unit)) if at is None else at
         data = {
             "speed": [speed],
-            "C_h": [result.C_h],
-            "t_hc": [result.t_hc],
-            "V_t_ratio": [result.V_t_ratio],
-            "wrap": [wrap_values(result, mode)],
+            **{key: [float(value)] for key, value in plotted_values(result, mode).items()},
         }
         replace_data(self.marker, data)
         for key, span in zip(KEYS, self.spans, strict=True):
@@ -527,6 +543,8 @@ class CurvePlots:
         self._show_legend_items()
 
     def _show_legend_items(self) -> None:
+        for legend in self.saved_keys.values():
+            show_drawn_items(legend)
         for legend in self.legends.values():
             show_drawn_items(legend)
             # a legend showing no entry is hidden itself, and shown again with its first:

@@ -2,14 +2,17 @@
 
 import csv
 import io
+import re
 
 import numpy as np
 import pytest
+from bokeh.models import HoverTool
 from hypothesis import given
 from hypothesis import strategies as st
 
 from dashboard.animation import FRAMES, SEGMENT_POINTS
 from dashboard.board import PIN_LABEL_CHARS, Dashboard, pin_label
+from dashboard.units import MS_PER_S
 from model import ImpactModel
 from model.presets import preset_inputs
 
@@ -21,7 +24,7 @@ def curve(board, key):
 def test_initial_sources_show_the_default_model(board):
     expected = ImpactModel().curves()
     assert curve(board, "C_h") == pytest.approx(expected.C_h, rel=1e-12)
-    assert curve(board, "t_hc") == pytest.approx(expected.t_hc, rel=1e-12)
+    assert curve(board, "t_hc") == pytest.approx(expected.t_hc * MS_PER_S, rel=1e-12)  # ms
     assert curve(board, "speed") == pytest.approx(expected.impact_speed)
     assert board.plots.marker.data["C_h"] == pytest.approx([ImpactModel().solve().C_h])
     assert "0.798" in board.readout.object and "m/s" in board.readout.object
@@ -32,7 +35,11 @@ def test_slider_changes_every_plot_and_the_readout(board):
     board.controls.sliders["car_mass"].value = 1500.0
     expected = ImpactModel(car_mass=1500.0)
     curves, result = expected.curves(), expected.solve()
-    for key, values in (("C_h", curves.C_h), ("t_hc", curves.t_hc), ("wrap", curves.wrap_distance)):
+    for key, values in (
+        ("C_h", curves.C_h),
+        ("t_hc", curves.t_hc * MS_PER_S),
+        ("wrap", curves.wrap_distance),
+    ):
         assert curve(board, key) == pytest.approx(values, rel=1e-12)
     assert curve(board, "V_t_ratio") == pytest.approx(curves.V_t_ratio, rel=1e-12)
     assert f"{result.C_h:.3f}" in board.readout.object
@@ -244,3 +251,23 @@ def test_tick_boxes_drive_the_model_both_ways(board):
     assert dive.widget.value == ["Apply the braking dive"]
     board.controls.body.follow.widget.value = []
     assert board.model.head_radius is not None
+
+
+@pytest.mark.parametrize("speed", [6.0, 10.0, 17.5])
+def test_the_t_hc_plot_reads_the_readouts_milliseconds(board, speed):
+    """The readout gave t_hc in ms and the plot in s: the plot's y at the marker, its axis
+    and its hover are the readout's number in the readout's unit."""
+    board.model.impact_speed = speed
+    row = re.search(
+        r"t<sub>hc</sub> time to head contact</th>"
+        r'<td role="cell" class="num">([^<]*)</td><td role="cell">([^<]*)</td>',
+        board.readout.object,
+    )
+    shown, unit = float(row.group(1)), row.group(2)
+    marked = board.plots.marker.data["t_hc"][0]
+    assert unit == "ms" and f"{marked:.0f}" == f"{shown:.0f}", (marked, shown)
+    assert marked == pytest.approx(board.model.solve().t_hc * 1e3, rel=1e-12)  # s to ms
+    fig = board.plots.figures["t_hc"]
+    assert fig.yaxis[0].axis_label == "t_hc (ms)"
+    hover = next(tool for tool in fig.tools if isinstance(tool, HoverTool))
+    assert hover.tooltips[-1][1].endswith(" ms"), hover.tooltips

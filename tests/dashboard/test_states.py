@@ -38,7 +38,7 @@ from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
 from dashboard.data_table import NO_VALUE
 from dashboard.describe import speed_text
-from dashboard.plots import PLOTS
+from dashboard.plots import PLOTS, SCALES
 from dashboard.scenarios import SCENARIOS
 from dashboard.variability import HIDDEN_STATUS
 from dashboard.xaxis import BAND_POINTS, X_POINTS
@@ -748,7 +748,8 @@ class DashboardStates(RuleBasedStateMachine):
         def columns(c, x):
             return {
                 "speed": x,
-                **{key: getattr(c, key) for key in ("C_h", "t_hc", "V_t_ratio")},
+                # in the plots' units (t_hc in ms)
+                **{key: getattr(c, key) * SCALES[key] for key in ("C_h", "t_hc", "V_t_ratio")},
                 "wrap": getattr(c, wrap),
             }
 
@@ -844,7 +845,8 @@ class DashboardStates(RuleBasedStateMachine):
         for key in ("C_h", "t_hc", "V_t_ratio"):
             for level in (0.05, 0.95):
                 drawn = spread[f"{key}_{round(level * 100):02d}"]
-                assert nan_equal(drawn, expected.quantile(key, level)), (axis, key, self.where())
+                wanted = expected.quantile(key, level) * SCALES[key]
+                assert nan_equal(drawn, wanted), (axis, key, self.where())
 
     def animation_matches(self):
         _, _, _, path = expected_of(self.board)
@@ -860,6 +862,22 @@ class DashboardStates(RuleBasedStateMachine):
             assert nan_equal(frames[column], values), (column, self.where())
         assert slider.start == 0 and slider.end == max(path.time.size - 1, 1), self.where()
         assert slider.start <= slider.value <= slider.end, (slider.value, self.where())
+        # the ranges' corners hold the whole car and the whole flight, head and body, whatever
+        # the window's aspect (the car's rear was cut at 150 % zoom)
+        view = self.board.side_view
+        (x0, x1), (y0, y1) = view.corners.data["x"], view.corners.data["y"]
+        radius = path.pedestrian.head_radius
+        wheels = view.wheels.data
+        xs = [
+            *view.car.data["x"],
+            *np.add(wheels["x"], wheels["radius"]),
+            *view.poses.data["x"],
+            *(path.head_x - radius),
+            *(path.head_x + radius),
+        ]
+        ys = [*view.poses.data["y"], *(path.head_y + d_b + radius)]
+        assert x0 <= min(xs) and max(xs) <= x1, ((x0, x1), self.where())
+        assert max(ys) <= y1 and y0 < 0, ((y0, y1), self.where())
 
     def wheels_fit(self):
         view, model = self.board.side_view, self.board.model
