@@ -231,9 +231,33 @@
   }
   // 7. The plots' tool buttons (pan, zoom, reset): divs that Tab reaches and Enter presses,
   // announced as buttons, the toggled ones with whether they are on; Space presses them too.
+  // Each is named after its tool and its plot, "Pan (Where: head contact C_h)": by the tool
+  // alone, the four plots' buttons had the same names. In the "⋯" menu (8) a tool is a menu
+  // item, a toggled one a checkbox item.
+  const plot_name = (view) => {  // the accessible name of the figure a view is drawn in
+    for (let up = view; up != null; up = up.parent) {
+      const name = up.model.html_attributes?.["aria-label"]
+      if (name) return name
+    }
+    return ""
+  }
+  const named = (what, view) => {
+    const plot = plot_name(view)
+    return plot ? `${what} (${plot})` : what
+  }
+  const tool_state = (view) => {
+    const toggles = view.model.type === "OnOffButton"  // a ClickButton is one too, in BokehJS
+    const in_bar = view.parent != null && view.el.parentNode === view.parent.shadow_el
+    const on = String(view.model.tool.active)
+    view.el.setAttribute("role", in_bar ? "button" : toggles ? "menuitemcheckbox" : "menuitem")
+    view.el.removeAttribute("aria-pressed")
+    view.el.removeAttribute("aria-checked")
+    if (toggles) view.el.setAttribute(in_bar ? "aria-pressed" : "aria-checked", on)
+  }
   after("tool buttons", () => Bokeh.require("models/tools/tool_button").ToolButtonView.prototype,
     ["render"], (view) => {
-      view.el.setAttribute("role", "button")
+      view.el.setAttribute("aria-label", named(view.model.tooltip ?? view.model.tool.tooltip, view))
+      tool_state(view)
       if (view.el.__pedimpact_space || typeof view.tap !== "function") return
       view.el.__pedimpact_space = true
       view.el.addEventListener("keydown", (event) => {
@@ -245,35 +269,100 @@
     })
   after("tool states", () =>
     Bokeh.require("models/tools/on_off_button").OnOffButtonView.prototype,
-    ["render", "_toggle_active"],
-    (view) => view.el.setAttribute("aria-pressed", String(view.model.tool.active)))
+    ["render", "_toggle_active"], tool_state)
 
-  // 8. The toolbar's "⋯", which Enter opens into a menu of the tools that do not fit: a
-  // button named "More tools"; in its menu, the tools get the controls' 3 px dark focus ring,
-  // not BokehJS's 1 px light one (2.8:1 on white), by one rule more in the menu's stylesheets.
+  // 8. The toolbar's "⋯", which Enter opens into a menu of the tools that do not fit: a menu
+  // button named "More tools" and its plot, saying whether its menu is open. Enter, Space or
+  // the down arrow open the menu with the focus on its first item (the up arrow: its last);
+  // the arrow keys, Home and End move along it; Escape closes it and gives the focus back to
+  // "More tools", and so does Tab, which then goes on from there. The menu stays open when an
+  // item is pressed (as with the mouse), so that a zoom can be pressed again. In its menu, the
+  // tools get the controls' 3 px dark focus ring, not BokehJS's 1 px light one (2.8:1 on
+  // white), by one rule more in the menu's stylesheets.
+  const MENU_RING = ":host > :not(.bk-divider):focus-visible {"
+    + " outline: 3px solid #1A1A1A !important; outline-offset: -3px; }"
+  const menu_items = (menu) => [...menu.shadow_el.children].filter((el) =>
+    (el.getAttribute("role") || "").startsWith("menuitem"))
+  const menu_state = (view) => {
+    const menu = view._overflow_menu
+    menu.el.setAttribute("role", "menu")
+    menu.el.setAttribute("aria-label", named("More tools", view))
+    menu.el.setAttribute("aria-orientation", menu.orientation)
+    view._overflow_el?.setAttribute("aria-expanded", String(menu.is_open))
+    view.tool_button_views.forEach(tool_state)
+  }
+  const open_menu = (view, last) => {
+    if (!view._overflow_menu.is_open) view.toggle_menu()
+    const items = menu_items(view._overflow_menu)
+    items[last ? items.length - 1 : 0]?.focus()
+  }
+  const menu_keys = {ArrowRight: 1, ArrowDown: 1, ArrowLeft: -1, ArrowUp: -1}
+  const watch_menu = (view) => {
+    const menu = view._overflow_menu
+    if (menu.__pedimpact_watched) return
+    menu.__pedimpact_watched = true
+    menu.extra_styles.push(MENU_RING)  // a public option of BokehJS's context menu
+    for (const method of ["show", "hide"]) {  // this menu's own, not every context menu's
+      const original = menu[method]
+      menu[method] = function (...args) {
+        const result = original.apply(this, args)
+        try {
+          menu_state(view)
+        } catch (error) {
+          console.warn("pedimpact: toolbar menu state failed", error)
+        }
+        return result
+      }
+    }
+    menu.el.addEventListener("keydown", (event) => {
+      const items = menu_items(menu)
+      const at = items.indexOf(menu.shadow_el.activeElement)
+      const back = () => { if (view._overflow_el?.isConnected) view._overflow_el.focus() }
+      if (event.key in menu_keys || event.key === "Home" || event.key === "End") {
+        event.preventDefault()
+        const count = items.length
+        const next = event.key === "Home" ? 0 : event.key === "End" ? count - 1
+          : (at + menu_keys[event.key] + count) % count
+        items[next]?.focus()
+      } else if (event.key === "Escape") {
+        event.stopPropagation()  // only the menu, not a dialog around it
+        back()
+        menu.hide()
+      } else if (event.key === "Tab") {  // the browser moves the focus on from "More tools"
+        back()
+        menu.hide()
+      }
+    })
+  }
   after("toolbar overflow", () => Bokeh.require("models/tools/toolbar").ToolbarView.prototype,
     ["render"], (view) => {
       const more = view._overflow_el
       if (more == null) return
       more.setAttribute("role", "button")
-      more.setAttribute("aria-label", "More tools")
+      more.setAttribute("aria-label", named("More tools", view))
       more.setAttribute("aria-haspopup", "menu")
+      watch_menu(view)
+      menu_state(view)
+      more.addEventListener("keydown", (event) => {
+        if (event.key === "Enter") {  // BokehJS's own listener has opened or closed it
+          if (view._overflow_menu.is_open) open_menu(view, false)
+        } else if (event.key === " " || event.key === "ArrowDown" || event.key === "ArrowUp") {
+          event.preventDefault()
+          event.stopPropagation()  // not the page's Space, which plays the side view
+          open_menu(view, event.key === "ArrowUp")
+        }
+      })
     })
-  try {
-    const {InlineStyleSheet} = Bokeh.require("core/dom")
-    const RING = ":focus-visible { outline: 3px solid #1A1A1A; outline-offset: -3px; }"
-    const proto = Bokeh.require("models/ui/menus/menu").MenuView.prototype
-    const stylesheets = proto.stylesheets
-    if (typeof stylesheets !== "function") throw new Error("no method stylesheets")
-    if (!stylesheets.__pedimpact_named)
-      proto.stylesheets = Object.assign(function () {
-        // one sheet per view: a sheet's element sits in one shadow root at a time
-        this.__pedimpact_ring ??= new InlineStyleSheet(RING)
-        return [...stylesheets.call(this), this.__pedimpact_ring]
-      }, {__pedimpact_named: true})
-  } catch (error) {
-    missing("menu focus ring", error)
-  }
+  // the tools moved between the toolbar and its menu (as the toolbar's size allows)
+  after("toolbar menu items", () => Bokeh.require("models/tools/toolbar").ToolbarView.prototype,
+    ["_after_render"], menu_state)
+
+  // 9. A choice of buttons (such as the speed unit's m/s, km/h, mph) tells which one is
+  // chosen: BokehJS marks it by its colour alone; each button says whether it is pressed.
+  after("choice states", () =>
+    Bokeh.require("models/widgets/radio_button_group").RadioButtonGroupView.prototype,
+    ["_update_active"], (view) => view._buttons.forEach((button, i) =>
+      button.setAttribute("aria-pressed", String(view.model.active === i))))
 
   after("input help", () => Bokeh.require("models/widgets/input_widget").InputWidgetView.prototype,
     ["render"], (view) => make_help(view, view.model.description, label_of(view.model)))

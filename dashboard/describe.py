@@ -100,7 +100,26 @@ def side_view_description(result, unit: str, stature: float, car: str) -> str:
     )
 
 
-def figure_labels(name: str, description: str) -> dict[str, str]:
+def result_announcement(result, unit: str) -> str:
+    """The head strike's result in a few words, for a live region (dashboard/announce.py):
+    the impact speed (in the display `unit`), then where, when and how fast the head strikes.
+
+    E.g. 'At 10.5 m/s: the head strikes 0.81 m behind the bonnet edge, 193 ms after impact,
+    at 6.07 m/s.'
+    """
+    head = f"At {speed_text(speed_in(result.impact_speed, unit))} {unit}"
+    if not math.isfinite(result.C_h):
+        return f"{head}: no head contact."
+    return (
+        f"{head}: the head strikes {result.C_h:.2f} m behind the bonnet edge, "
+        f"{result.t_hc * 1e3:.0f} ms after impact, at {speed_in(result.V_t, unit):.2f} {unit}."
+    )
+
+
+def figure_labels(name: str, description: str = "") -> dict[str, str]:
     """The HTML attributes that give a figure's element its accessible name and description
-    (a Bokeh UIElement's `html_attributes`): a figure, named by its title."""
-    return {"role": "figure", "aria-label": name, "aria-description": description}
+    (a Bokeh UIElement's `html_attributes`): a figure, named by its title (a name that stays
+    while the title changes, for a figure whose title follows the data), described if
+    `description` is given. Its tool buttons are named after it too (dashboard/access_fixes.js)."""
+    labels = {"role": "figure", "aria-label": name}
+    return labels | {"aria-description": description} if description else labels

@@ -40,6 +40,7 @@ from model.solution import OUTPUT_DESCRIPTIONS, OUTPUT_UNITS
 from model.statures import PROTOCOL_SPEED, StaturesTable, statures_table
 
 from .data_table import scroll_box
+from .describe import figure_labels
 from .jobs import Job
 from .page import PHONE_COLUMN_CSS, PHONE_WIDTH, on_phone, phone_height_css, phone_stack_css
 from .reconstruction import OUT_OF_DATE
@@ -380,6 +381,7 @@ class DriversTab(param.Parameterized):
             tools="save",
             toolbar_location="right",
             name="tornado-figure",
+            html_attributes=figure_labels("Inputs ranked by their effect"),
             stylesheets=[phone_height_css("36em")],  # eleven rows of two-line labels
         )
         low = fig.hbar(
@@ -427,6 +429,7 @@ class DriversTab(param.Parameterized):
             x_axis_label="WAD (m)",
             y_axis_label="t_hc (ms)",
             name="statures-figure",
+            html_attributes=figure_labels("Test-protocol statures: t_hc against WAD"),
             stylesheets=[phone_height_css("var(--pi-plot-height)")],
         )
         line = fig.line("x", "y", source=self.fit_line, line_color=OKABE_ITO["blue"], line_width=2)

@@ -85,6 +85,9 @@ REGION_LEGEND_PLOT = "C_h"
 SPREAD_LEGEND_PLOT = "t_hc"
 """The plot whose key names the Monte Carlo bands. The key is shared out among three plots so
 that each plot's band above its frame holds few entries and, wrapped, takes few lines."""
+KEYBOARD_TOOLS = "pan,wheel_zoom,box_zoom,reset,zoom_in,zoom_out"
+"""The tools of a plot: pan and the zooms by pointer, and zoom in, zoom out and reset as
+buttons the keyboard presses too (docs/accessibility.md)."""
 PIN_KEY = "pin-key"
 """Name of each plot's legend of the pins, which only a saved image shows."""
 
@@ -330,7 +333,9 @@ class CurvePlots:
             min_height=height,
             sizing_mode="stretch_both",
             x_range=self.x_range,
-            tools="pan,wheel_zoom,box_zoom,reset",
+            # zoom in and out are buttons: the keyboard zooms with them (in the "⋯" menu of a
+            # toolbar too short for them), Reset takes the plot back
+            tools=KEYBOARD_TOOLS,
             toolbar_location="right",
             output_backend="canvas",
             name=f"plot-{spec.key}",
@@ -474,7 +479,10 @@ class CurvePlots:
             zones = {"y": [], "text": []}
         replace_data(self.zones, zones)
         self.zone_ticks.ticks = zones["y"]
-        self.x_range.update(start=float(low), end=float(high))
+        # Reset goes back to these x values, not to the first curves' (another x-axis)
+        self.x_range.update(
+            start=float(low), end=float(high), reset_start=float(low), reset_end=float(high)
+        )
         self._label(unit, mode)
         self._show_legend_items()
 

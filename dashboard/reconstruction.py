@@ -37,9 +37,11 @@ from model.uncertainty import (
     sample_output_steps,
 )
 
+from .describe import figure_labels
 from .fields import SEED, NumberField, NumberRule
 from .jobs import Job
 from .page import phone_stack_css
+from .plots import KEYBOARD_TOOLS
 from .style import CURRENT, MARKER, NORMAL, OKABE_ITO, Look, add_legend, apply_look, style_figure
 from .units import speed_from, speed_in
 
@@ -51,8 +53,10 @@ UNKNOWN_BRAKING = (0.0, PAPER_BRAKING)
 """Braking drawn uniformly from this range [m/s²] when it is unknown: none to 0.8 g."""
 NOT_KNOWN = "not known"
 ANSWER_STYLE = "font-size: 22px; font-weight: bold; margin: 4px 0"
-PEDESTRIAN = {"Unknown adult": "unknown", "As in the side bar": "known"}
-BRAKING = {"As in the side bar": "known", f"Unknown: 0–{PAPER_BRAKING:g} m/s²": "unknown"}
+PEDESTRIAN = {"Unknown adult": "unknown", "Side bar's pedestrian": "known"}
+BRAKING = {"Side bar's braking": "known", f"Unknown: 0–{PAPER_BRAKING:g} m/s²": "unknown"}
+"""The choices of what else is known, each named by what it is about (read alone, as a
+screen reader's list of buttons reads it, "As in the side bar" had named two of them)."""
 WAD = NumberRule("WAD", "m", ImpactModel.param.bonnet_height.bounds[0], 5.0)
 """A measured wrap-around distance [m]: at least the lowest bonnet edge the model takes (the
 head strikes behind the edge), and less than 5 m, more than any car's front offers."""
@@ -441,10 +445,12 @@ class ReconstructionTab(param.Parameterized):
             if fig is not None:
                 apply_look(fig, look)
 
-    def _figure(self, title: str, name: str, **options):
+    def _figure(self, title: str, name: str, label: str, **options):
+        """A plot of the tab titled `title` (marked when out of date), named `label` for a
+        screen reader and its tool buttons."""
         fig = figure(
-            title=title, height=260, sizing_mode="stretch_both",
-            tools="pan,wheel_zoom,box_zoom,reset,save", toolbar_location="right", name=name,
+            title=title, height=260, sizing_mode="stretch_both", tools=f"{KEYBOARD_TOOLS},save",
+            toolbar_location="right", name=name, html_attributes=figure_labels(label),
             **options,
         )  # fmt: skip
         self.titles[fig] = title
@@ -456,7 +462,7 @@ class ReconstructionTab(param.Parameterized):
         add_legend(fig, items, place="below").update(orientation="horizontal", ncols=2)
 
     def _evidence_figure(self):
-        fig = self._figure("Sampled WAD", "reconstruct-evidence")
+        fig = self._figure("Sampled WAD", "reconstruct-evidence", "Sampled evidence")
         items = self._interval_layers(fig)
         evidence = fig.add_glyph(
             self.evidence_band,
@@ -485,7 +491,9 @@ class ReconstructionTab(param.Parameterized):
         return fig
 
     def _density_figure(self):
-        fig = self._figure("Likely speeds", "reconstruct-density", y_range=Range1d(0, 1))
+        fig = self._figure(
+            "Likely speeds", "reconstruct-density", "Likely speeds", y_range=Range1d(0, 1)
+        )
         items = self._interval_layers(fig)
         bars = fig.add_glyph(
             self.density,
