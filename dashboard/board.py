@@ -26,11 +26,12 @@ from model.sweep import Sweep
 
 from .animation import FRAMES, SideView
 from .animation_file import animation_caption, animation_gif
+from .announce import Announcer
 from .car_shape import SECANT
 from .controls import DEFAULT_PRESET, Controls
 from .data_table import DataTable
 from .deferred import Deferred
-from .describe import figure_labels, side_view_description
+from .describe import figure_labels, result_announcement, side_view_description
 from .drivers import DEFAULT_OUTPUT, DriversTab
 from .exports import FigureExport, file_name
 from .late_penetration import LatePenetration, found_later
@@ -248,6 +249,7 @@ class Dashboard(param.Parameterized):
         self.drivers = DriversTab(self.model)
         self.data_table = DataTable(self.model)
         self.readout = pn.pane.HTML(sizing_mode="stretch_width", name="readout")
+        self.announcer = Announcer()
         self.alert = pn.pane.Alert(
             alert_type="warning", visible=False, sizing_mode="stretch_width", name="warnings"
         )
@@ -376,6 +378,7 @@ class Dashboard(param.Parameterized):
             self.side_view.show(path, model.car(), model.surface())
             self._describe_side_view()
             self.readout.object = readout_html(self.result, unit, mode)
+            self.announcer.say(result_announcement(self.result, unit))
             self.alert.object = warnings_html(self.result)
             self.alert.visible = bool(self.result.warnings)
             self.drivers.update()
@@ -747,6 +750,7 @@ class Dashboard(param.Parameterized):
             pn.pane.Bokeh(self.side_view.player.controls, sizing_mode="stretch_width"),
             self.readout,
             self.alert,
+            pn.pane.Bokeh(self.announcer.region),
             styles={"position": "relative", "overflow-y": "auto"},
             css_classes=["pi-readout"],
         )

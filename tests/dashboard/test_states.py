@@ -181,6 +181,7 @@ INVARIANTS = {
     "plots": "the four plots show the library's curves, marker and pins",
     "x_axis": "the plotted x column is the chosen input's slider grid, the marker at its value",
     "described": "every figure is named by its title and its description says the marker",
+    "announced": "the live region says the library's head strike at the speed shown",
     "data_table": "the Data table, when shown, holds the library's values at its speeds",
     "bands": "the Monte Carlo bands are drawn against the plots' x-axis, in the display unit and "
     "mode, or not at all",
@@ -578,6 +579,7 @@ class DashboardStates(RuleBasedStateMachine):
         self.check("plots", self.plots_match)
         self.check("x_axis", self.x_axis_matches)
         self.check("described", self.figures_described)
+        self.check("announced", self.result_announced)
         self.check("data_table", self.data_table_matches)
         self.check("bands", self.bands_match)
         self.check("bands_current", self.bands_current)
@@ -719,6 +721,18 @@ class DashboardStates(RuleBasedStateMachine):
             )
         side = board.side_view.figure.html_attributes["aria-description"]
         assert f"at impact speed {speed} {unit}:" in side, (side, self.where())
+
+    def result_announced(self):
+        board, unit = self.board, self.board.speed_unit
+        result = expected_of(board)[2]
+        said = board.announcer.region.text  # at once: no server delays it here
+        speed = speed_text(result.impact_speed * TO_UNIT[unit])
+        strike = (
+            f"{result.C_h:.2f} m behind the bonnet edge"
+            if math.isfinite(result.C_h)
+            else "no head contact"
+        )
+        assert said.startswith(f"At {speed} {unit}: ") and strike in said, (said, self.where())
 
     def data_table_matches(self):
         board = self.board
