@@ -612,6 +612,7 @@ class Dashboard(param.Parameterized):
             inputs["impact_speed"] = speed_on_grid(inputs["impact_speed"], unit)
         self.model.param.update(inputs)
         self.param.update(link.display)
+        self._curve_inputs = None  # a scenario's curves were drawn in the default display
         self._show_unit()
         self.variability.param.update(link.bands)
         if link.tornado is not None:

@@ -8,6 +8,10 @@ import itertools
 import pytest
 from axe_playwright_python.sync_playwright import Axe
 
+from dashboard.board import SIDE_VIEW_NAME
+from dashboard.plots import PLOTS
+from model import ImpactModel
+
 from .conftest import VIEWPORT, Page
 
 BLOCKING = ("serious", "critical")
@@ -184,3 +188,101 @@ def test_the_animation_never_plays_by_itself_under_reduced_motion(browser, serve
         assert page.page.evaluate(JS_PLAYBACK)["index"] in (None, 120)
     finally:
         context.close()
+
+
+def accessibility_tree(page: Page) -> dict:
+    """The page's accessibility tree as Chromium gives it to a screen reader (its DevTools
+    protocol), through every shadow root: node id → role, name, description, live setting,
+    children (the nodes it ignores left out)."""
+    cdp = page.page.context.new_cdp_session(page.page)
+    try:
+        found = cdp.send("Accessibility.getFullAXTree")["nodes"]
+    finally:
+        cdp.detach()
+    value = lambda node, key: (node.get(key) or {}).get("value") or ""  # noqa: E731
+    return {
+        node["nodeId"]: {
+            "role": value(node, "role"),
+            "name": value(node, "name").strip(),
+            "description": " ".join(value(node, "description").split()),
+            "live": {p["name"]: p["value"].get("value") for p in node.get("properties", [])}.get(
+                "live"
+            ),
+            "children": node.get("childIds", []),
+        }
+        for node in found
+        if not node.get("ignored")
+    }
+
+
+def read_out(tree: dict, node_id: str) -> list[tuple[str, str]]:
+    """(role, name) of a node and of everything under it, in reading order."""
+    node = tree.get(node_id)
+    if node is None:
+        return []
+    return [(node["role"], node["name"])] + [
+        part for child in node["children"] for part in read_out(tree, child)
+    ]
+
+
+def spoken(tree: dict, node_id: str) -> str:
+    return " ".join(name for role, name in read_out(tree, node_id) if role == "StaticText")
+
+
+JS_STATUS = """(text) => {
+  const visit = (root) => {
+    for (const el of root.querySelectorAll('*')) {
+      if (el.getAttribute('role') === 'status'
+          && (el.shadowRoot || el).textContent.includes(text)) return true
+      if (el.shadowRoot && visit(el.shadowRoot)) return true
+    }
+    return false
+  }
+  return visit(document)
+}"""
+
+
+def test_a_screen_reader_reads_the_figures_readout_and_result_after_a_step(dashboard):
+    page = dashboard.open()
+    figures = {spec.title for spec in PLOTS} | {SIDE_VIEW_NAME}
+
+    def described(tree: dict) -> dict:
+        return {
+            node["name"]: node["description"]
+            for node in tree.values()
+            if node["role"] == "figure" and node["name"] in figures
+        }
+
+    before = described(accessibility_tree(page))
+    assert set(before) == figures and all(before.values()), before
+    page.press("Impact speed (m/s)", "ArrowRight")  # one step, from the keyboard
+    speed = page.slider_value("Impact speed (m/s)")
+    shown = f"{speed:g} m/s"
+    page.page.wait_for_function(JS_STATUS, arg=f"At {shown}:", timeout=60_000)
+    page.settle()
+    tree = accessibility_tree(page)
+
+    after = described(tree)  # each figure's description follows the data
+    for spec in PLOTS:
+        assert f"; marker at {shown}, " in after[spec.title], (spec.title, after[spec.title])
+        assert after[spec.title] != before[spec.title]
+    assert f"at impact speed {shown}:" in after[SIDE_VIEW_NAME], after[SIDE_VIEW_NAME]
+
+    result = ImpactModel(impact_speed=speed).solve()  # the library, not the page
+    statuses = [key for key, node in tree.items() if node["role"] == "status"]
+    assert len(statuses) == 1 and tree[statuses[0]]["live"] == "polite", statuses
+    said = spoken(tree, statuses[0])
+    assert said.startswith(f"At {shown}: the head strikes {result.C_h:.2f} m behind"), said
+    assert f"{result.t_hc * 1e3:.0f} ms after impact" in said, said
+
+    tables = [key for key, node in tree.items() if node["role"] == "table"]
+    readout = [key for key in tables if tree[key]["name"] == f"At impact speed {speed:.1f} m/s"]
+    assert len(readout) == 1, [tree[key]["name"] for key in tables]
+    parts = read_out(tree, readout[0])
+    headers = [name for role, name in parts if role == "columnheader"]
+    assert headers == ["Output", "Value", "Unit"], headers
+    rows = [name for role, name in parts if role == "rowheader"]
+    assert any("head contact distance" in row for row in rows), rows
+    cells = [name for role, name in parts if role == "cell"]
+    assert f"{result.C_h:.3f}" in cells, (result.C_h, cells)
+    assert not page.console_errors

@@ -8,6 +8,7 @@ from __future__ import annotations
 import pytest
 
 from dashboard.car_shape import UPLOAD_LABEL
+from dashboard.plots import PLOTS
 from model import ImpactModel
 
 from .conftest import Page
@@ -53,6 +54,8 @@ JS_STOP = """(el) => {
     ring: style.outlineStyle === 'none' ? 0 : parseFloat(style.outlineWidth),
     contrast: (hi + 0.05) / (lo + 0.05),
     expanded: el.getAttribute('aria-expanded'), selected: el.getAttribute('aria-selected'),
+    popup: el.getAttribute('aria-haspopup'), checked: el.getAttribute('aria-checked'),
+    pressed: el.getAttribute('aria-pressed'),
   }
 }"""
 
@@ -130,6 +133,10 @@ def names(stops: list[dict]) -> list[str]:
 TOOLS = ("Pan", "Box Zoom", "Wheel Zoom", "More tools")
 """The plots' tool buttons that each plot's toolbar shows (the others, such as Reset on a
 plot whose legend leaves its toolbar less room, are in the menu of its "More tools")."""
+PLOT_TOOLS = tuple(f"{tool} ({spec.title})" for spec in PLOTS for tool in TOOLS)
+"""Each of them named after its plot too, in the plots' order."""
+SAME_ACTION: set[str] = set()
+"""Names that two stops may share because they do the same thing (none on this page)."""
 ORDER = (
     # the header
     ("header", "Show or hide the controls"),
@@ -181,12 +188,19 @@ ORDER = (
     ("main", "⟳ Loop"),
     ("main", "Playback speed"),
     ("main", "Frame"),
-    *[("main", tool) for tool in TOOLS],
+    *[("main", tool) for tool in PLOT_TOOLS],
 )
 """Controls of every kind the page has, in the order Tab must reach them (a subsequence of
 the whole walk: the walk's other stops are checked for a name, a ring and a place too)."""
 FOLDED = (CG_RATIO, UPLOAD_LABEL, "Any adult", "Wrap-around distance (m), blank if unknown")
 """Controls in a folded card or a hidden tab, which Tab must not reach."""
+
+
+def check_names_differ(stops: list[dict]) -> None:
+    """No two stops share a name unless they do the same thing: a screen reader's list of
+    controls tells each apart by its name alone (WCAG 2.4.6, 4.1.2)."""
+    twice = {name for name in names(stops) if names(stops).count(name) > 1}
+    assert twice <= SAME_ACTION, f"named alike, told apart only by place: {twice}"
 
 
 def check_stops(stops: list[dict]) -> None:
@@ -218,12 +232,10 @@ def test_tab_and_shift_tab_walk_every_control_once_in_order_with_a_ring(dashboar
     positions = []
     for control in ORDER:
         found = [i for i, stop in enumerate(walked) if stop == control]
-        plots = 4 if control[1] in TOOLS else 1  # each plot's toolbar has its tools
-        assert len(found) == plots, f"{control} reached {len(found)} times: {walked}"
+        assert len(found) == 1, f"{control} reached {len(found)} times: {walked}"
         positions.append(found[0])
     assert positions == sorted(positions), [walked[i] for i in positions]
-    twice = {name for name in names(stops) if names(stops).count(name) > 1}
-    assert twice <= {*TOOLS, "Reset"}, f"named alike, told apart only by place: {twice}"
+    check_names_differ(stops)
     assert not set(FOLDED) & set(names(stops)), "folded or hidden controls are not reached"
     help_icons = [stop for stop in stops if stop["name"].startswith("Help: ")]
     assert len(help_icons) >= 10 and all(stop["role"] == "button" for stop in help_icons)
@@ -260,6 +272,9 @@ def test_each_card_opens_from_the_keyboard_and_tab_goes_in_and_on_out(dashboard)
 TABS = {
     "Reconstruct: head strike → speed": (
         ("textbox", "Wrap-around distance (m), blank if unknown"),
+        ("button", "Unknown adult"),
+        ("button", "Side bar's pedestrian"),
+        ("button", "Side bar's braking"),
         ("button", "Reconstruct impact speed"),
     ),
     "What drives it": (
@@ -285,6 +300,7 @@ def test_each_tab_is_chosen_from_the_keyboard_and_only_its_controls_are_walked(d
             page.page.get_by_role(role, name=name, exact=True).wait_for()
         stops = keys.walk()
         check_stops(stops)
+        check_names_differ(stops)
         reached = names(stops)
         assert all(name in reached for _, name in controls), (tab, reached)
         hidden = {"▶ Play", *(n for other in TABS.values() if other != controls for _, n in other)}
@@ -378,3 +394,123 @@ def test_the_about_box_scrolls_from_the_keyboard(dashboard):
     keys.press("PageDown")
     page.page.wait_for_function(f"() => document.getElementById('pn-Modal').scrollTop > {before}")
     assert keys.focused()["area"] == "about"
+
+
+JS_X_RANGE = """() => {
+  const range = window.__pedimpactModel('plot-C_h').x_range
+  return [range.start, range.end]
+}"""
+JS_X_MOVED = f"""(before) => {{
+  const now = ({JS_X_RANGE})()
+  return now[0] !== before[0] || now[1] !== before[1]
+}}"""
+JS_MENUS_OPEN = """() => {
+  // the toolbars' menus in the page, through the shadow roots they are drawn in
+  let open = 0
+  const visit = (root) => {
+    for (const el of root.querySelectorAll('*')) {
+      if (el.getAttribute('role') === 'menu' && el.isConnected) open++
+      if (el.shadowRoot) visit(el.shadowRoot)
+    }
+  }
+  visit(document)
+  return open
+}"""
+
+
+def menu_items(keys: Keyboard, first: dict) -> list[dict]:
+    """The items of an open menu, from `first`, by the right arrow until it comes round."""
+    items = [first]
+    for _ in range(MAX_PRESSES):
+        item = keys.press("ArrowRight")
+        if same(item, first):
+            return items
+        items.append(item)
+    pytest.fail(f"the arrow keys never came round the menu: {names(items)}")
+
+
+def test_more_tools_is_a_menu_button_that_escape_and_tab_close(dashboard):
+    page = dashboard.open()
+    keys = Keyboard(page)
+    plot, after = PLOTS[0].title, PLOTS[1].title
+    more = keys.to(f"More tools ({plot})")
+    assert (more["role"], more["popup"], more["expanded"]) == ("button", "menu", "false")
+    first = keys.press("Enter")  # opens the menu, the focus on its first item
+    assert first["role"] == "menuitem" and first["name"] == f"Zoom In ({plot})", first
+    items = menu_items(keys, first)
+    check_stops(items)  # each item on screen, named, with a ring of 3:1
+    assert {f"Zoom Out ({plot})", f"Save ({plot})"} <= set(names(items)), names(items)
+    hover = next(item for item in items if item["name"] == f"Hover ({plot})")
+    assert (hover["role"], hover["checked"]) == ("menuitemcheckbox", "true")
+    assert keys.press("ArrowLeft")["name"] == items[-1]["name"], "and round the other way"
+    assert keys.press("Home")["name"] == first["name"]
+    assert keys.press("End")["name"] == items[-1]["name"]
+    assert keys.focused()["area"] == "main" and page.page.evaluate(JS_MENUS_OPEN) == 1
+
+    back = keys.press("Escape")  # closes it and gives the focus back
+    assert (back["name"], back["expanded"]) == (more["name"], "false"), back
+    assert page.page.evaluate(JS_MENUS_OPEN) == 0
+    assert keys.press("Space")["name"] == first["name"], "Space opens it too"
+    assert not page.page.evaluate("() => window.__pedimpactModel('frames').__pedimpact?.playing")
+    assert keys.press("ArrowRight")["name"] == items[1]["name"]
+    onward = keys.press("Tab")  # closes it, and Tab goes on from "More tools"
+    assert onward["name"] == f"Pan ({after})", onward
+    assert page.page.evaluate(JS_MENUS_OPEN) == 0
+    back = keys.press("Shift+Tab")
+    assert (back["name"], back["expanded"]) == (more["name"], "false"), back
+    assert keys.press("ArrowUp")["name"] == items[-1]["name"], "the up arrow opens it at its end"
+    assert keys.press("Shift+Tab")["name"] != more["name"] and not page.page.evaluate(JS_MENUS_OPEN)
+    assert not page.console_errors
+
+
+def zoom_in_then_reset(page: Page, keys: Keyboard, plot: str) -> tuple[list, list]:
+    """From the keyboard alone: the plot's Zoom In (in its "More tools" menu), then its Reset;
+    the x range after each."""
+    keys.to(f"More tools ({plot})")
+    before = page.page.evaluate(JS_X_RANGE)
+    assert keys.press("Enter")["name"] == f"Zoom In ({plot})"
+    keys.press("Enter")
+    page.page.wait_for_function(JS_X_MOVED, arg=before)
+    zoomed = page.page.evaluate(JS_X_RANGE)
+    keys.press("Escape")
+    keys.to(f"Reset ({plot})", "Shift+Tab")
+    keys.press("Enter")
+    page.page.wait_for_function(JS_X_MOVED, arg=zoomed)
+    return zoomed, page.page.evaluate(JS_X_RANGE)
+
+
+def test_the_keyboard_zooms_a_plot_in_and_reset_takes_it_back_on_any_x_axis(dashboard):
+    page = dashboard.open()
+    keys = Keyboard(page)
+    plot = PLOTS[0].title
+    for axis in ("Impact speed", "Pedestrian height"):
+        if axis != "Impact speed":
+            before = page.source("curve")["speed"]
+            page.page.get_by_role("combobox", name="Plots against", exact=True).select_option(
+                label=axis
+            )
+            page.wait_for_change("curve", "speed", before, timeout=60_000)
+            page.settle()
+        speeds = page.source("curve")["speed"]
+        extent = [speeds[0], speeds[-1]]  # the curve's x values: the plots' whole x range
+        assert page.page.evaluate(JS_X_RANGE) == pytest.approx(extent)
+        zoomed, reset = zoom_in_then_reset(page, keys, plot)
+        assert extent[0] < zoomed[0] < zoomed[1] < extent[1], (axis, zoomed, extent)
+        middle = (extent[0] + extent[1]) / 2  # zoomed about the middle
+        assert (zoomed[0] + zoomed[1]) / 2 == pytest.approx(middle), (axis, zoomed)
+        assert reset == pytest.approx(extent), f"Reset against {axis}: {reset}, not {extent}"
+    assert not page.console_errors
+
+
+def test_a_choice_of_buttons_says_which_is_chosen(dashboard):
+    page = dashboard.open()
+    keys = Keyboard(page)
+    assert keys.to("m/s")["pressed"] == "true" and keys.press("Tab")["pressed"] == "false"
+    keys.to("Reconstruct: head strike → speed")
+    keys.press("Enter")
+    chosen = keys.to("Side bar's pedestrian")
+    assert chosen["pressed"] == "false"
+    keys.press("Enter")
+    page.page.wait_for_function(f"() => {JS_DEEP_FOCUS}.getAttribute('aria-pressed') === 'true'")
+    other = keys.press("Shift+Tab")
+    assert (other["name"], other["pressed"]) == ("Unknown adult", "false"), other

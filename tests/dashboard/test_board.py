@@ -244,3 +244,14 @@ def test_tick_boxes_drive_the_model_both_ways(board):
     assert dive.widget.value == ["Apply the braking dive"]
     board.controls.body.follow.widget.value = []
     assert board.model.head_radius is not None
+
+
+@pytest.mark.parametrize("scenario", ["saturation", None])
+def test_a_link_with_a_scenario_draws_its_curves_in_the_links_wrap_mode(scenario):
+    """Regression: a scenario's curves, drawn before the link's display was read, stayed
+    wrap-around distances in a link asking for the ratio to height."""
+    query = "impact_speed=7&wrap=ratio" + (f"&scenario={scenario}" if scenario else "")
+    board = Dashboard(link=query)
+    ratio = board.model.curves().wrap_distance / board.model.pedestrian_height
+    assert board.wrap_mode == "ratio"
+    np.testing.assert_allclose(board.plots.curve.data["wrap"], ratio)
