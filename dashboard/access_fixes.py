@@ -36,11 +36,25 @@ docs/accessibility.md.
    Escape hides it) and says so in `aria-expanded`; an input whose label holds the icon keeps
    its title alone as its name.
 7. Tool buttons. The plots' tool buttons are divs that Tab reaches and Enter presses: they
-   are announced as buttons (`role`, and `aria-pressed` for the ones that stay on), and Space
-   presses them too (not the page's Space, which plays the side view).
-8. The toolbar's "⋯", which Enter opens into a menu of the tools that do not fit, is a
-   button named "More tools"; in its menu the tools get the controls' 3 px dark focus ring
-   (BokehJS's is 1 px, 2.8:1 on white).
+   are announced as buttons (`role`, and `aria-pressed` for the ones that stay on; BokehJS's
+   click-only buttons are on-off buttons too, and get none), and Space presses them too (not
+   the page's Space, which plays the side view). Each is named after its tool and its plot,
+   "Pan (Where: head contact C_h)", the plot by its figure's accessible name
+   (dashboard/describe.py `figure_labels`): by the tool alone, the four plots' buttons had
+   the same four names.
+8. The toolbar's "⋯", which Enter opens into a menu of the tools that do not fit, is a menu
+   button named "More tools" and its plot, with `aria-haspopup` and `aria-expanded`: Enter,
+   Space or the down arrow open the menu with the focus on its first item (the up arrow on
+   its last), the arrow keys, Home and End move along it, Escape closes it and gives the
+   focus back to "More tools", and Tab does too before going on from there (BokehJS left the
+   menu open and Tab went on into the next plot; its Escape left the focus on the page's
+   body). The menu is a `menu` of `menuitem`s (`menuitemcheckbox`, with `aria-checked`, for
+   the tools that stay on) while the tools are in it; it stays open when an item is pressed,
+   as it does for the mouse, so that Zoom In can be pressed again. Its items get the
+   controls' 3 px dark focus ring (BokehJS's is 1 px, 2.8:1 on white) through the context
+   menu's public `extra_styles`.
+9. Choices of buttons (the speed unit's m/s, km/h, mph; the Reconstruct tab's choices) are
+   told apart by colour alone in BokehJS: each button says whether it is pressed.
 Loaded as one of the page's `js_files` while internals are allowed (dashboard/internals.py);
 a wrap whose method is missing is not installed, with a warning in the console and, once the
 page has loaded, in the server's log. tests/browser/test_accessibility.py runs axe-core on the

@@ -12,6 +12,7 @@ from dashboard.plots import PLOTS
 from model import ImpactModel
 
 from .conftest import Page
+from .test_accessibility import open_reconstruct
 
 CG_RATIO = ImpactModel.param.cg_ratio.label
 """The first control inside the Advanced card, folded at first."""
@@ -514,3 +515,15 @@ def test_a_choice_of_buttons_says_which_is_chosen(dashboard):
     page.page.wait_for_function(f"() => {JS_DEEP_FOCUS}.getAttribute('aria-pressed') === 'true'")
     other = keys.press("Shift+Tab")
     assert (other["name"], other["pressed"]) == ("Unknown adult", "false"), other
+
+
+def test_the_reconstruct_plots_tools_are_named_after_their_plot(dashboard):
+    page = dashboard.open()
+    open_reconstruct(page)  # an answer: the tab's two plots, with their toolbars
+    keys = Keyboard(page)
+    keys.to("Reconstruct: head strike → speed")
+    stops = keys.walk()
+    check_stops(stops)
+    check_names_differ(stops)
+    for plot in ("Sampled evidence", "Likely speeds"):
+        assert f"Pan ({plot})" in names(stops) and f"More tools ({plot})" in names(stops), plot
