@@ -271,3 +271,14 @@ def test_the_t_hc_plot_reads_the_readouts_milliseconds(board, speed):
     assert fig.yaxis[0].axis_label == "t_hc (ms)"
     hover = next(tool for tool in fig.tools if isinstance(tool, HoverTool))
     assert hover.tooltips[-1][1].endswith(" ms"), hover.tooltips
+
+
+@pytest.mark.parametrize("scenario", ["saturation", None])
+def test_a_link_with_a_scenario_draws_its_curves_in_the_links_wrap_mode(scenario):
+    """Regression: a scenario's curves, drawn before the link's display was read, stayed
+    wrap-around distances in a link asking for the ratio to height."""
+    query = "impact_speed=7&wrap=ratio" + (f"&scenario={scenario}" if scenario else "")
+    board = Dashboard(link=query)
+    ratio = board.model.curves().wrap_distance / board.model.pedestrian_height
+    assert board.wrap_mode == "ratio"
+    np.testing.assert_allclose(board.plots.curve.data["wrap"], ratio)
