@@ -75,6 +75,9 @@ BODY_STEPS = 14
 deepest point along the body exactly)."""
 BODY_INTERVALS = 32
 """Intervals along the body of the exact search against a profile's whole boundary."""
+END_STEP = CERTAIN
+"""On a profile, the body moves at most this far [m] between each end of the flight and
+the pose `_at_the_ends` compares it with."""
 GOLDEN_STEPS = 30
 """Golden-section steps in θ about the best grid pose on a profile: the bracket shrinks
 by 0.618 each."""
@@ -88,6 +91,8 @@ contact, and rounding puts it a few ulp inside."""
 _FAR = 50.0
 """Length [m] of the pieces standing for the rays and the ground: far beyond any body."""
 _INV_PHI = (math.sqrt(5.0) - 1.0) / 2.0
+_POSE_KEYS = ("cg_offset", "h", "feet", "head", "pitch", "bonnet_height")
+"""The coefficients of `flight_rows` the body's pose at θ = 0 depends on."""
 
 
 @dataclass(frozen=True)
@@ -709,9 +714,10 @@ def body_penetration(
 
 def _profile_search(rows: dict, surface: ProfileSurface, end):
     """(depth [m], θ [rad], s [m]) of the deepest point of the body inside the car over θ in
-    [0, end] on a profile, per row: the grid of `_coarse`, then PROFILE_STARTS of its best
-    poses refined by `_refine` (the grid along the body can rank the poses wrongly), for the
-    rows whose grid maximum could be inside the car."""
+    [0, end] on a profile, per row, for the rows whose grid maximum (`_coarse`) could be
+    inside the car: at an end of the flight where `_at_the_ends` finds the body deepest
+    there, else PROFILE_STARTS of the grid's best poses refined by `_refine` (the
+    grid along the body can rank the poses wrongly)."""
     grid, grid_s, values = _coarse(rows, surface, end)
     top = values.max(-1)
     # within a grid cell a point of the body moves at most d_θ × travel, and the grid
@@ -721,6 +727,13 @@ def _profile_search(rows: dict, surface: ProfileSurface, end):
     deepest = np.zeros(end.size)
     at_theta, at_s = np.full(end.size, np.nan), np.full(end.size, np.nan)
     row = np.nonzero(top > -slack)[0]
+    if row.size == 0:
+        return deepest, at_theta, at_s
+    near = _take(rows, row)
+    found, theta, s, at_an_end = _at_the_ends(near, surface, end[row], values[row])
+    taken = row[at_an_end]
+    deepest[taken], at_theta[taken], at_s[taken] = (part[at_an_end] for part in (found, theta, s))
+    row = row[~at_an_end]
     if row.size == 0:
         return deepest, at_theta, at_s
     order = np.argsort(-values[row], axis=-1)[:, :PROFILE_STARTS]
@@ -743,6 +756,59 @@ def _profile_search(rows: dict, surface: ProfileSurface, end):
     deepest[row] = found[index, pick]
     at_theta[row], at_s[row] = theta[index, pick], s[index, pick]
     return deepest, at_theta, at_s
+
+
+def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
+    """(depth [m], θ [rad], s [m], which) of the deepest point of the body at the two ends
+    of the flight, the primary impact θ = 0 and the head contact θ = end, and which rows
+    are taken to be deepest at one of them (the body is, on every car tried: it starts
+    touching the car's front and leaves it, then enters it ever deeper until the head
+    strikes).
+
+    A row is taken when the grid's best PROFILE_STARTS poses (`_coarse`, `values`), those
+    `_refine` would start from, all lie among the first or the last PROFILE_STARTS, over
+    which the grid depth falls from θ = 0 and rises to θ = end, and when the exact depth
+    along the body (`_deepest_along`) is no deeper END_STEP inside the flight than at each
+    of its ends. Then, as `_refine` takes the depth to be unimodal over the grid cells
+    either side of a start, it is largest at an end within END_STEP, over which it changes
+    by at most CERTAIN (END_STEP × the body's travel). The depth at θ = 0 does not depend
+    on the speed: it is found once per body and car.
+    """
+    starts = PROFILE_STARTS
+    best = np.sort(values, axis=-1)[:, -starts][:, None]
+    among = values >= best
+    ends_only = ~among[:, starts:-starts].any(-1)
+    falling = np.all(np.diff(values[:, :starts], axis=-1) <= 0, axis=-1)
+    rising = np.all(np.diff(values[:, -starts:], axis=-1) >= 0, axis=-1)
+    pose = np.stack([rows[name] for name in _POSE_KEYS], -1)
+    unique, inverse = np.unique(pose, axis=0, return_inverse=True)
+    first = _take(rows, np.unique(inverse.ravel(), return_index=True)[1])
+    s0, _ = _deepest_whole(first, surface, np.zeros(unique.shape[0]))
+    s0 = s0[inverse.ravel()]
+    s1, _ = _deepest_whole(rows, surface, end)
+    step = END_STEP / _travel(rows, end)
+    column = _column(rows)
+    found, theta, along = [], [], []
+    which = ends_only & falling & rising
+    for at, s, inward in ((np.zeros(end.size), s0, step), (end, s1, -step)):
+        value = car_depth(rows, surface, *body_point(rows, at, s))
+        local = _local(rows, surface, at, s, value)
+        here, inside = (
+            _deepest_along(column, theta_[:, None], *local)[1][:, 0] for theta_ in (at, at + inward)
+        )
+        which &= inside <= here
+        found.append(value)
+        theta.append(at)
+        along.append(s)
+    pick = np.argmax(np.stack(found), axis=0)
+    index = np.arange(end.size)
+    depth = np.stack(found)[pick, index]
+    return (
+        np.where(depth > TOUCH, depth, 0.0),
+        np.stack(theta)[pick, index],
+        np.stack(along)[pick, index],
+        which,
+    )
 
 
 def penetration_steps(c: Collision, speeds, theta_hc, surface=None, chunks: int = 4):
