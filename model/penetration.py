@@ -54,7 +54,7 @@ HIP_BAND = 0.08
 BODY_PARTS = ("legs", "hip", "torso")
 """Parts of the body's centreline named in the warning, from the feet up: legs below the
 hip band, hip within it, torso above it (up to the head centre)."""
-TIME_STEPS = 24
+TIME_STEPS = 12
 """Poses of the grid in θ on a profile, from the primary impact to the head contact."""
 LINE_POSES = 10
 """Poses of the evenly spaced grid in θ on the secant line."""
@@ -70,10 +70,10 @@ OPEN_CELLS = 32
 """Most cells of θ one row keeps halving at once on the secant line, those of the highest
 bounds: where the depth is nearly the deepest over a stretch of θ, the bounds drop every
 cell only once they are very narrow, so many that the search would run out of memory."""
-BODY_STEPS = 14
+BODY_STEPS = 8
 """Points along the body of the grid on a profile (on the secant line the grid takes the
 deepest point along the body exactly)."""
-BODY_INTERVALS = 32
+BODY_INTERVALS = 16
 """Intervals along the body of the exact search against a profile's whole boundary."""
 END_STEP = CERTAIN
 """On a profile, the body moves at most this far [m] between each end of the flight and
@@ -93,6 +93,8 @@ _FAR = 50.0
 _INV_PHI = (math.sqrt(5.0) - 1.0) / 2.0
 _POSE_KEYS = ("cg_offset", "h", "feet", "head", "pitch", "bonnet_height")
 """The coefficients of `flight_rows` the body's pose at θ = 0 depends on."""
+_FIRST_LAST = (slice(0, PROFILE_STARTS), slice(-PROFILE_STARTS, None))
+"""The grid's first and last PROFILE_STARTS poses (`_at_the_ends`)."""
 
 
 @dataclass(frozen=True)
@@ -221,19 +223,19 @@ def _pieces(rows: dict, surface: ProfileSurface | None):
 
 def _distances(point, starts, steps, corners):
     """Distance [m] of points (..., 2) to each piece (..., pieces) and corner, and whether
-    each nearest point lies inside its piece (not at an end)."""
-    rel = point[..., None, :] - starts
-    length2 = (steps**2).sum(-1)
-    raw = (rel * steps).sum(-1) / length2
+    each nearest point lies inside its piece (not at an end). (In components: numpy sums
+    over an axis of two slowly.)"""
+    x, y = point[..., None, 0], point[..., None, 1]
+    step_x, step_y = steps[..., 0], steps[..., 1]
+    rel_x, rel_y = x - starts[..., 0], y - starts[..., 1]
+    raw = (rel_x * step_x + rel_y * step_y) / (step_x * step_x + step_y * step_y)
     fraction = np.clip(raw, 0.0, 1.0)
-    gap = rel - fraction[..., None] * steps
-    to_piece = np.hypot(gap[..., 0], gap[..., 1])
-    side = rel[..., 0] * steps[..., 1] - rel[..., 1] * steps[..., 0]  # > 0: the car's side
-    inside = np.where((raw > 0) & (raw < 1), side > 0, False)
+    to_piece = np.hypot(rel_x - fraction * step_x, rel_y - fraction * step_y)
+    side = rel_x * step_y - rel_y * step_x  # > 0: the car's side
+    inside = (raw > 0) & (raw < 1) & (side > 0)
     if corners.shape[-2] == 0:
         return to_piece, inside
-    rel = point[..., None, :] - corners
-    to_corner = np.hypot(rel[..., 0], rel[..., 1])
+    to_corner = np.hypot(x - corners[..., 0], y - corners[..., 1])
     distance = np.concatenate([to_piece, to_corner], -1)
     inside = np.concatenate([inside, np.ones(to_corner.shape, bool)], -1)
     return distance, inside
@@ -777,36 +779,32 @@ def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
     starts = PROFILE_STARTS
     best = np.sort(values, axis=-1)[:, -starts][:, None]
     among = values >= best
-    ends_only = ~among[:, starts:-starts].any(-1)
-    falling = np.all(np.diff(values[:, :starts], axis=-1) <= 0, axis=-1)
-    rising = np.all(np.diff(values[:, -starts:], axis=-1) >= 0, axis=-1)
+    which = ~among[:, starts:-starts].any(-1)
     pose = np.stack([rows[name] for name in _POSE_KEYS], -1)
-    unique, inverse = np.unique(pose, axis=0, return_inverse=True)
-    first = _take(rows, np.unique(inverse.ravel(), return_index=True)[1])
-    s0, _ = _deepest_whole(first, surface, np.zeros(unique.shape[0]))
-    s0 = s0[inverse.ravel()]
-    s1, _ = _deepest_whole(rows, surface, end)
-    step = END_STEP / _travel(rows, end)
-    column = _column(rows)
-    found, theta, along = [], [], []
-    which = ends_only & falling & rising
-    for at, s, inward in ((np.zeros(end.size), s0, step), (end, s1, -step)):
-        value = car_depth(rows, surface, *body_point(rows, at, s))
-        local = _local(rows, surface, at, s, value)
-        here, inside = (
-            _deepest_along(column, theta_[:, None], *local)[1][:, 0] for theta_ in (at, at + inward)
-        )
-        which &= inside <= here
-        found.append(value)
-        theta.append(at)
-        along.append(s)
-    pick = np.argmax(np.stack(found), axis=0)
-    index = np.arange(end.size)
-    depth = np.stack(found)[pick, index]
+    _, first, inverse = np.unique(pose, axis=0, return_index=True, return_inverse=True)
+    s0 = _deepest_whole(_take(rows, first), surface, np.zeros(first.size))[0][inverse.ravel()]
+    s1 = _deepest_whole(rows, surface, end)[0]
+    # each end where the grid starts from it, both ends in one stack of rows
+    checked = [np.nonzero(which & among[:, part].any(-1))[0] for part in _FIRST_LAST]
+    index = np.concatenate(checked)
+    near = _take(rows, index)
+    step = END_STEP / _travel(near, end[index])
+    at = np.concatenate([np.zeros(checked[0].size), end[checked[1]]])
+    s = np.concatenate([s0[checked[0]], s1[checked[1]]])
+    inward = np.where(np.arange(index.size) < checked[0].size, step, -step)
+    local = _local(near, surface, at, s, car_depth(near, surface, *body_point(near, at, s)))
+    depth = _deepest_along(_column(near), np.stack([at, at + inward], -1), *local)[1]
+    which[index[depth[:, 1] > depth[:, 0]]] = False
+    at_ends = np.stack([np.zeros(end.size), end])
+    along = np.stack([s0, s1])
+    found = car_depth(rows, surface, *body_point(rows, at_ends, along))
+    pick = found.argmax(0)
+    column = np.arange(end.size)
+    deepest = found[pick, column]
     return (
-        np.where(depth > TOUCH, depth, 0.0),
-        np.stack(theta)[pick, index],
-        np.stack(along)[pick, index],
+        np.where(deepest > TOUCH, deepest, 0.0),
+        at_ends[pick, column],
+        along[pick, column],
         which,
     )
 

@@ -339,3 +339,87 @@ def test_the_secant_lines_search_finds_the_deepest_of_a_dense_sweep_of_poses(inp
     travel = _travel(flight_rows(collision, np.array([speed])), np.array([result.theta]))[0]
     assert result.body_penetration >= dense - 1e-9
     assert result.body_penetration <= dense + travel * (theta[1] - theta[0]) / 2 + 1e-9
+
+
+@st.composite
+def car_profiles(draw):
+    """A car profile: one bumper point ahead of and below the bonnet leading edge P0, then
+    1 to 6 points rearwards, rising or falling at up to 40° (a random bonnet, windscreen and
+    roof); the model's bonnet angles rule out some (`model_on`)."""
+    from model.profile import CarProfile
+
+    p0 = draw(st.floats(0.5, 1.1))
+    front = (draw(st.floats(-0.2, 0.0)), draw(st.floats(0.1, p0 - 0.05)))
+    steps = draw(st.lists(st.floats(0.1, 1.2), min_size=1, max_size=6))
+    slopes = draw(st.lists(st.floats(-0.3, 0.84), min_size=len(steps), max_size=len(steps)))
+    heights = np.maximum(p0 + np.cumsum(np.multiply(slopes, steps)), 0.05)
+    rear = np.stack([np.cumsum(steps), heights], 1)
+    points = np.concatenate([[front, (0.0, p0)], rear])
+    return CarProfile(points, ("bumper",) + ("bonnet",) * len(steps))
+
+
+def model_on(profile, **inputs) -> ImpactModel:
+    """The model on this profile, the example rejected when the model does not take it."""
+    from hypothesis import assume
+
+    from model.profile import ProfileError
+
+    try:
+        return ImpactModel(profile=profile, **inputs)
+    except ProfileError:
+        assume(False)
+
+
+PROFILE_MODELS = st.builds(
+    dict,
+    pedestrian_height=st.floats(1.0, 2.1),
+    orientation=st.sampled_from(["side", "front"]),
+    braking=st.sampled_from([0.0, 7.85]),
+)
+
+
+@settings(max_examples=12)
+@given(car_profiles(), PROFILE_MODELS, st.lists(st.floats(2.0, 25.0), min_size=2, max_size=2))
+def test_random_profiles_agree_with_the_integrated_flight(profile, inputs, speeds):
+    """The search on a profile (the rows deepest at an end of the flight and the rest) against
+    the brute force on the integrated flight, on random cars, bodies and speeds."""
+    assert_agrees(model_on(profile, **inputs), np.array(speeds))
+
+
+@settings(max_examples=25)
+@given(car_profiles(), PROFILE_MODELS, st.floats(2.0, 25.0))
+def test_a_profiles_search_finds_the_deepest_of_a_dense_sweep_of_poses(profile, inputs, speed):
+    """On a profile, the search over θ against the exact depth along the body (`pose_depth`)
+    at 4,001 poses: never below their deepest where the body is inside, and above it by no
+    more than a body point can move in half their spacing."""
+    model = model_on(profile, impact_speed=speed, **inputs)
+    result = model.solve()
+    if result.status != CONTACT:
+        return
+    collision, surface = model.collision(), model.surface()
+    theta = np.linspace(0.0, result.theta, 4001)
+    dense = max(pose_depth(collision, speed, theta, surface).max(), 0.0)
+    travel = _travel(flight_rows(collision, np.array([speed])), np.array([result.theta]))[0]
+    if dense <= 1e-9:
+        assert result.body_penetration <= travel * (theta[1] - theta[0]) / 2 + 1e-9
+        return
+    assert result.body_penetration >= dense - 1e-9
+    assert result.body_penetration <= dense + travel * (theta[1] - theta[0]) / 2 + 1e-9
+
+
+@pytest.mark.parametrize("car", ["suv", "one_box_van", "saloon_1980s"])
+def test_a_body_that_only_grazes_the_car_agrees_with_the_integrated_flight(car):
+    """Either side of the fastest speed at which the body still enters the car (found by
+    bisection on the curves), where the depth falls to nothing: a grazing body, and one
+    that stays outside."""
+    model = ImpactModel(profile=load_profile(car))
+    speeds = np.linspace(2.0, 25.0, 93)
+    depth = model.curves(speeds).body_penetration
+    last = int(np.nonzero(depth > 0)[0].max())
+    low, high = speeds[last], speeds[min(last + 1, speeds.size - 1)]
+    for _ in range(30):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if model.curves([middle]).body_penetration[0] > 0 else (low, middle)
+    grazing = model.curves([low]).body_penetration[0]
+    assert 0.0 < grazing < 1e-3
+    assert assert_agrees(model, np.array([low, high + 1e-3])) == 1
