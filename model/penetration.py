@@ -165,17 +165,19 @@ def car_depth(rows: dict, surface: ProfileSurface | None, x, y):
         line = px * np.sin(nominal) - py * np.cos(nominal)
         return np.minimum(np.minimum(px, line), ground)
     v = surface.profile.relative_points()
-    start, step = v[:-1], np.diff(v, axis=0)
-    rel_x, rel_y = px[..., None] - start[:, 0], py[..., None] - start[:, 1]
+    start_x, start_y = v[:-1, 0], v[:-1, 1]
+    step_x, step_y = np.diff(v[:, 0]), np.diff(v[:, 1])
+    rel_x, rel_y = px[..., None] - start_x, py[..., None] - start_y
     # inside: below the upper envelope, the highest segment over x (vertical ones aside)
-    covers = (step[:, 0] != 0) & (rel_x * (rel_x - step[:, 0]) <= 0)
+    upright = step_x == 0
     with np.errstate(divide="ignore", invalid="ignore"):
-        top_gap = rel_y - rel_x * step[:, 1] / step[:, 0]
-    inside = np.any(covers & (top_gap < 0), axis=-1) & (ground > 0)
-    fraction = (rel_x * step[:, 0] + rel_y * step[:, 1]) / (step**2).sum(-1)
-    fraction = np.clip(fraction, 0.0, 1.0)
-    distance = np.hypot(rel_x - fraction * step[:, 0], rel_y - fraction * step[:, 1])
-    distance = np.minimum(distance.min(-1), np.abs(ground))
+        slope = np.where(upright, 0.0, step_y / step_x)
+    covers = ~upright & (rel_x * (rel_x - step_x) <= 0)
+    inside = np.any(covers & (rel_y < rel_x * slope), axis=-1) & (ground > 0)
+    fraction = np.clip((rel_x * step_x + rel_y * step_y) / (step_x**2 + step_y**2), 0.0, 1.0)
+    gap_x, gap_y = rel_x - fraction * step_x, rel_y - fraction * step_y
+    distance = np.sqrt((gap_x * gap_x + gap_y * gap_y).min(-1))
+    distance = np.minimum(distance, np.abs(ground))
     for end_x, end_y in (v[0], v[-1]):  # the rays straight down from the two ends
         distance = np.minimum(distance, np.hypot(px - end_x, np.maximum(py - end_y, 0.0)))
     return np.where(inside, distance, -distance)
@@ -773,19 +775,25 @@ def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
     along the body (`_deepest_along`) is no deeper END_STEP inside the flight than at each
     of its ends. Then, as `_refine` takes the depth to be unimodal over the grid cells
     either side of a start, it is largest at an end within END_STEP, over which it changes
-    by at most CERTAIN (END_STEP × the body's travel). The depth at θ = 0 does not depend
-    on the speed: it is found once per body and car.
+    by at most CERTAIN (END_STEP × the body's travel). The depth at θ = 0, needed only
+    where the grid starts from it, does not depend on the speed: it is found once per body
+    and car.
     """
     starts = PROFILE_STARTS
     best = np.sort(values, axis=-1)[:, -starts][:, None]
     among = values >= best
     which = ~among[:, starts:-starts].any(-1)
-    pose = np.stack([rows[name] for name in _POSE_KEYS], -1)
-    _, first, inverse = np.unique(pose, axis=0, return_index=True, return_inverse=True)
-    s0 = _deepest_whole(_take(rows, first), surface, np.zeros(first.size))[0][inverse.ravel()]
-    s1 = _deepest_whole(rows, surface, end)[0]
-    # each end where the grid starts from it, both ends in one stack of rows
+    # each end where the grid starts from it
     checked = [np.nonzero(which & among[:, part].any(-1))[0] for part in _FIRST_LAST]
+    start = _take(rows, checked[0])
+    pose = np.stack([start[name] for name in _POSE_KEYS], -1)
+    _, first, inverse = np.unique(pose, axis=0, return_index=True, return_inverse=True)
+    s0 = np.full(end.size, np.nan)
+    s0[checked[0]] = _deepest_whole(_take(start, first), surface, np.zeros(first.size))[0][
+        inverse.ravel()
+    ]
+    s1 = _deepest_whole(rows, surface, end)[0]
+    # both ends in one stack of rows
     index = np.concatenate(checked)
     near = _take(rows, index)
     step = END_STEP / _travel(near, end[index])
@@ -797,7 +805,9 @@ def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
     which[index[depth[:, 1] > depth[:, 0]]] = False
     at_ends = np.stack([np.zeros(end.size), end])
     along = np.stack([s0, s1])
-    found = car_depth(rows, surface, *body_point(rows, at_ends, along))
+    with np.errstate(invalid="ignore"):
+        found = car_depth(rows, surface, *body_point(rows, at_ends, along))
+    found[0, np.isnan(s0)] = -np.inf  # θ = 0, where the grid does not start from it
     pick = found.argmax(0)
     column = np.arange(end.size)
     deepest = found[pick, column]
