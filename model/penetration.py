@@ -25,12 +25,19 @@ corner of the car (the base of a windscreen), the parabola between a line and th
 
 Over time, on the secant line, `_line_search` finds the deepest pose by a branch and bound
 on cells of θ, every row in lock-step, proven to within CERTAIN. On a profile the depth is
-taken on a grid of TIME_STEPS poses, then refined by a golden-section search in θ about the
-best poses, for the rows whose grid maximum could be inside the car; the refinement uses
-the NEAREST pieces of the boundary to the grid's deepest point and, where the car turns
-back on itself, its nearest REFLEX corners, within the ball about that point in which no
-other piece can be nearer; at the θ found, the deepest point along the body is taken
-against the whole boundary (`_deepest_whole`), and its depth recomputed there.
+taken on a grid of TIME_STEPS poses (`_coarse`), for the rows whose grid maximum could be
+inside the car. On every car tried the body is deepest at an end of the flight: it starts
+touching the car's front at the primary impact and leaves it, then goes ever deeper until
+the head strikes. Where the grid's best poses all lie at the ends, and the exact depth is
+no deeper END_STEP of travel into the flight than at each end, the depth is that at the end
+(`_at_the_ends`, exact along the body against the whole boundary). The other rows are
+refined by a golden-section search in θ about the best poses, which uses the NEAREST pieces
+of the boundary to the grid's deepest point and, where the car turns back on itself, its
+nearest REFLEX corners, within the ball about that point in which no other piece can be
+nearer; at the θ found, the deepest point along the body is taken against the whole
+boundary (`_deepest_whole`), and its depth recomputed there. Both routes take the depth to
+be unimodal over the grid cells either side of a best pose: not proven, but checked against
+the integrated flight and against a dense sweep of poses (tests/model/test_penetration.py).
 """
 
 from __future__ import annotations
@@ -770,39 +777,43 @@ def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
     strikes).
 
     A row is taken when the grid's best PROFILE_STARTS poses (`_coarse`, `values`), those
-    `_refine` would start from, all lie among the first or the last PROFILE_STARTS, over
-    which the grid depth falls from θ = 0 and rises to θ = end, and when the exact depth
-    along the body (`_deepest_along`) is no deeper END_STEP inside the flight than at each
-    of its ends. Then, as `_refine` takes the depth to be unimodal over the grid cells
-    either side of a start, it is largest at an end within END_STEP, over which it changes
-    by at most CERTAIN (END_STEP × the body's travel). The depth at θ = 0, needed only
-    where the grid starts from it, does not depend on the speed: it is found once per body
-    and car.
+    `_refine` would start from, all lie among its first or its last PROFILE_STARTS (none
+    two or more cells in from an end without the one between), and when
+    the exact depth along the body (`_deepest_along`) is no deeper END_STEP of travel into
+    the flight than at each end the grid starts from. With the depth unimodal over the grid
+    cells either side of each of those poses (as `_refine`'s golden-section search takes
+    it), it is then largest at that end, to within CERTAIN: across END_STEP of travel it
+    changes by at most that. The depth at θ = 0, needed only where the grid starts from it,
+    does not depend on the speed: it is found once per body and car.
     """
     starts = PROFILE_STARTS
     best = np.sort(values, axis=-1)[:, -starts][:, None]
     among = values >= best
     which = ~among[:, starts:-starts].any(-1)
+    for span in (among[:, :starts], among[:, : -starts - 1 : -1]):  # from each end inwards
+        # a pose two or more cells in from the end is known about only through the one
+        # between: it must be a best pose too
+        which &= np.all(~span[:, 2:] | span[:, 1:-1], axis=-1)
     # each end where the grid starts from it
     checked = [np.nonzero(which & among[:, part].any(-1))[0] for part in _FIRST_LAST]
-    start = _take(rows, checked[0])
-    pose = np.stack([start[name] for name in _POSE_KEYS], -1)
-    _, first, inverse = np.unique(pose, axis=0, return_index=True, return_inverse=True)
     s0 = np.full(end.size, np.nan)
-    s0[checked[0]] = _deepest_whole(_take(start, first), surface, np.zeros(first.size))[0][
-        inverse.ravel()
-    ]
+    if checked[0].size:
+        start = _take(rows, checked[0])
+        pose = np.stack([start[name] for name in _POSE_KEYS], -1)
+        _, first, inverse = np.unique(pose, axis=0, return_index=True, return_inverse=True)
+        at_zero = _deepest_whole(_take(start, first), surface, np.zeros(first.size))[0]
+        s0[checked[0]] = at_zero[inverse.ravel()]
     s1 = _deepest_whole(rows, surface, end)[0]
-    # both ends in one stack of rows
     index = np.concatenate(checked)
-    near = _take(rows, index)
-    step = END_STEP / _travel(near, end[index])
-    at = np.concatenate([np.zeros(checked[0].size), end[checked[1]]])
-    s = np.concatenate([s0[checked[0]], s1[checked[1]]])
-    inward = np.where(np.arange(index.size) < checked[0].size, step, -step)
-    local = _local(near, surface, at, s, car_depth(near, surface, *body_point(near, at, s)))
-    depth = _deepest_along(_column(near), np.stack([at, at + inward], -1), *local)[1]
-    which[index[depth[:, 1] > depth[:, 0]]] = False
+    if index.size:  # both ends in one stack of rows
+        near = _take(rows, index)
+        step = END_STEP / _travel(near, end[index])
+        at = np.concatenate([np.zeros(checked[0].size), end[checked[1]]])
+        s = np.concatenate([s0[checked[0]], s1[checked[1]]])
+        inward = np.where(np.arange(index.size) < checked[0].size, step, -step)
+        local = _local(near, surface, at, s, car_depth(near, surface, *body_point(near, at, s)))
+        depth = _deepest_along(_column(near), np.stack([at, at + inward], -1), *local)[1]
+        which[index[depth[:, 1] > depth[:, 0]]] = False
     at_ends = np.stack([np.zeros(end.size), end])
     along = np.stack([s0, s1])
     with np.errstate(invalid="ignore"):

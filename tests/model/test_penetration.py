@@ -386,12 +386,20 @@ def test_random_profiles_agree_with_the_integrated_flight(profile, inputs, speed
     assert_agrees(model_on(profile, **inputs), np.array(speeds))
 
 
-@settings(max_examples=25)
-@given(car_profiles(), PROFILE_MODELS, st.floats(2.0, 25.0))
+SHIPPED = ("saloon_1980s", "small_hatchback", "large_saloon", "suv", "one_box_van")
+
+
+@settings(max_examples=40)
+@given(
+    car_profiles() | st.sampled_from(SHIPPED).map(load_profile),
+    PROFILE_MODELS,
+    st.floats(2.0, 25.0),
+)
 def test_a_profiles_search_finds_the_deepest_of_a_dense_sweep_of_poses(profile, inputs, speed):
     """On a profile, the search over θ against the exact depth along the body (`pose_depth`)
     at 4,001 poses: never below their deepest where the body is inside, and above it by no
-    more than a body point can move in half their spacing."""
+    more than a body point can move in half their spacing (on random cars and the shipped
+    ones)."""
     model = model_on(profile, impact_speed=speed, **inputs)
     result = model.solve()
     if result.status != CONTACT:
@@ -419,7 +427,17 @@ def test_a_body_that_only_grazes_the_car_agrees_with_the_integrated_flight(car):
     low, high = speeds[last], speeds[min(last + 1, speeds.size - 1)]
     for _ in range(30):
         middle = 0.5 * (low + high)
-        low, high = (middle, high) if model.curves([middle]).body_penetration[0] > 0 else (low, middle)
+        low, high = (
+            (middle, high) if model.curves([middle]).body_penetration[0] > 0 else (low, middle)
+        )
     grazing = model.curves([low]).body_penetration[0]
     assert 0.0 < grazing < 1e-3
     assert assert_agrees(model, np.array([low, high + 1e-3])) == 1
+
+
+def test_a_body_deepest_only_at_the_head_contact_agrees_with_the_integrated_flight():
+    """Regression (found by hypothesis): a tall pedestrian at 2 m/s on the saloon's profile,
+    whose grid starts only from the head contact, left no rows for the primary impact's own
+    search, which raised IndexError on them."""
+    model = ImpactModel(profile=load_profile("saloon_1980s"), pedestrian_height=2.0)
+    assert assert_agrees(model, np.array([2.0])) == 1
