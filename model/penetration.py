@@ -80,6 +80,9 @@ cell only once they are very narrow, so many that the search would run out of me
 BODY_STEPS = 8
 """Points along the body of the grid on a profile (on the secant line the grid takes the
 deepest point along the body exactly)."""
+CHUNK = 2**17
+"""Numbers per array the profile's grid (`_coarse`) works on at once: arrays of a few MB
+cost twice as much per number as arrays that stay in the processor's caches."""
 BODY_INTERVALS = 16
 """Intervals along the body of the exact search against a profile's whole boundary."""
 END_STEP = CERTAIN
@@ -596,17 +599,21 @@ def _line_search(rows: dict, end):
 
 def _coarse(rows: dict, surface, end):
     """Depth on a profile on the grid of poses (rows, TIME_STEPS), over BODY_STEPS points
-    along the body, with the deepest point's s [m]."""
+    along the body, with the deepest point's s [m]; in parts of about CHUNK numbers per
+    array (rows × poses × points × segments)."""
     theta = end[:, None] * np.linspace(0.0, 1.0, TIME_STEPS)
     fraction = np.linspace(0.0, 1.0, BODY_STEPS)
     body = rows["feet"][:, None] + (rows["head"] - rows["feet"])[:, None] * fraction
-    x, y = body_point(
-        {k: v[:, None, None] for k, v in rows.items()}, theta[..., None], body[:, None]
-    )
-    values = car_depth({k: v[:, None, None] for k, v in rows.items()}, surface, x, y)
-    index = values.argmax(-1)
-    s = np.take_along_axis(body[:, None, :], index[..., None], -1)[..., 0]
-    return theta, s, values.max(-1)
+    s, values = np.empty(theta.shape), np.empty(theta.shape)
+    per_row = TIME_STEPS * BODY_STEPS * len(surface.profile.points)
+    for part in np.array_split(np.arange(end.size), max(1, end.size * per_row // CHUNK)):
+        near = {k: v[part, None, None] for k, v in rows.items()}
+        x, y = body_point(near, theta[part, :, None], body[part, None])
+        depth = car_depth(near, surface, x, y)
+        index = depth.argmax(-1)
+        s[part] = np.take_along_axis(body[part, None, :], index[..., None], -1)[..., 0]
+        values[part] = np.take_along_axis(depth, index[..., None], -1)[..., 0]
+    return theta, s, values
 
 
 def _travel(rows: dict, end):
