@@ -61,8 +61,10 @@ HIP_BAND = 0.08
 BODY_PARTS = ("legs", "hip", "torso")
 """Parts of the body's centreline named in the warning, from the feet up: legs below the
 hip band, hip within it, torso above it (up to the head centre)."""
-TIME_STEPS = 12
-"""Poses of the grid in θ on a profile, from the primary impact to the head contact."""
+TIME_STEPS, REFINE_TIME_STEPS = 12, 24
+"""Poses of the grid in θ on a profile, from the primary impact to the head contact: of the
+grid that finds the rows deepest at an end of the flight, and of the finer one the other
+rows' golden-section search starts from."""
 LINE_POSES = 10
 """Poses of the evenly spaced grid in θ on the secant line."""
 END_POSES, END_RATIO = 4, 0.1
@@ -77,9 +79,9 @@ OPEN_CELLS = 32
 """Most cells of θ one row keeps halving at once on the secant line, those of the highest
 bounds: where the depth is nearly the deepest over a stretch of θ, the bounds drop every
 cell only once they are very narrow, so many that the search would run out of memory."""
-BODY_STEPS = 8
-"""Points along the body of the grid on a profile (on the secant line the grid takes the
-deepest point along the body exactly)."""
+BODY_STEPS, REFINE_BODY_STEPS = 8, 14
+"""Points along the body of the two grids on a profile (on the secant line the grid takes
+the deepest point along the body exactly)."""
 CHUNK = 2**17
 """Numbers per array the profile's grid (`_coarse`) works on at once: arrays of a few MB
 cost twice as much per number as arrays that stay in the processor's caches."""
@@ -597,15 +599,15 @@ def _line_search(rows: dict, end):
     return np.where(inside, best, 0.0), at_theta, at_s
 
 
-def _coarse(rows: dict, surface, end):
-    """Depth on a profile on the grid of poses (rows, TIME_STEPS), over BODY_STEPS points
+def _coarse(rows: dict, surface, end, poses=TIME_STEPS, points=BODY_STEPS):
+    """Depth on a profile on the grid of `poses` poses (rows, poses), over `points` points
     along the body, with the deepest point's s [m]; in parts of about CHUNK numbers per
     array (rows × poses × points × segments)."""
-    theta = end[:, None] * np.linspace(0.0, 1.0, TIME_STEPS)
-    fraction = np.linspace(0.0, 1.0, BODY_STEPS)
+    theta = end[:, None] * np.linspace(0.0, 1.0, poses)
+    fraction = np.linspace(0.0, 1.0, points)
     body = rows["feet"][:, None] + (rows["head"] - rows["feet"])[:, None] * fraction
     s, values = np.empty(theta.shape), np.empty(theta.shape)
-    per_row = TIME_STEPS * BODY_STEPS * len(surface.profile.points)
+    per_row = poses * points * len(surface.profile.points)
     for part in np.array_split(np.arange(end.size), max(1, end.size * per_row // CHUNK)):
         near = {k: v[part, None, None] for k, v in rows.items()}
         x, y = body_point(near, theta[part, :, None], body[part, None])
@@ -734,8 +736,9 @@ def _profile_search(rows: dict, surface: ProfileSurface, end):
     """(depth [m], θ [rad], s [m]) of the deepest point of the body inside the car over θ in
     [0, end] on a profile, per row, for the rows whose grid maximum (`_coarse`) could be
     inside the car: at an end of the flight where `_at_the_ends` finds the body deepest
-    there, else PROFILE_STARTS of the grid's best poses refined by `_refine` (the
-    grid along the body can rank the poses wrongly)."""
+    there, else PROFILE_STARTS of the best poses of a finer grid refined by `_refine` (the
+    grid along the body can rank the poses wrongly, and the coarse one misses a short
+    deepest stretch of the flight, found by the finer one's golden-section search)."""
     grid, grid_s, values = _coarse(rows, surface, end)
     top = values.max(-1)
     # within a grid cell a point of the body moves at most d_θ × travel, and the grid
@@ -754,6 +757,11 @@ def _profile_search(rows: dict, surface: ProfileSurface, end):
     row = row[~at_an_end]
     if row.size == 0:
         return deepest, at_theta, at_s
+    grid, grid_s, values = (np.empty((end.size, REFINE_TIME_STEPS)) for _ in range(3))
+    grid[row], grid_s[row], values[row] = _coarse(
+        _take(rows, row), surface, end[row], REFINE_TIME_STEPS, REFINE_BODY_STEPS
+    )
+    d_theta = end / (REFINE_TIME_STEPS - 1)
     order = np.argsort(-values[row], axis=-1)[:, :PROFILE_STARTS]
     each = np.repeat(row, PROFILE_STARTS)
     found, theta, s = (

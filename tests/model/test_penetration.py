@@ -441,3 +441,17 @@ def test_a_body_deepest_only_at_the_head_contact_agrees_with_the_integrated_flig
     search, which raised IndexError on them."""
     model = ImpactModel(profile=load_profile("saloon_1980s"), pedestrian_height=2.0)
     assert assert_agrees(model, np.array([2.0])) == 1
+
+
+def test_a_short_deepest_stretch_mid_flight_agrees_with_the_integrated_flight():
+    """Regression (found by the dense sweep of poses on random profiles): on a 12.5 cm
+    bonnet a 1 m pedestrian at 2 m/s is deepest for a short stretch a quarter into the
+    flight, between two poses of the coarse grid; the golden-section search started from
+    that grid found 0.109 m of the 0.122 m (it starts from the finer grid now)."""
+    from model.profile import CarProfile
+
+    profile = CarProfile(
+        np.array([[-0.125, 0.125], [0.0, 0.5], [0.125, 0.5]]), ("bumper", "bonnet")
+    )
+    model = ImpactModel(profile=profile, pedestrian_height=1.0, braking=0.0)
+    assert assert_agrees(model, np.array([2.0])) == 1
