@@ -793,7 +793,8 @@ def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
 
     A row is taken when the grid's best PROFILE_STARTS poses (`_coarse`, `values`), those
     `_refine` would start from, all lie among its first or its last PROFILE_STARTS (none
-    two or more cells in from an end without the one between), and when
+    two or more cells in from an end without the one between, and the grid falling away
+    from each end it starts from over those poses), and when
     the exact depth along the body (`_deepest_along`) is no deeper END_STEP of travel into
     the flight than at each end the grid starts from. With the depth unimodal over the grid
     cells either side of each of those poses (as `_refine`'s golden-section search takes
@@ -805,10 +806,12 @@ def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
     best = np.sort(values, axis=-1)[:, -starts][:, None]
     among = values >= best
     which = ~among[:, starts:-starts].any(-1)
-    for span in (among[:, :starts], among[:, : -starts - 1 : -1]):  # from each end inwards
+    for part in (slice(0, starts), slice(-1, -starts - 1, -1)):  # from each end inwards
+        span = among[:, part]
         # a pose two or more cells in from the end is known about only through the one
-        # between: it must be a best pose too
-        which &= np.all(~span[:, 2:] | span[:, 1:-1], axis=-1)
+        # between: it must be a best pose too; and the grid falls away from that end
+        monotone = np.all(np.diff(values[:, part], axis=-1) <= 0, axis=-1)
+        which &= np.all(~span[:, 2:] | span[:, 1:-1], axis=-1) & (monotone | ~span.any(-1))
     # each end where the grid starts from it
     checked = [np.nonzero(which & among[:, part].any(-1))[0] for part in _FIRST_LAST]
     s0 = np.full(end.size, np.nan)

@@ -455,3 +455,18 @@ def test_a_short_deepest_stretch_mid_flight_agrees_with_the_integrated_flight():
     )
     model = ImpactModel(profile=profile, pedestrian_height=1.0, braking=0.0)
     assert assert_agrees(model, np.array([2.0])) == 1
+
+
+def test_a_body_that_goes_deeper_again_after_the_impact_agrees_with_the_integrated_flight():
+    """Regression (found by the dense sweep of poses on random profiles): on a 12.5 cm
+    bonnet behind a long sloping bumper the body starts 0.086 m inside, comes out a little
+    and goes in again to 0.156 m a fifth into the flight; the coarse grid's three best
+    poses all lay by the primary impact, which was taken as deepest (the grid now has to
+    fall away from that end too)."""
+    from model.profile import CarProfile
+
+    profile = CarProfile(
+        np.array([[-0.1875, 0.25], [0.0, 0.5], [0.125, 0.5]]), ("bumper", "bonnet")
+    )
+    model = ImpactModel(profile=profile, pedestrian_height=1.0, braking=0.0)
+    assert assert_agrees(model, np.array([2.0])) == 1
