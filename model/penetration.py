@@ -107,6 +107,15 @@ _POSE_KEYS = ("cg_offset", "h", "feet", "head", "pitch", "bonnet_height")
 """The coefficients of `flight_rows` the body's pose at θ = 0 depends on."""
 _FIRST_LAST = (slice(0, PROFILE_STARTS), slice(-PROFILE_STARTS, None))
 """The grid's first and last PROFILE_STARTS poses (`_at_the_ends`)."""
+_FROM_THE_ENDS = tuple(
+    (
+        slice(first, first + step * PROFILE_STARTS, step),
+        slice(first, first + step * (PROFILE_STARTS + 1), step),
+    )
+    for first, step in ((0, 1), (-1, -1))
+)
+"""The grid's first and last PROFILE_STARTS poses from each end inwards, and the same with
+one more pose (`_at_the_ends`)."""
 
 
 @dataclass(frozen=True)
@@ -794,7 +803,7 @@ def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
     A row is taken when the grid's best PROFILE_STARTS poses (`_coarse`, `values`), those
     `_refine` would start from, all lie among its first or its last PROFILE_STARTS (none
     two or more cells in from an end without the one between, and the grid falling away
-    from each end it starts from over those poses), and when
+    from each end it starts from up to the pose after its furthest best one), and when
     the exact depth along the body (`_deepest_along`) is no deeper END_STEP of travel into
     the flight than at each end the grid starts from. With the depth unimodal over the grid
     cells either side of each of those poses (as `_refine`'s golden-section search takes
@@ -806,12 +815,15 @@ def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
     best = np.sort(values, axis=-1)[:, -starts][:, None]
     among = values >= best
     which = ~among[:, starts:-starts].any(-1)
-    for part in (slice(0, starts), slice(-1, -starts - 1, -1)):  # from each end inwards
+    for part, wider in _FROM_THE_ENDS:
         span = among[:, part]
         # a pose two or more cells in from the end is known about only through the one
-        # between: it must be a best pose too; and the grid falls away from that end
-        monotone = np.all(np.diff(values[:, part], axis=-1) <= 0, axis=-1)
-        which &= np.all(~span[:, 2:] | span[:, 1:-1], axis=-1) & (monotone | ~span.any(-1))
+        # between: it must be a best pose too; and the grid falls away from that end up to
+        # the pose after the furthest best one
+        furthest = np.where(span.any(-1), starts - 1 - np.argmax(span[:, ::-1], -1), -1)
+        falls = np.diff(values[:, wider], axis=-1) <= 0
+        needed = np.arange(starts) <= furthest[:, None]
+        which &= np.all(~span[:, 2:] | span[:, 1:-1], axis=-1) & np.all(falls | ~needed, -1)
     # each end where the grid starts from it
     checked = [np.nonzero(which & among[:, part].any(-1))[0] for part in _FIRST_LAST]
     s0 = np.full(end.size, np.nan)
