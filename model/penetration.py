@@ -25,12 +25,19 @@ corner of the car (the base of a windscreen), the parabola between a line and th
 
 Over time, on the secant line, `_line_search` finds the deepest pose by a branch and bound
 on cells of θ, every row in lock-step, proven to within CERTAIN. On a profile the depth is
-taken on a grid of TIME_STEPS poses, then refined by a golden-section search in θ about the
-best poses, for the rows whose grid maximum could be inside the car; the refinement uses
-the NEAREST pieces of the boundary to the grid's deepest point and, where the car turns
-back on itself, its nearest REFLEX corners, within the ball about that point in which no
-other piece can be nearer; at the θ found, the deepest point along the body is taken
-against the whole boundary (`_deepest_whole`), and its depth recomputed there.
+taken on a grid of TIME_STEPS poses (`_coarse`), for the rows whose grid maximum could be
+inside the car. On every car tried the body is deepest at an end of the flight: it starts
+touching the car's front at the primary impact and leaves it, then goes ever deeper until
+the head strikes. Where the grid's best poses all lie at the ends, and the exact depth is
+no deeper END_STEP of travel into the flight than at each end, the depth is that at the end
+(`_at_the_ends`, exact along the body against the whole boundary). The other rows are
+refined by a golden-section search in θ about the best poses, which uses the NEAREST pieces
+of the boundary to the grid's deepest point and, where the car turns back on itself, its
+nearest REFLEX corners, within the ball about that point in which no other piece can be
+nearer; at the θ found, the deepest point along the body is taken against the whole
+boundary (`_deepest_whole`), and its depth recomputed there. Both routes take the depth to
+be unimodal over the grid cells either side of a best pose: not proven, but checked against
+the integrated flight and against a dense sweep of poses (tests/model/test_penetration.py).
 """
 
 from __future__ import annotations
@@ -54,8 +61,10 @@ HIP_BAND = 0.08
 BODY_PARTS = ("legs", "hip", "torso")
 """Parts of the body's centreline named in the warning, from the feet up: legs below the
 hip band, hip within it, torso above it (up to the head centre)."""
-TIME_STEPS = 24
-"""Poses of the grid in θ on a profile, from the primary impact to the head contact."""
+TIME_STEPS, REFINE_TIME_STEPS = 12, 24
+"""Poses of the grid in θ on a profile, from the primary impact to the head contact: of the
+grid that finds the rows deepest at an end of the flight, and of the finer one the other
+rows' golden-section search starts from."""
 LINE_POSES = 10
 """Poses of the evenly spaced grid in θ on the secant line."""
 END_POSES, END_RATIO = 4, 0.1
@@ -70,11 +79,17 @@ OPEN_CELLS = 32
 """Most cells of θ one row keeps halving at once on the secant line, those of the highest
 bounds: where the depth is nearly the deepest over a stretch of θ, the bounds drop every
 cell only once they are very narrow, so many that the search would run out of memory."""
-BODY_STEPS = 14
-"""Points along the body of the grid on a profile (on the secant line the grid takes the
-deepest point along the body exactly)."""
-BODY_INTERVALS = 32
+BODY_STEPS, REFINE_BODY_STEPS = 8, 14
+"""Points along the body of the two grids on a profile (on the secant line the grid takes
+the deepest point along the body exactly)."""
+CHUNK = 2**17
+"""Numbers per array the profile's grid (`_coarse`) works on at once: arrays of a few MB
+cost twice as much per number as arrays that stay in the processor's caches."""
+BODY_INTERVALS = 16
 """Intervals along the body of the exact search against a profile's whole boundary."""
+END_STEP = CERTAIN
+"""On a profile, the body moves at most this far [m] between each end of the flight and
+the pose `_at_the_ends` compares it with."""
 GOLDEN_STEPS = 30
 """Golden-section steps in θ about the best grid pose on a profile: the bracket shrinks
 by 0.618 each."""
@@ -88,6 +103,19 @@ contact, and rounding puts it a few ulp inside."""
 _FAR = 50.0
 """Length [m] of the pieces standing for the rays and the ground: far beyond any body."""
 _INV_PHI = (math.sqrt(5.0) - 1.0) / 2.0
+_POSE_KEYS = ("cg_offset", "h", "feet", "head", "pitch", "bonnet_height")
+"""The coefficients of `flight_rows` the body's pose at θ = 0 depends on."""
+_FIRST_LAST = (slice(0, PROFILE_STARTS), slice(-PROFILE_STARTS, None))
+"""The grid's first and last PROFILE_STARTS poses (`_at_the_ends`)."""
+_FROM_THE_ENDS = tuple(
+    (
+        slice(first, first + step * PROFILE_STARTS, step),
+        slice(first, first + step * (PROFILE_STARTS + 1), step),
+    )
+    for first, step in ((0, 1), (-1, -1))
+)
+"""The grid's first and last PROFILE_STARTS poses from each end inwards, and the same with
+one more pose (`_at_the_ends`)."""
 
 
 @dataclass(frozen=True)
@@ -158,17 +186,19 @@ def car_depth(rows: dict, surface: ProfileSurface | None, x, y):
         line = px * np.sin(nominal) - py * np.cos(nominal)
         return np.minimum(np.minimum(px, line), ground)
     v = surface.profile.relative_points()
-    start, step = v[:-1], np.diff(v, axis=0)
-    rel_x, rel_y = px[..., None] - start[:, 0], py[..., None] - start[:, 1]
+    start_x, start_y = v[:-1, 0], v[:-1, 1]
+    step_x, step_y = np.diff(v[:, 0]), np.diff(v[:, 1])
+    rel_x, rel_y = px[..., None] - start_x, py[..., None] - start_y
     # inside: below the upper envelope, the highest segment over x (vertical ones aside)
-    covers = (step[:, 0] != 0) & (rel_x * (rel_x - step[:, 0]) <= 0)
+    upright = step_x == 0
     with np.errstate(divide="ignore", invalid="ignore"):
-        top_gap = rel_y - rel_x * step[:, 1] / step[:, 0]
-    inside = np.any(covers & (top_gap < 0), axis=-1) & (ground > 0)
-    fraction = (rel_x * step[:, 0] + rel_y * step[:, 1]) / (step**2).sum(-1)
-    fraction = np.clip(fraction, 0.0, 1.0)
-    distance = np.hypot(rel_x - fraction * step[:, 0], rel_y - fraction * step[:, 1])
-    distance = np.minimum(distance.min(-1), np.abs(ground))
+        slope = np.where(upright, 0.0, step_y / step_x)
+    covers = ~upright & (rel_x * (rel_x - step_x) <= 0)
+    inside = np.any(covers & (rel_y < rel_x * slope), axis=-1) & (ground > 0)
+    fraction = np.clip((rel_x * step_x + rel_y * step_y) / (step_x**2 + step_y**2), 0.0, 1.0)
+    gap_x, gap_y = rel_x - fraction * step_x, rel_y - fraction * step_y
+    distance = np.sqrt((gap_x * gap_x + gap_y * gap_y).min(-1))
+    distance = np.minimum(distance, np.abs(ground))
     for end_x, end_y in (v[0], v[-1]):  # the rays straight down from the two ends
         distance = np.minimum(distance, np.hypot(px - end_x, np.maximum(py - end_y, 0.0)))
     return np.where(inside, distance, -distance)
@@ -216,19 +246,19 @@ def _pieces(rows: dict, surface: ProfileSurface | None):
 
 def _distances(point, starts, steps, corners):
     """Distance [m] of points (..., 2) to each piece (..., pieces) and corner, and whether
-    each nearest point lies inside its piece (not at an end)."""
-    rel = point[..., None, :] - starts
-    length2 = (steps**2).sum(-1)
-    raw = (rel * steps).sum(-1) / length2
+    each nearest point lies inside its piece (not at an end). (In components: numpy sums
+    over an axis of two slowly.)"""
+    x, y = point[..., None, 0], point[..., None, 1]
+    step_x, step_y = steps[..., 0], steps[..., 1]
+    rel_x, rel_y = x - starts[..., 0], y - starts[..., 1]
+    raw = (rel_x * step_x + rel_y * step_y) / (step_x * step_x + step_y * step_y)
     fraction = np.clip(raw, 0.0, 1.0)
-    gap = rel - fraction[..., None] * steps
-    to_piece = np.hypot(gap[..., 0], gap[..., 1])
-    side = rel[..., 0] * steps[..., 1] - rel[..., 1] * steps[..., 0]  # > 0: the car's side
-    inside = np.where((raw > 0) & (raw < 1), side > 0, False)
+    to_piece = np.hypot(rel_x - fraction * step_x, rel_y - fraction * step_y)
+    side = rel_x * step_y - rel_y * step_x  # > 0: the car's side
+    inside = (raw > 0) & (raw < 1) & (side > 0)
     if corners.shape[-2] == 0:
         return to_piece, inside
-    rel = point[..., None, :] - corners
-    to_corner = np.hypot(rel[..., 0], rel[..., 1])
+    to_corner = np.hypot(x - corners[..., 0], y - corners[..., 1])
     distance = np.concatenate([to_piece, to_corner], -1)
     inside = np.concatenate([inside, np.ones(to_corner.shape, bool)], -1)
     return distance, inside
@@ -578,19 +608,23 @@ def _line_search(rows: dict, end):
     return np.where(inside, best, 0.0), at_theta, at_s
 
 
-def _coarse(rows: dict, surface, end):
-    """Depth on a profile on the grid of poses (rows, TIME_STEPS), over BODY_STEPS points
-    along the body, with the deepest point's s [m]."""
-    theta = end[:, None] * np.linspace(0.0, 1.0, TIME_STEPS)
-    fraction = np.linspace(0.0, 1.0, BODY_STEPS)
+def _coarse(rows: dict, surface, end, poses=TIME_STEPS, points=BODY_STEPS):
+    """Depth on a profile on the grid of `poses` poses (rows, poses), over `points` points
+    along the body, with the deepest point's s [m]; in parts of about CHUNK numbers per
+    array (rows × poses × points × segments)."""
+    theta = end[:, None] * np.linspace(0.0, 1.0, poses)
+    fraction = np.linspace(0.0, 1.0, points)
     body = rows["feet"][:, None] + (rows["head"] - rows["feet"])[:, None] * fraction
-    x, y = body_point(
-        {k: v[:, None, None] for k, v in rows.items()}, theta[..., None], body[:, None]
-    )
-    values = car_depth({k: v[:, None, None] for k, v in rows.items()}, surface, x, y)
-    index = values.argmax(-1)
-    s = np.take_along_axis(body[:, None, :], index[..., None], -1)[..., 0]
-    return theta, s, values.max(-1)
+    s, values = np.empty(theta.shape), np.empty(theta.shape)
+    per_row = poses * points * len(surface.profile.points)
+    for part in np.array_split(np.arange(end.size), max(1, end.size * per_row // CHUNK)):
+        near = {k: v[part, None, None] for k, v in rows.items()}
+        x, y = body_point(near, theta[part, :, None], body[part, None])
+        depth = car_depth(near, surface, x, y)
+        index = depth.argmax(-1)
+        s[part] = np.take_along_axis(body[part, None, :], index[..., None], -1)[..., 0]
+        values[part] = np.take_along_axis(depth, index[..., None], -1)[..., 0]
+    return theta, s, values
 
 
 def _travel(rows: dict, end):
@@ -709,9 +743,11 @@ def body_penetration(
 
 def _profile_search(rows: dict, surface: ProfileSurface, end):
     """(depth [m], θ [rad], s [m]) of the deepest point of the body inside the car over θ in
-    [0, end] on a profile, per row: the grid of `_coarse`, then PROFILE_STARTS of its best
-    poses refined by `_refine` (the grid along the body can rank the poses wrongly), for the
-    rows whose grid maximum could be inside the car."""
+    [0, end] on a profile, per row, for the rows whose grid maximum (`_coarse`) could be
+    inside the car: at an end of the flight where `_at_the_ends` finds the body deepest
+    there, else PROFILE_STARTS of the best poses of a finer grid refined by `_refine` (the
+    grid along the body can rank the poses wrongly, and the coarse one misses a short
+    deepest stretch of the flight, found by the finer one's golden-section search)."""
     grid, grid_s, values = _coarse(rows, surface, end)
     top = values.max(-1)
     # within a grid cell a point of the body moves at most d_θ × travel, and the grid
@@ -723,6 +759,18 @@ def _profile_search(rows: dict, surface: ProfileSurface, end):
     row = np.nonzero(top > -slack)[0]
     if row.size == 0:
         return deepest, at_theta, at_s
+    near = _take(rows, row)
+    found, theta, s, at_an_end = _at_the_ends(near, surface, end[row], values[row])
+    taken = row[at_an_end]
+    deepest[taken], at_theta[taken], at_s[taken] = (part[at_an_end] for part in (found, theta, s))
+    row = row[~at_an_end]
+    if row.size == 0:
+        return deepest, at_theta, at_s
+    grid, grid_s, values = (np.empty((end.size, REFINE_TIME_STEPS)) for _ in range(3))
+    grid[row], grid_s[row], values[row] = _coarse(
+        _take(rows, row), surface, end[row], REFINE_TIME_STEPS, REFINE_BODY_STEPS
+    )
+    d_theta = end / (REFINE_TIME_STEPS - 1)
     order = np.argsort(-values[row], axis=-1)[:, :PROFILE_STARTS]
     each = np.repeat(row, PROFILE_STARTS)
     found, theta, s = (
@@ -743,6 +791,73 @@ def _profile_search(rows: dict, surface: ProfileSurface, end):
     deepest[row] = found[index, pick]
     at_theta[row], at_s[row] = theta[index, pick], s[index, pick]
     return deepest, at_theta, at_s
+
+
+def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
+    """(depth [m], θ [rad], s [m], which) of the deepest point of the body at the two ends
+    of the flight, the primary impact θ = 0 and the head contact θ = end, and which rows
+    are taken to be deepest at one of them (the body is, on every car tried: it starts
+    touching the car's front and leaves it, then enters it ever deeper until the head
+    strikes).
+
+    A row is taken when the grid's best PROFILE_STARTS poses (`_coarse`, `values`), those
+    `_refine` would start from, all lie among its first or its last PROFILE_STARTS (none
+    two or more cells in from an end without the one between, and the grid falling away
+    from each end it starts from up to the pose after its furthest best one), and when
+    the exact depth along the body (`_deepest_along`) is no deeper END_STEP of travel into
+    the flight than at each end the grid starts from. With the depth unimodal over the grid
+    cells either side of each of those poses (as `_refine`'s golden-section search takes
+    it), it is then largest at that end, to within CERTAIN: across END_STEP of travel it
+    changes by at most that. The depth at θ = 0, needed only where the grid starts from it,
+    does not depend on the speed: it is found once per body and car.
+    """
+    starts = PROFILE_STARTS
+    best = np.sort(values, axis=-1)[:, -starts][:, None]
+    among = values >= best
+    which = ~among[:, starts:-starts].any(-1)
+    for part, wider in _FROM_THE_ENDS:
+        span = among[:, part]
+        # a pose two or more cells in from the end is known about only through the one
+        # between: it must be a best pose too; and the grid falls away from that end up to
+        # the pose after the furthest best one
+        furthest = np.where(span.any(-1), starts - 1 - np.argmax(span[:, ::-1], -1), -1)
+        falls = np.diff(values[:, wider], axis=-1) <= 0
+        needed = np.arange(starts) <= furthest[:, None]
+        which &= np.all(~span[:, 2:] | span[:, 1:-1], axis=-1) & np.all(falls | ~needed, -1)
+    # each end where the grid starts from it
+    checked = [np.nonzero(which & among[:, part].any(-1))[0] for part in _FIRST_LAST]
+    s0 = np.full(end.size, np.nan)
+    if checked[0].size:
+        start = _take(rows, checked[0])
+        pose = np.stack([start[name] for name in _POSE_KEYS], -1)
+        _, first, inverse = np.unique(pose, axis=0, return_index=True, return_inverse=True)
+        at_zero = _deepest_whole(_take(start, first), surface, np.zeros(first.size))[0]
+        s0[checked[0]] = at_zero[inverse.ravel()]
+    s1 = _deepest_whole(rows, surface, end)[0]
+    index = np.concatenate(checked)
+    if index.size:  # both ends in one stack of rows
+        near = _take(rows, index)
+        step = END_STEP / _travel(near, end[index])
+        at = np.concatenate([np.zeros(checked[0].size), end[checked[1]]])
+        s = np.concatenate([s0[checked[0]], s1[checked[1]]])
+        inward = np.where(np.arange(index.size) < checked[0].size, step, -step)
+        local = _local(near, surface, at, s, car_depth(near, surface, *body_point(near, at, s)))
+        depth = _deepest_along(_column(near), np.stack([at, at + inward], -1), *local)[1]
+        which[index[depth[:, 1] > depth[:, 0]]] = False
+    at_ends = np.stack([np.zeros(end.size), end])
+    along = np.stack([s0, s1])
+    with np.errstate(invalid="ignore"):
+        found = car_depth(rows, surface, *body_point(rows, at_ends, along))
+    found[0, np.isnan(s0)] = -np.inf  # θ = 0, where the grid does not start from it
+    pick = found.argmax(0)
+    column = np.arange(end.size)
+    deepest = found[pick, column]
+    return (
+        np.where(deepest > TOUCH, deepest, 0.0),
+        at_ends[pick, column],
+        along[pick, column],
+        which,
+    )
 
 
 def penetration_steps(c: Collision, speeds, theta_hc, surface=None, chunks: int = 4):

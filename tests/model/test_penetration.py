@@ -339,3 +339,134 @@ def test_the_secant_lines_search_finds_the_deepest_of_a_dense_sweep_of_poses(inp
     travel = _travel(flight_rows(collision, np.array([speed])), np.array([result.theta]))[0]
     assert result.body_penetration >= dense - 1e-9
     assert result.body_penetration <= dense + travel * (theta[1] - theta[0]) / 2 + 1e-9
+
+
+@st.composite
+def car_profiles(draw):
+    """A car profile: one bumper point ahead of and below the bonnet leading edge P0, then
+    1 to 6 points rearwards, rising or falling at up to 40° (a random bonnet, windscreen and
+    roof); the model's bonnet angles rule out some (`model_on`)."""
+    from model.profile import CarProfile
+
+    p0 = draw(st.floats(0.5, 1.1))
+    front = (draw(st.floats(-0.2, 0.0)), draw(st.floats(0.1, p0 - 0.05)))
+    steps = draw(st.lists(st.floats(0.1, 1.2), min_size=1, max_size=6))
+    slopes = draw(st.lists(st.floats(-0.3, 0.84), min_size=len(steps), max_size=len(steps)))
+    heights = np.maximum(p0 + np.cumsum(np.multiply(slopes, steps)), 0.05)
+    rear = np.stack([np.cumsum(steps), heights], 1)
+    points = np.concatenate([[front, (0.0, p0)], rear])
+    return CarProfile(points, ("bumper",) + ("bonnet",) * len(steps))
+
+
+def model_on(profile, **inputs) -> ImpactModel:
+    """The model on this profile, the example rejected when the model does not take it."""
+    from hypothesis import assume
+
+    from model.profile import ProfileError
+
+    try:
+        return ImpactModel(profile=profile, **inputs)
+    except ProfileError:
+        assume(False)
+
+
+PROFILE_MODELS = st.builds(
+    dict,
+    pedestrian_height=st.floats(1.0, 2.1),
+    orientation=st.sampled_from(["side", "front"]),
+    braking=st.sampled_from([0.0, 7.85]),
+)
+
+
+@settings(max_examples=12)
+@given(car_profiles(), PROFILE_MODELS, st.lists(st.floats(2.0, 25.0), min_size=2, max_size=2))
+def test_random_profiles_agree_with_the_integrated_flight(profile, inputs, speeds):
+    """The search on a profile (the rows deepest at an end of the flight and the rest) against
+    the brute force on the integrated flight, on random cars, bodies and speeds."""
+    assert_agrees(model_on(profile, **inputs), np.array(speeds))
+
+
+SHIPPED = ("saloon_1980s", "small_hatchback", "large_saloon", "suv", "one_box_van")
+
+
+@settings(max_examples=40)
+@given(
+    car_profiles() | st.sampled_from(SHIPPED).map(load_profile),
+    PROFILE_MODELS,
+    st.floats(2.0, 25.0),
+)
+def test_a_profiles_search_finds_the_deepest_of_a_dense_sweep_of_poses(profile, inputs, speed):
+    """On a profile, the search over θ against the exact depth along the body (`pose_depth`)
+    at 4,001 poses: never below their deepest where the body is inside, and above it by no
+    more than a body point can move in half their spacing (on random cars and the shipped
+    ones)."""
+    model = model_on(profile, impact_speed=speed, **inputs)
+    result = model.solve()
+    if result.status != CONTACT:
+        return
+    collision, surface = model.collision(), model.surface()
+    theta = np.linspace(0.0, result.theta, 4001)
+    dense = max(pose_depth(collision, speed, theta, surface).max(), 0.0)
+    travel = _travel(flight_rows(collision, np.array([speed])), np.array([result.theta]))[0]
+    if dense <= 1e-9:
+        assert result.body_penetration <= travel * (theta[1] - theta[0]) / 2 + 1e-9
+        return
+    assert result.body_penetration >= dense - 1e-9
+    assert result.body_penetration <= dense + travel * (theta[1] - theta[0]) / 2 + 1e-9
+
+
+@pytest.mark.parametrize("car", ["suv", "one_box_van", "saloon_1980s"])
+def test_a_body_that_only_grazes_the_car_agrees_with_the_integrated_flight(car):
+    """Either side of the fastest speed at which the body still enters the car (found by
+    bisection on the curves), where the depth falls to nothing: a grazing body, and one
+    that stays outside."""
+    model = ImpactModel(profile=load_profile(car))
+    speeds = np.linspace(2.0, 25.0, 93)
+    depth = model.curves(speeds).body_penetration
+    last = int(np.nonzero(depth > 0)[0].max())
+    low, high = speeds[last], speeds[min(last + 1, speeds.size - 1)]
+    for _ in range(30):
+        middle = 0.5 * (low + high)
+        low, high = (
+            (middle, high) if model.curves([middle]).body_penetration[0] > 0 else (low, middle)
+        )
+    grazing = model.curves([low]).body_penetration[0]
+    assert 0.0 < grazing < 1e-3
+    assert assert_agrees(model, np.array([low, high + 1e-3])) == 1
+
+
+def test_a_body_deepest_only_at_the_head_contact_agrees_with_the_integrated_flight():
+    """Regression (found by hypothesis): a tall pedestrian at 2 m/s on the saloon's profile,
+    whose grid starts only from the head contact, left no rows for the primary impact's own
+    search, which raised IndexError on them."""
+    model = ImpactModel(profile=load_profile("saloon_1980s"), pedestrian_height=2.0)
+    assert assert_agrees(model, np.array([2.0])) == 1
+
+
+def test_a_short_deepest_stretch_mid_flight_agrees_with_the_integrated_flight():
+    """Regression (found by the dense sweep of poses on random profiles): on a 12.5 cm
+    bonnet a 1 m pedestrian at 2 m/s is deepest for a short stretch a quarter into the
+    flight, between two poses of the coarse grid; the golden-section search started from
+    that grid found 0.109 m of the 0.122 m (it starts from the finer grid now)."""
+    from model.profile import CarProfile
+
+    profile = CarProfile(
+        np.array([[-0.125, 0.125], [0.0, 0.5], [0.125, 0.5]]), ("bumper", "bonnet")
+    )
+    model = ImpactModel(profile=profile, pedestrian_height=1.0, braking=0.0)
+    assert assert_agrees(model, np.array([2.0])) == 1
+
+
+def test_a_body_that_goes_deeper_again_after_the_impact_agrees_with_the_integrated_flight():
+    """Regression (found by the dense sweep of poses on random profiles): on a 12.5 cm
+    bonnet behind a long sloping bumper the body starts 0.086 m inside, comes out a little
+    and goes in again to 0.156 m a fifth into the flight; the coarse grid's three best
+    poses all lay by the primary impact, which was taken as deepest (the grid now has to
+    fall away from that end too)."""
+    from model.profile import CarProfile
+
+    profile = CarProfile(
+        np.array([[-0.1875, 0.25], [0.0, 0.5], [0.125, 0.5]]), ("bumper", "bonnet")
+    )
+    model = ImpactModel(profile=profile, pedestrian_height=1.0, braking=0.0)
+    assert assert_agrees(model, np.array([2.0])) == 1
