@@ -52,6 +52,12 @@ class ServedSession:
 
         return asyncio.run_coroutine_threadsafe(call(), self.loop).result(10)
 
+    def drain(self, turns: int = 10) -> None:
+        """`turns` round trips through the loop: whatever was handed to it before (and what
+        that hands on, up to `turns` deep) has run when this returns."""
+        for _ in range(turns):
+            asyncio.run_coroutine_threadsafe(asyncio.sleep(0), self.loop).result(10)
+
     def connect(self) -> None:
         self.locked(lambda: self.session.subscribe(self.connection))
 

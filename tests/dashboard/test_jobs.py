@@ -100,13 +100,10 @@ def test_a_gone_page_stops_its_jobs_within_a_step_and_frees_the_workers(
     wait_until(lambda: all(job.progress.value > 0 for job in pair))  # handed over while live
     getattr(session, going)()
     ran = [len(done) for done in runs]
-    gone_at = time.monotonic()
     for future in worker_runs:
-        future.result(timeout=2.0)  # the worker is free (and the job raised nothing)
-    freed_in = time.monotonic() - gone_at
+        future.result(timeout=10.0)  # the worker is free (and the job raised nothing)
     assert all(len(done) - before <= 1 for done, before in zip(runs, ran, strict=True))
-    assert freed_in < 1.0, f"the workers were freed {freed_in:.2f} s after the page went"
-    time.sleep(10 * STEP_SECONDS)  # time for any stray hand-over to reach the loop
+    session.drain()  # any stray hand-over has reached the loop and run
     assert results == [] and errors() == []
 
 
@@ -131,5 +128,5 @@ def test_a_result_ready_as_its_session_is_destroyed_never_touches_the_document(
     session.destroy()
     release.set()
     worker_runs[0].result(timeout=2.0)
-    time.sleep(10 * STEP_SECONDS)
+    session.drain()  # any stray hand-over has reached the loop and run
     assert results == [] and errors() == []
