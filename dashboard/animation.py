@@ -371,20 +371,6 @@ class SideView:
             ),
         )  # fmt: skip
         fig.add_glyph(
-            self.deepest,
-            label_glyph(
-                text_font_size="15px",
-                text_font_style="bold",
-                text_color=INSIDE_CAR,
-                text_align="left",
-                text_baseline="top",
-                x_offset=12,
-                y_offset=10,
-                background_fill_color="white",
-                background_fill_alpha=0.8,
-            ),
-        )
-        fig.add_glyph(
             self.head,
             Circle(
                 x="x", y="y", radius="radius", fill_color="white", line_color=CURRENT, line_width=4
@@ -413,7 +399,7 @@ class SideView:
             ("head centre path", trace),
             ({"field": "text"}, car_note),
             ({"field": "label"}, regions),
-            ("deepest point of the body inside the car", deepest),
+            ({"field": "text"}, deepest),  # the marker's words in the key, over nothing
         ]
         # beside the frame, never over the clock or the figure: at its right, and on a phone
         # or in a narrow side view, where that column would squeeze the frame, under it,
@@ -491,8 +477,9 @@ class SideView:
 
 def inside_car(path: Trajectory, surface: ProfileSurface | None) -> tuple[list[str], dict]:
     """The body's colour in each frame (INSIDE_CAR where it is inside the car) and the
-    deepest point it reaches inside the car before the head contact, labelled with the part
-    of the body and the depth, in display coordinates (none when it stays outside)."""
+    deepest point it reaches inside the car before the head contact, in display coordinates,
+    with the words of its entry in the side view's key: the part of the body and the depth
+    (none when it stays outside)."""
     result, c = path.result, path.collision
     none = {"x": [], "y": [], "text": []}
     if not result.head_contact:
@@ -509,7 +496,7 @@ def inside_car(path: Trajectory, surface: ProfileSurface | None) -> tuple[list[s
     theta = result.omega * deepest.time
     x, y = body_point(rows, theta, deepest.height + rows["feet"])
     part = body_part(deepest.height[0], c.stature)
-    label = f"{part} {deepest.depth[0]:.2f} m inside"
+    label = f"deepest: {part} {deepest.depth[0]:.2f} m inside the car"
     return colours, {"x": x.tolist(), "y": (y + c.bonnet_height).tolist(), "text": [label]}
 
 

@@ -156,6 +156,15 @@ class Page:
             "() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))"
         )
 
+    def settle_motion(self) -> None:
+        """Until the page's CSS transitions (the sidebar's fold, the phone's drawer) have
+        ended and the page is settled after them: settled first, so that a transition just
+        asked for has begun, then none running (shadow roots included) and no Bootstrap
+        collapse under way, then settled again."""
+        self.settle()
+        self.page.wait_for_function(JS_MOTION_ENDED)
+        self.settle()
+
     def source(self, name: str) -> dict:
         """A ColumnDataSource's data as the browser holds it (NaN as None)."""
         return self.page.evaluate(JS_SOURCE, name)
@@ -201,13 +210,20 @@ class Page:
         return group.locator(".noUi-handle").first
 
     def press(self, label: str, key: str) -> None:
+        """`key` on the slider's handle, once it is on the page: a key pressed on a handle
+        still hidden (a folded sidebar the server has not yet unfolded) goes nowhere."""
         handle = self.slider_handle(label)
+        handle.wait_for(state="visible")
         handle.focus()
         handle.press(key)
 
     def readout(self) -> str:
         return self.page.locator(".readout").first.inner_text()
 
+
+JS_MOTION_ENDED = """() => !document.querySelector('.collapsing') && document.getAnimations()
+    .every((motion) => !(motion instanceof CSSTransition) || motion.playState !== 'running')"""
+"""No CSS transition running on the page and no Bootstrap collapse (the sidebar) under way."""
 
 JS_INSTALL = """
 () => {

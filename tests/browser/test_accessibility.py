@@ -178,7 +178,8 @@ def test_the_animation_never_plays_by_itself_under_reduced_motion(browser, serve
         page = Page(context.new_page(), server).open("?present=true")
         assert page.page.evaluate("() => matchMedia('(prefers-reduced-motion: reduce)').matches")
         page.page.get_by_role("button", name="Presenting").click()  # back to the desk look
-        page.settle()
+        page.slider_handle("Impact speed (m/s)").wait_for(state="visible")  # the sidebar back
+        page.settle_motion()
         before = page.source("frames")["head_x"]
         page.press("Impact speed (m/s)", "ArrowRight")  # new frames from the server
         page.wait_for_change("frames", "head_x", before, timeout=120_000)

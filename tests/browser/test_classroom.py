@@ -71,7 +71,7 @@ def test_space_toggles_play_and_pause_unless_a_field_has_focus(dashboard):
     # a focused slider takes the key itself: no playback
     page.slider_handle("Car mass (kg)").focus()
     page.page.keyboard.press("Space")
-    page.page.wait_for_timeout(300)
+    page.settle()  # playback would have started on the key itself, in the browser
     assert page.page.evaluate(JS_STATE)["playing"] is False
     assert page.page.evaluate("() => window.scrollY") == 0, "Space does not scroll the page"
     assert page.console_errors == []

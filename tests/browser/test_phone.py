@@ -106,7 +106,7 @@ def test_one_column_without_sideways_scroll_the_plots_and_play_inside_the_window
     page.page.wait_for_function(
         "() => document.getElementById('sidebar').classList.contains('show')"
     )
-    page.page.wait_for_timeout(600)  # the drawer's opening transition
+    page.settle_motion()  # the drawer's opening transition
     drawer = page.page.locator("#sidebar").bounding_box()
     assert drawer["x"] >= 0 and drawer["x"] + drawer["width"] <= width + 0.5
     assert page.page.evaluate("() => document.documentElement.scrollWidth") <= width
@@ -138,7 +138,7 @@ def test_the_figures_descriptions_follow_a_touch_drag_of_a_slider(phone):
     page.page.locator("#sidebar-toggle").tap()
     handle = page.slider_handle("Impact speed")
     handle.wait_for()
-    page.page.wait_for_timeout(600)  # the drawer's opening transition
+    page.settle_motion()  # the drawer's opening transition
     start = centre(handle.bounding_box())
     track = page.page.locator(".bk-input-group", has_text="Impact speed").first
     track_box = track.locator(".noUi-base").first.bounding_box()

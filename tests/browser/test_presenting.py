@@ -82,7 +82,7 @@ def open_at(browser, server, size: tuple[int, int], query: str = ""):
 
     context = browser.new_context(viewport={"width": size[0], "height": size[1]})
     page = Page(context.new_page(), server).open(query)
-    page.page.wait_for_timeout(700)  # the sidebar's fold and the layout settle
+    page.settle_motion()  # the sidebar's fold and the layout
     return context, page
 
 
@@ -90,7 +90,7 @@ def shared_at(shared_page, size: tuple[int, int], query: str = ""):
     """open_at's page for the tests that only read it, opened once per module
     (conftest.py's shared_page)."""
     page = shared_page(query, size)
-    page.page.wait_for_timeout(700)  # the sidebar's fold and the layout settle
+    page.settle_motion()  # the sidebar's fold and the layout
     return page
 
 
@@ -157,12 +157,12 @@ def test_the_header_toggle_folds_the_sidebar_and_one_click_brings_it_back(dashbo
     assert page.page.evaluate(JS_BOXES)["sidebar"] > 300
     page.page.get_by_role("button", name="Presenting").click()
     page.page.wait_for_function("() => location.search.includes('present=true')")
-    page.page.wait_for_timeout(700)
+    page.settle_motion()
     assert page.page.evaluate(JS_BOXES)["sidebar"] == 0
     tick = page.page.evaluate(JS_FIGURE_FONTS)["tick"]
     assert min(tick) == look_for(True, 0).tick
     page.page.locator("#sidebar-toggle").click()
-    page.page.wait_for_timeout(700)
+    page.settle_motion()
     assert page.page.evaluate(JS_BOXES)["sidebar"] > 300
     page.page.get_by_role("button", name="A+").click()
     page.page.wait_for_function("() => location.search.includes('text=1')")

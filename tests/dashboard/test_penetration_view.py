@@ -25,6 +25,12 @@ def test_the_side_view_marks_the_body_inside_the_car(board):
     (x,), (y,) = view.deepest.data["x"], view.deepest.data["y"]
     (text,) = view.deepest.data["text"]
     assert f"{result.body_penetration:.2f} m" in text
+    # its words are in the side view's two keys, not drawn in the scene over the car
+    for legend in (view.legend, view.phone_legend):
+        (item,) = [item for item in legend.items if item.renderers[0].data_source is view.deepest]
+        assert item.label.field == "text"
+    drawn = [r for r in view.figure.renderers if r.data_source is view.deepest]
+    assert [type(r.glyph).__name__ for r in drawn] == ["Scatter"], "a marker, no words"
     # the marked point is that deep inside the car (display y is above the ground)
     collision = board.model.collision()
     rows = flight_rows(collision, np.array([3.0]))

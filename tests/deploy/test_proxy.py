@@ -17,6 +17,7 @@ import urllib.request
 from pathlib import Path
 
 import pytest
+from playwright.sync_api import expect
 
 from benchmarks.classroom import Deployment
 
@@ -85,7 +86,10 @@ def test_page_and_its_websocket_reach_the_process_that_holds_its_session(launche
     assert websocket_upstream == page_upstream
     (other,) = {f"127.0.0.1:{BACKEND_PORT + i}" for i in range(PROCS)} - {page_upstream}
     os.kill(launcher.backend_pid(other), signal.SIGKILL)
-    page.wait_for_timeout(2000)
+    readout = page.locator(".readout table").first
+    before = readout.inner_text()
+    page.locator(".noUi-handle").first.press("ArrowRight")  # the impact speed, one step
+    expect(readout).not_to_have_text(before, timeout=30_000)  # answered: still connected
     assert page.locator(BANNER).count() == 0, "the page lost a connection it did not hold"
     os.kill(launcher.backend_pid(page_upstream), signal.SIGKILL)
     page.locator(BANNER).wait_for(timeout=10_000)
