@@ -29,7 +29,7 @@ from bokeh.plotting import figure
 
 from model import ImpactCurves, ImpactModel, ImpactResult
 from model.penetration import WARNING_DEPTH
-from model.solution import CAR_STOPPED, CONTACT, NO_CONTACT, OUTSIDE_MODEL
+from model.solution import CAR_STOPPED, CONTACT, NO_CONTACT, ON_GROUND, OUTSIDE_MODEL
 from model.uncertainty import Bands
 
 from .describe import curve_description, figure_labels
@@ -220,6 +220,7 @@ NO_CONTACT_NOTE = "No head contact for these inputs"
 EMPTY_NOTES = {
     NO_CONTACT: NO_CONTACT_NOTE,
     CAR_STOPPED: "The car stops before the head reaches it",
+    ON_GROUND: "The head reaches the ground before the car",
     OUTSIDE_MODEL: "Outside the model for these inputs",
 }
 """Why a plot is empty, in short, when every speed has that status."""

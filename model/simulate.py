@@ -74,7 +74,10 @@ class Flight:
 
     time [s], theta [rad], head_x (= C_h), head_y: head centre in the car frame [m];
     rearward, downward: head velocity relative to the car at contact [m/s];
-    car_stopped: the car had stopped before the contact (or before the end of the search).
+    car_stopped: the car had stopped before the contact (or before the end of the search);
+    stop_time: when the braked car stops [s] (inf unbraked); ground_time: when the head
+    (its centre, or its surface with a profile's surface contact) first comes down to the
+    ground, before the contact or the end of the search [s], NaN if it does not.
     """
 
     contact: bool
@@ -85,6 +88,8 @@ class Flight:
     rearward: float
     downward: float
     car_stopped: bool
+    stop_time: float = math.inf
+    ground_time: float = math.nan
 
 
 def profile_gap(points, x: float, y: float, radius: float) -> float:
@@ -143,6 +148,13 @@ def simulate_flight(
             return profile_gap(points, x * cos + y_head * sin, y_head * cos - x * sin, radius)
 
     above_line.terminal, above_line.direction = True, -1
+    ground_radius = 0.0 if surface is None else float(surface.radius(c))
+
+    def above_ground(t, y):
+        return head(t, y)[1] + c.bonnet_height - ground_radius
+
+    above_ground.terminal, above_ground.direction = False, -1
+    ground_times = []
     end = max_angle / omega
     state = [
         -c.cg_offset,
@@ -161,10 +173,11 @@ def simulate_flight(
             method="DOP853",
             rtol=1e-12,
             atol=1e-13,
-            events=above_line,
+            events=(above_line, above_ground),
             max_step=(end / 2000),
             dense_output=False,
         )
+        ground_times += run.t_events[1].tolist()
         if run.t_events[0].size:
             t, y = run.t_events[0][0], run.y_events[0][0]
             phi = omega * t
@@ -178,10 +191,18 @@ def simulate_flight(
                 rearward=y[2] + d_c * omega * np.cos(phi),
                 downward=-(y[3] - d_c * omega * np.sin(phi)),
                 car_stopped=t >= stop_time,
+                stop_time=float(stop_time),
+                ground_time=min(ground_times, default=math.nan),
             )
         state = run.y[:, -1]
-    nan = float("nan")
-    return Flight(False, nan, nan, nan, nan, nan, nan, car_stopped=end >= stop_time)
+    nan = math.nan
+    return Flight(
+        False,
+        *(nan,) * 6,
+        car_stopped=end >= stop_time,
+        stop_time=float(stop_time),
+        ground_time=min(ground_times, default=nan),
+    )
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ import numpy as np
 from . import equations as eq
 from .collision import MAX_LINE_ANGLE, Collision
 from .contact import MAX_ANGLE, first_contact_angle
+from .ground import head_ground_angle
 from .penetration import WARNING_DEPTH, Penetration, body_part, body_penetration
 from .profile import NO_REGION, SECANT_REGION
 from .profile_contact import ProfileSurface
@@ -107,9 +108,12 @@ class Status(enum.StrEnum):
     IN_FRONT = "head_in_front"
     """The head comes down in front of the car (ahead of the bonnet edge on the secant line,
     onto the front face below a profile's front end)."""
+    ON_GROUND = "head_on_ground"
+    """The head comes down to the ground before it reaches the car (and before the car
+    stops)."""
 
 
-CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL, IN_FRONT = STATUSES = tuple(Status)
+CONTACT, NO_CONTACT, CAR_STOPPED, OUTSIDE_MODEL, IN_FRONT, ON_GROUND = STATUSES = tuple(Status)
 """The statuses, in the order of `Status`."""
 _STATUS_NAMES = np.array(STATUSES, dtype="U16")
 
@@ -181,12 +185,8 @@ def _evaluate(c: Collision, speeds, first_contact, surface, names):
         theta, starts_inside = surface.first_contact(c, speeds)
         t_hc = theta / omega  # θ = ωt; on the secant line this is eq 5
     code = np.isnan(theta).astype(np.intp)  # index into STATUSES: contact or no contact
-    if np.any(c.braking > 0):
-        with np.errstate(over="ignore", divide="ignore"):  # no braking never stops the car
-            stop_time = eq.car_speed_after_impact(speeds, V_ph, *c.masses) / c.braking
-        # no contact within one revolution is only known if the car still brakes by then
-        stop_by = np.where(code == 0, t_hc, MAX_ANGLE / omega)
-        code[stop_by >= stop_time] = STATUSES.index(CAR_STOPPED)
+    horizon = np.where(code == 0, t_hc, MAX_ANGLE / omega)  # [s]: contact, or the search's end
+    _first_event(c, speeds, omega, V_ph, horizon, surface, code)
     C_h = eq.head_contact_distance(theta, t_hc, h, b_w, d_c, c.braking)
     in_front = C_h < 0 if surface is None else surface.in_front(c, theta, speeds)
     code[(code == 0) & in_front] = STATUSES.index(IN_FRONT)
@@ -219,6 +219,21 @@ def _evaluate(c: Collision, speeds, first_contact, surface, names):
     }
     out["body_penetration"] = np.full(speeds.shape, np.nan)  # filled in by evaluate()
     return {name: out[name] for name in (*names, "region")}, _STATUS_NAMES[code]
+
+
+def _first_event(c: Collision, speeds, omega, V_ph, horizon, surface, code) -> None:
+    """Set `code` (index into STATUSES) where an event comes before the head contact (or, without
+    one, before the end of the search at `horizon` [s]): the braked car stopping (the
+    closed form assumes it still braking) or the head reaching the ground (the model has no
+    ground), whichever is first."""
+    with np.errstate(over="ignore", divide="ignore"):  # no braking never stops the car
+        stop_time = eq.car_speed_after_impact(speeds, V_ph, *c.masses) / c.braking
+    radius = 0.0 if surface is None else surface.radius(c)
+    ground_time = np.nan_to_num(head_ground_angle(c, omega, radius) / omega, nan=np.inf)
+    first = np.minimum(stop_time, ground_time)
+    early = first <= horizon
+    code[early & (stop_time <= ground_time)] = STATUSES.index(CAR_STOPPED)
+    code[early & (ground_time < stop_time)] = STATUSES.index(ON_GROUND)
 
 
 def _speed_span(speeds: np.ndarray, mask: np.ndarray) -> str:
@@ -312,6 +327,13 @@ def explain(
         sentences.append(
             f"The car stops before the head reaches it {_speed_span(speeds, stopped)}: outside "
             "this model, which assumes the car is still braking at head contact."
+        )
+    on_ground = status == ON_GROUND
+    if on_ground.any():
+        sentences.append(
+            f"The head comes down to the ground before it reaches the car "
+            f"{_speed_span(speeds, on_ground)}: the body falls off the front of the car, a "
+            "contact this model, which has no ground, does not describe."
         )
     in_front = status == IN_FRONT
     if in_front.any():

@@ -12,7 +12,7 @@ from dashboard.plots import INSIDE_LABEL, KEYS, LEGEND_PLOT, NO_CONTACT_NOTE, em
 from dashboard.units import MS_PER_S
 from model import ImpactModel
 from model.profile_io import shipped_profiles
-from model.solution import CAR_STOPPED, NO_CONTACT, OUTSIDE_MODEL
+from model.solution import CAR_STOPPED, NO_CONTACT, ON_GROUND, OUTSIDE_MODEL
 
 OUTSIDE = [{"pedestrian_height": 0.9}, {"bonnet_height": 1.6}]
 """Settings with the bonnet edge above the pedestrian's c.g. (h <= 0): no speed has contact."""
@@ -103,6 +103,7 @@ def test_short_notes_name_the_status_every_speed_shares():
     assert empty_note(curves(OUTSIDE_MODEL, h=-0.1)).startswith("Bonnet edge above the c.g.")
     assert empty_note(curves(CAR_STOPPED, CAR_STOPPED)).startswith("The car stops")
     assert empty_note(curves(NO_CONTACT, CAR_STOPPED)) == NO_CONTACT_NOTE
+    assert empty_note(curves(ON_GROUND, ON_GROUND)).startswith("The head reaches the ground")
     assert empty_note(curves("a_status_added_later")) == NO_CONTACT_NOTE
 
 

@@ -20,6 +20,7 @@ from model.penetration import (
     _pieces,
     _travel,
     body_part,
+    body_penetration,
     body_point,
     car_depth,
     flight_rows,
@@ -27,7 +28,7 @@ from model.penetration import (
 )
 from model.presets import car_presets, preset_inputs, preset_profile
 from model.profile_io import load_profile
-from model.simulate import flight_penetration
+from model.simulate import flight_penetration, simulate_flight
 from model.solution import CONTACT, with_penetration
 
 AGREEMENT = 1e-6
@@ -53,6 +54,18 @@ def assert_agrees(model: ImpactModel, speeds) -> int:
         assert abs(brute.depth - depth) <= AGREEMENT, (speed, depth, brute.depth)
         inside += depth > 0
     return inside
+
+
+def agrees_up_to_the_flights_contact(model: ImpactModel, speed: float) -> float:
+    """body_penetration up to the integrated flight's head contact, whatever the speed's
+    status, against the brute force; returns the depth [m]."""
+    collision, surface = model.collision(), model.surface()
+    flight = simulate_flight(collision, speed, surface=surface)
+    theta = np.array([flight.theta])
+    depth = body_penetration(collision, np.array([speed]), theta, surface).depth[0]
+    brute = flight_penetration(collision, speed, surface)
+    assert abs(depth - brute.depth) <= AGREEMENT, (depth, brute.depth)
+    return depth
 
 
 FAST_CASES = list(itertools.product((False, True), ("side", "front"), (0.0, 7.85)))
@@ -447,14 +460,18 @@ def test_a_short_deepest_stretch_mid_flight_agrees_with_the_integrated_flight():
     """Regression (found by the dense sweep of poses on random profiles): on a 12.5 cm
     bonnet a 1 m pedestrian at 2 m/s is deepest for a short stretch a quarter into the
     flight, between two poses of the coarse grid; the golden-section search started from
-    that grid found 0.109 m of the 0.122 m (it starts from the finer grid now)."""
+    that grid found 0.109 m of the 0.122 m (it starts from the finer grid now). The head
+    reaches the ground (0.43 s) before the profile's rear end (1.45 s, 10 m below the
+    ground), so the speed's status is head_on_ground: the search is checked up to that
+    contact directly."""
     from model.profile import CarProfile
 
     profile = CarProfile(
         np.array([[-0.125, 0.125], [0.0, 0.5], [0.125, 0.5]]), ("bumper", "bonnet")
     )
     model = ImpactModel(profile=profile, pedestrian_height=1.0, braking=0.0)
-    assert assert_agrees(model, np.array([2.0])) == 1
+    assert model.solve(2.0).status == "head_on_ground"
+    assert agrees_up_to_the_flights_contact(model, 2.0) > 0.1
 
 
 def test_a_body_that_goes_deeper_again_after_the_impact_agrees_with_the_integrated_flight():
@@ -462,11 +479,13 @@ def test_a_body_that_goes_deeper_again_after_the_impact_agrees_with_the_integrat
     bonnet behind a long sloping bumper the body starts 0.086 m inside, comes out a little
     and goes in again to 0.156 m a fifth into the flight; the coarse grid's three best
     poses all lay by the primary impact, which was taken as deepest (the grid now has to
-    fall away from that end too)."""
+    fall away from that end too). The head reaches the ground before the car, so the
+    speed's status is head_on_ground: the search is checked up to the flight's contact."""
     from model.profile import CarProfile
 
     profile = CarProfile(
         np.array([[-0.1875, 0.25], [0.0, 0.5], [0.125, 0.5]]), ("bumper", "bonnet")
     )
     model = ImpactModel(profile=profile, pedestrian_height=1.0, braking=0.0)
-    assert assert_agrees(model, np.array([2.0])) == 1
+    assert model.solve(2.0).status == "head_on_ground"
+    assert agrees_up_to_the_flights_contact(model, 2.0) > 0.1

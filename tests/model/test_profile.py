@@ -108,9 +108,12 @@ def test_a_head_coming_down_just_ahead_of_the_bumper_lands_on_it():
     flight = simulate_flight(c, 0.5, surface=surface)
     assert flight.contact and flight.theta == pytest.approx(result.theta, rel=1e-8)
     assert flight.head_x == pytest.approx(result.C_h, rel=1e-7)
-    # the head centre alone has nothing to land on: it comes down in front of the car
+    # the head centre alone has nothing to land on: it comes down in front of the car, to
+    # the ground first
     centre = ImpactModel(**{**inputs, "contact": "centre"})
-    assert centre.solve().status == "head_in_front"
+    assert centre.solve().status == "head_on_ground"
+    flight = simulate_flight(centre.collision(), 0.5, surface=centre.surface())
+    assert flight.ground_time < flight.time
     flight = simulate_flight(centre.collision(), 0.5, surface=centre.surface())
     assert flight.contact and flight.head_x < face + 1e-6
 
@@ -253,8 +256,8 @@ def test_the_secant_profile_route_agrees_with_the_closed_form(
     contact agree over a grid, the head coming down in front of the bonnet edge included.
     They may differ only where the head crosses the line's extension ahead of the car and
     then reaches the car's front only after the braked car has stopped, or never: the closed
-    form says head_in_front, the profile route car_stopped or no_contact, both without
-    outputs."""
+    form says head_in_front, the profile route car_stopped, no_contact or head_on_ground
+    (the head passes the car's front face down to the ground), all without outputs."""
     inputs = {"pedestrian_height": height, "braking": braking}
     closed = ImpactModel(bonnet_height=bonnet_height, bonnet_angle=angle, **inputs)
     line = CarProfile.from_secant(bonnet_height, angle, length=4.0)
@@ -262,7 +265,11 @@ def test_the_secant_profile_route_agrees_with_the_closed_form(
     a, b = closed.curves(GRID_SPEEDS), numeric.curves(GRID_SPEEDS)
     differ = a.status != b.status
     pairs = set(zip(a.status[differ], b.status[differ], strict=True))
-    assert pairs <= {("head_in_front", "car_stopped"), ("head_in_front", "no_contact")}
+    assert pairs <= {
+        ("head_in_front", "car_stopped"),
+        ("head_in_front", "no_contact"),
+        ("head_in_front", "head_on_ground"),
+    }
     for name in PER_SPEED:
         x, y = getattr(a, name), getattr(b, name)
         assert np.array_equal(np.isnan(x), np.isnan(y)), name

@@ -116,10 +116,9 @@ def test_first_contact_matches_the_integrated_flight(inputs):
         assert np.isclose(result.theta, flight.theta, rtol=1e-7)
         assert np.isclose(result.C_h, flight.head_x, rtol=1e-6, atol=1e-9)
     elif result.status == "car_stopped":
-        # the flight meets the car no sooner than it stops, or only with the head below the
-        # ground (it reaches the ground first: no strike on the car either; found by
-        # hypothesis on the 1980s saloon, side impact, braking 3 m/s², 2.6 m/s)
-        assert flight.car_stopped or flight.head_y < 0
+        assert flight.car_stopped, "the flight meets the car no sooner than it stops"
+    elif result.status == "head_on_ground":  # before the car stops and before any contact
+        assert flight.ground_time < flight.stop_time
     else:
         assert not flight.contact
 
