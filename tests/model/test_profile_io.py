@@ -119,6 +119,8 @@ CORPUS_REFUSED = {
     "utf16.csv": "not text",
     "lone_quote.csv": "data row 2 has 1 column:",
     "bumper_only.csv": "no bonnet leading edge",
+    "folded_back.csv": r"folds back or overhangs at point 3 \(0\.5, 0\.5 m\)",
+    "overhanging.csv": r"folds back or overhangs at point 4 \(1\.6, 1\.45 m\)",
 }
 """Corpus files the loader must refuse, and what its line says; the others must load."""
 
