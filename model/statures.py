@@ -32,15 +32,22 @@ STATURES = (
 Hybrid III dummy family that defines them (NHTSA's Hybrid III data sheets for the child,
 the small female and the mid-size male; Mertz, Irwin and Melvin 1989 for the large male),
 converted from inches and pounds (docs/drivers.md, "The statures table")."""
+MEASURED_T_HC = (0.135, 0.141)
+"""Head contact times [s] of the full-scale tests MODEL_NOTE cites."""
+MEASURED_WAD = 2.2
+"""Wrap-around distance [m] of the full-scale tests MODEL_NOTE cites."""
+COMPARED_STATURE = "50th percentile male"
+"""The stature whose figures `compared_with_tests` sets beside the tests'."""
 MODEL_NOTE = (
     "These are the single-segment rigid-body model's figures, not a human-body model's. "
     "Full-scale tests with post-mortem human subjects struck at 40 km/h by a generic saloon "
-    "front report head contact about 135-141 ms after the first (leg) contact and a WAD of "
-    "about 2.2 m (IRCOBI 2015, paper IRC-15-49, as summarised): this model's head strike "
-    "comes later and nearer the car's front, because it gives the primary impact no time and "
-    "does not wrap the legs around the front."
+    f"front report head contact about {1000 * MEASURED_T_HC[0]:.0f}-"
+    f"{1000 * MEASURED_T_HC[1]:.0f} ms after the first (leg) contact and a WAD of about "
+    f"{MEASURED_WAD:g} m (IRCOBI 2015, paper IRC-15-49, as summarised): on a saloon front "
+    "this model's head strike comes later and nearer the car's front, because it gives the "
+    "primary impact no time and does not wrap the legs around the front."
 )
-"""The plain statement every statures output carries."""
+"""The plain statement every statures output carries (with `compared_with_tests`)."""
 ROW_OUTPUTS = ("t_hc", "wrap_distance", "C_h", "V_t", "theta_deg")
 """The numeric outputs of each row, besides the stature's height and mass."""
 
@@ -78,6 +85,29 @@ class StaturesTable:
             "warnings": self.warnings,
             "note": self.note,
         }
+
+
+def compared_with_tests(rows: list[dict]) -> str:
+    """How far the COMPARED_STATURE's figures in `rows` lie from the full-scale tests'
+    (MEASURED_T_HC, MEASURED_WAD), in one sentence; "" without its head contact."""
+    row = next(row for row in rows if row["stature"] == COMPARED_STATURE)
+    if not row["head_contact"]:
+        return ""
+    t_hc, wrap = row["t_hc"], row["wrap_distance"]
+    low, high = (1000 * (t_hc - measured) for measured in MEASURED_T_HC)
+    if low > 0 and high > 0:
+        timing = f"{high:.0f}-{low:.0f} ms later"
+    elif low < 0 and high < 0:
+        timing = f"{-low:.0f}-{-high:.0f} ms earlier"
+    else:
+        timing = "within the tests' times"
+    reach = MEASURED_WAD - wrap
+    distance = f"{abs(reach):.2f} m {'shorter' if reach > 0 else 'longer'}"
+    return (
+        f" For the {COMPARED_STATURE} here the model gives head contact at "
+        f"{1000 * t_hc:.0f} ms and a WAD of {wrap:.2f} m: {timing} and {distance} than "
+        "the tests'."
+    )
 
 
 def line_fit(x, y) -> StatureFit:
@@ -125,4 +155,10 @@ def statures_table(inputs: dict, impact_speed: float = PROTOCOL_SPEED) -> Statur
     fit = line_fit([r["wrap_distance"] for r in contact], [r["t_hc"] for r in contact])
     if len(contact) < 2:
         warnings.append("Fewer than two statures have head contact: no line is fitted.")
-    return StaturesTable(impact_speed=float(impact_speed), rows=rows, fit=fit, warnings=warnings)
+    return StaturesTable(
+        impact_speed=float(impact_speed),
+        rows=rows,
+        fit=fit,
+        warnings=warnings,
+        note=MODEL_NOTE + compared_with_tests(rows),
+    )

@@ -113,3 +113,19 @@ def test_the_note_holds_on_the_saloons_the_model_strikes_later_and_nearer(car):
     inputs = ImpactModel(profile=car and load_profile(car)).inputs()
     male = statures_table(inputs).rows[2]
     assert male["t_hc"] > 0.141 and male["wrap_distance"] < 2.2
+
+
+def test_the_note_says_how_far_the_figures_lie_from_the_tests():
+    """The note gives the 50th percentile male's own figures (solved here one at a time,
+    not through the table's batch) and their distance from the tests' 135-141 ms and
+    2.2 m; without his head contact it says nothing more than MODEL_NOTE."""
+    from model.statures import MODEL_NOTE, PROTOCOL_SPEED
+
+    male = ImpactModel(pedestrian_height=1.753, pedestrian_mass=78.2).solve(PROTOCOL_SPEED)
+    note = statures_table(ImpactModel().inputs()).note
+    later = f"{1000 * (male.t_hc - 0.141):.0f}-{1000 * (male.t_hc - 0.135):.0f} ms later"
+    assert note.startswith(MODEL_NOTE)
+    assert f"head contact at {1000 * male.t_hc:.0f} ms" in note and later in note
+    assert f"{2.2 - male.wrap_distance:.2f} m shorter" in note
+    high_front = ImpactModel(bonnet_height=1.6).inputs()  # above his c.g.: no contact
+    assert statures_table(high_front).note == MODEL_NOTE
