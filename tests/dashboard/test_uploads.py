@@ -147,3 +147,28 @@ def test_names_with_line_breaks_and_formulas_stay_one_plain_line(board):
     # the name is only in the comment line, so no cell of the file starts with a formula
     lines = csv_text.splitlines()
     assert lines[0].startswith("# '=HYPERLINK") and "HYPERLINK" not in "".join(lines[1:])
+
+
+NOT_A_CAR = {
+    "folded.csv": (b"0,0.7\n1,1.2\n0.5,0.5\n1.5,1.0\n", "point 3 (0.5, 0.5 m)"),
+    "overhang.csv": (b"0,0.7\n1,0.8\n1.8,1.3\n1.6,1.45\n2.5,1.5\n", "point 4 (1.6, 1.45 m)"),
+}
+"""Outlines that are no car: folded back, a windscreen overhanging the bonnet."""
+
+
+@pytest.mark.parametrize("filename", sorted(NOT_A_CAR))
+def test_a_folded_or_overhanging_outline_is_refused_naming_the_point(uploaded, filename):
+    """The page's upload keeps the library's rule and its line (model.profile)."""
+    data, point = NOT_A_CAR[filename]
+    before = snapshot(uploaded)
+    message = upload(uploaded, data, filename)
+    assert message.startswith(f"⚠ {filename}: ") and one_line(message)
+    assert "folds back or overhangs" in message and point in message
+    assert snapshot(uploaded) == before
+
+
+def test_a_bumper_of_any_shape_ahead_of_p0_is_taken(board):
+    data = b"0.1,0.2,\n-0.05,0.45,bumper\n0.02,0.6,bumper\n0,0.7,bumper\n1,0.8,bonnet\n"
+    message = upload(board, data + b"1.8,1.3,windscreen\n2.5,1.4,roof\n", "bulging.csv")
+    assert message.startswith("✔") and one_line(message)
+    assert board.model.profile is not None and board.model.bonnet_height == 0.7
