@@ -229,7 +229,8 @@ def _first_event(c: Collision, speeds, omega, V_ph, horizon, surface, code) -> N
     with np.errstate(over="ignore", divide="ignore"):  # no braking never stops the car
         stop_time = eq.car_speed_after_impact(speeds, V_ph, *c.masses) / c.braking
     radius = 0.0 if surface is None else surface.radius(c)
-    ground_time = np.nan_to_num(head_ground_angle(c, omega, radius) / omega, nan=np.inf)
+    ground = head_ground_angle(c, omega, radius, until=omega * horizon)  # NaN: later
+    ground_time = np.nan_to_num(ground / omega, nan=np.inf)
     first = np.minimum(stop_time, ground_time)
     early = first <= horizon
     code[early & (stop_time <= ground_time)] = STATUSES.index(CAR_STOPPED)
@@ -332,8 +333,8 @@ def explain(
     if on_ground.any():
         sentences.append(
             f"The head comes down to the ground before it reaches the car "
-            f"{_speed_span(speeds, on_ground)}: the body falls off the front of the car, a "
-            "contact this model, which has no ground, does not describe."
+            f"{_speed_span(speeds, on_ground)}: the body falls clear of the car, onto the "
+            "ground, which this model does not describe."
         )
     in_front = status == IN_FRONT
     if in_front.any():
