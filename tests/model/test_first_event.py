@@ -70,7 +70,8 @@ def test_a_car_that_stops_first_is_still_named():
 
 def test_ground_angle_against_a_fine_scan():
     """head_ground_angle is the first θ where the head centre's height above the ground
-    (Y_H + d_b, from the closed-form flight) falls to zero: checked on a grid of 1e-5 rad."""
+    (Y_H + d_b, from the closed-form flight) falls to zero: checked on a grid of 1e-5 rad,
+    and only if no later than the angle asked about."""
     model = ImpactModel(pedestrian_height=1.3, braking=3.0)
     c = model.collision()
     for speed in (1.0, 2.0, 4.0, 8.0):
@@ -83,6 +84,10 @@ def test_ground_angle_against_a_fine_scan():
         expected = theta[crossing[0]] if crossing.size else math.nan
         found = float(head_ground_angle(c, omega))
         assert found == pytest.approx(expected, abs=1e-5, nan_ok=True)
+        if crossing.size:  # asked only up to a sooner angle: not found; a later one: found
+            assert math.isnan(head_ground_angle(c, omega, until=expected - 1e-3))
+            later = float(head_ground_angle(c, omega, until=expected + 1e-3))
+            assert later == pytest.approx(found, abs=1e-12)
 
 
 @settings(max_examples=120)
