@@ -15,11 +15,11 @@ from bokeh.models import (
     ColumnDataSource,
     CustomJS,
     DataRange1d,
-    HSpan,
     Line,
     MultiLine,
     Patch,
     Scatter,
+    Span,
 )
 from bokeh.plotting import figure
 
@@ -36,6 +36,7 @@ from model.profile_contact import ProfileSurface
 from model.trajectory import Trajectory
 
 from .car_drawing import profile_car, secant_car
+from .layers import Layers
 from .page import PHONE_WIDTH, off_phone, on_phone
 from .playback import PLAY_SECONDS, Player
 from .sources import replace_data
@@ -307,108 +308,155 @@ class SideView:
             name="animation",
             **{f"min_border_{side}": size for side, size in BORDERS.items()},
         )
+        layers = self.layers = Layers(fig)
         # the ranges fit these two unseen corners, widened to the frame's aspect
         self.corners = ColumnDataSource({"x": list(X_RANGE), "y": list(Y_RANGE)}, name="corners")
-        box = fig.add_glyph(self.corners, Scatter(x="x", y="y", size=0, fill_alpha=0, line_alpha=0))
+        box = layers.glyph(
+            "corners",
+            self.corners,
+            lambda: Scatter(x="x", y="y", size=0, fill_alpha=0, line_alpha=0),
+        )
         fig.x_range.renderers = fig.y_range.renderers = [box]
         style_figure(fig)
         fig.xaxis.axis_label = X_TITLE
         fig.yaxis.axis_label = "height (m)"
-        ground = ColumnDataSource({"y": [0.0]})
-        fig.add_glyph(ground, HSpan(y="y", line_color="#555555", line_width=2))
-        fig.add_glyph(
-            self.car, Patch(x="x", y="y", fill_color=CAR_FILL, line_color="#4D4D4D", line_width=2)
+        # the ground, under every glyph
+        fig.add_layout(
+            Span(
+                location=0, dimension="width", line_color="#555555", line_width=2, level="underlay"
+            )
         )
-        fig.add_glyph(
+        layers.glyph(
+            "car",
+            self.car,
+            lambda: Patch(x="x", y="y", fill_color=CAR_FILL, line_color="#4D4D4D", line_width=2),
+        )
+        layers.glyph(
+            "wheels",
             self.wheels,
-            Circle(x="x", y="y", radius="radius", fill_color="#4D4D4D", line_alpha=0),
+            lambda: Circle(x="x", y="y", radius="radius", fill_color="#4D4D4D", line_alpha=0),
         )
         # a wheel drawn smaller or left out: marked at its axle, its note in the legend
-        car_note = fig.add_glyph(
+        layers.glyph(
+            "car note",
             self.car_note,
-            Scatter(x="x", y="y", marker="triangle", size=13, fill_color="#4D4D4D",
-                    line_color="white"),
+            lambda: Scatter(x="x", y="y", marker="triangle", size=13, fill_color="#4D4D4D",
+                            line_color="white"),
+            later=True,
         )  # fmt: skip
-        regions = fig.add_glyph(
-            self.regions, MultiLine(xs="xs", ys="ys", line_color="colour", line_width="width")
+        layers.glyph(
+            "regions",
+            self.regions,
+            lambda: MultiLine(xs="xs", ys="ys", line_color="colour", line_width="width"),
+            later=True,
         )
-        secant = fig.add_glyph(
+        layers.glyph(
+            "secant",
             self.secant,
-            Line(x="x", y="y", line_dash="dashed", line_color=OKABE_ITO["black"], line_width=2),
+            lambda: Line(
+                x="x", y="y", line_dash="dashed", line_color=OKABE_ITO["black"], line_width=2
+            ),
         )
-        wrap = fig.add_glyph(
+        layers.glyph(
+            "wrap",
             self.wrap,
-            Line(x="x", y="y", line_color=OKABE_ITO["orange"], line_width=6, line_alpha=0.8),
+            lambda: Line(
+                x="x", y="y", line_color=OKABE_ITO["orange"], line_width=6, line_alpha=0.8
+            ),
         )
         # pinned states at head contact, faded, under the current figure
-        fig.add_glyph(
+        layers.glyph(
+            "pinned bodies",
             self.pinned_bodies,
-            MultiLine(xs="xs", ys="ys", line_color="colour", line_width=4, line_alpha=0.45),
+            lambda: MultiLine(xs="xs", ys="ys", line_color="colour", line_width=4, line_alpha=0.45),
+            later=True,
         )
-        fig.add_glyph(
+        layers.glyph(
+            "pinned heads",
             self.pinned_heads,
-            Circle(
+            lambda: Circle(
                 x="x", y="y", radius="radius", fill_alpha=0, line_color="colour", line_width=3,
                 line_alpha=0.55,
             ),
+            later=True,
         )  # fmt: skip
-        fig.add_glyph(
+        layers.glyph(
+            "pin numbers",
             self.pinned_heads,
-            label_glyph(
+            lambda: label_glyph(
                 text_color="colour", text_font_size="15px", text_font_style="bold",
                 text_align="center", text_baseline="bottom", y_offset=-16, x_offset="offset",
             ),
+            later=True,
         )  # fmt: skip
-        trace = fig.add_glyph(
-            self.trace, Line(x="x", y="y", line_color=OKABE_ITO["purple"], line_width=2.5)
+        layers.glyph(
+            "trace",
+            self.trace,
+            lambda: Line(x="x", y="y", line_color=OKABE_ITO["purple"], line_width=2.5),
         )
-        fig.add_glyph(self.body, MultiLine(xs="xs", ys="ys", line_color="colour", line_width=5))
-        deepest = fig.add_glyph(
+        layers.glyph(
+            "body",
+            self.body,
+            lambda: MultiLine(xs="xs", ys="ys", line_color="colour", line_width=5),
+        )
+        layers.glyph(
+            "deepest",
             self.deepest,
-            Scatter(
+            lambda: Scatter(
                 x="x", y="y", marker="circle_x", size=16, line_width=2.5,
                 line_color=INSIDE_CAR, fill_color="white",
             ),
+            later=True,
         )  # fmt: skip
-        fig.add_glyph(
+        layers.glyph(
+            "head",
             self.head,
-            Circle(
+            lambda: Circle(
                 x="x", y="y", radius="radius", fill_color="white", line_color=CURRENT, line_width=4
             ),
         )
         black = OKABE_ITO["black"]
-        fig.add_glyph(self.cg, Scatter(x="x", y="y", size=10, fill_color=black, line_color=black))
-        fig.add_glyph(
+        layers.glyph(
+            "cg",
+            self.cg,
+            lambda: Scatter(x="x", y="y", size=10, fill_color=black, line_color=black),
+        )
+        layers.glyph(
+            "contact",
             self.contact,
-            Scatter(
+            lambda: Scatter(
                 x="x", y="y", marker="x", size=18, line_width=4, line_color=MARKER,
                 fill_color=MARKER,
             ),
         )  # fmt: skip
-        fig.add_glyph(
+        layers.glyph(
+            "contact label",
             self.contact,
-            label_glyph(x=LABEL_STRIP[0], y=LABEL_STRIP[1], text_baseline="top", text_color=MARKER),
+            lambda: label_glyph(
+                x=LABEL_STRIP[0], y=LABEL_STRIP[1], text_baseline="top", text_color=MARKER
+            ),
         )
-        fig.add_glyph(
+        layers.glyph(
+            "clock",
             self.clock,
-            label_glyph(x=X_RANGE[0] + 0.08, y=Y_RANGE[1] - 0.08, text_baseline="top"),
+            lambda: label_glyph(x=X_RANGE[0] + 0.08, y=Y_RANGE[1] - 0.08, text_baseline="top"),
         )
         entries = [
-            ("bonnet secant line", secant),
-            ("wrap-around distance", wrap),
-            ("head centre path", trace),
-            ({"field": "text"}, car_note),
-            ({"field": "label"}, regions),
-            ({"field": "text"}, deepest),  # the marker's words in the key, over nothing
+            ("bonnet secant line", "secant"),
+            ("wrap-around distance", "wrap"),
+            ("head centre path", "trace"),
+            ({"field": "text"}, "car note"),
+            ({"field": "label"}, "regions"),
+            ({"field": "text"}, "deepest"),  # the marker's words in the key, over nothing
         ]
         # beside the frame, never over the clock or the figure: at its right, and on a phone
         # or in a narrow side view, where that column would squeeze the frame, under it,
         # wrapped to its width. Both are
         # in the figure from the start and one is left out of the page by CSS (HIDDEN_CSS):
         # a legend moved from the browser had no view in BokehJS
-        self.legend = add_legend(fig, entries, "right")
+        self.legend = layers.key(add_legend(fig, [], "right"), entries)
         self.legend.stylesheets = [BESIDE_KEY_CSS]
-        self.phone_legend = row_legend(fig, entries, "below")
+        self.phone_legend = layers.key(row_legend(fig, [], "below"), entries)
         self.phone_legend.stylesheets = [*self.phone_legend.stylesheets, UNDER_KEY_CSS]
         title = CustomJS(args={"axis": fig.xaxis[0], "title": X_TITLE}, code=PHONE_TITLE_JS)
         fig.js_on_change("outer_width", title)
@@ -445,6 +493,7 @@ class SideView:
         for name, data in everything.items():
             replace_data(getattr(self, name), data)
         self.player.at_last(last)
+        self.layers.make_filled()
         self._contact_pose = {
             "body": shown["body"],
             "head": {name: shown["head"][name][0] for name in ("x", "y", "radius")},
@@ -473,6 +522,7 @@ class SideView:
             heads["offset"].append(PIN_NUMBER_GAP * (k - (len(pins) - 1) / 2))  # side by side
         replace_data(self.pinned_bodies, bodies)
         replace_data(self.pinned_heads, heads)
+        self.layers.make_filled()
 
 
 def inside_car(path: Trajectory, surface: ProfileSurface | None) -> tuple[list[str], dict]:

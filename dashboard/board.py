@@ -49,7 +49,7 @@ from .plots import WRAP_MODES, CurvePlots, zones_hold
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
 from .scenarios import SCENARIOS, Scenario, Setting
-from .style import PIN_COLOURS, PIN_DASHES, TEXT_STEPS, apply_look, look_for
+from .style import PIN_COLOURS, PIN_DASHES, TEXT_STEPS, look_for
 from .tickbox import TickBox
 from .units import DEFAULT_UNIT, SPEED_UNITS, speed_in
 from .variability import SETTLE_MS, Variability
@@ -833,8 +833,8 @@ class Dashboard(param.Parameterized):
         text sizes and the collision tab's sizes, as CSS properties on the side bar and the
         main area)."""
         look = self.look()
-        for fig in (*self.plots.figures.values(), self.side_view.figure):
-            apply_look(fig, look)
+        for layers in (*self.plots.layers.values(), self.side_view.layers):
+            layers.show_look(look)  # on the renderers made later too
         self.drivers.show_look(look)
         self.reconstruction.show_look(look)
         if self.template is not None:

@@ -33,6 +33,7 @@ from model.solution import CAR_STOPPED, CONTACT, NO_CONTACT, OUTSIDE_MODEL
 from model.uncertainty import Bands
 
 from .describe import curve_description, figure_labels
+from .layers import Layers
 from .sources import replace_data
 from .steps import INPUT_STEPS, SPEED_STEP, decimals
 from .style import (
@@ -334,7 +335,8 @@ class CurvePlots:
         self.notes = {}
         self.legends = {}  # the keys above the frames, by plot
         self.saved_keys = {}  # the keys of the entries other plots name, by plot (SAVED_KEY)
-        self._region_strips = {}
+        self.layers: dict[str, Layers] = {}  # each figure's renderers, by plot
+        self._bands_shown = False  # the Monte Carlo bands drawn: the regions' strips paler
         self._reference = None  # the last curves with head contact
         self.axis = SPEED_AXIS  # the input the curves run over (dashboard/xaxis.py)
         self._columns = None  # the current curve's columns, for the descriptions
@@ -358,17 +360,20 @@ class CurvePlots:
         # the toolbar's save names its file instead of asking (a PNG at the screen's pixels;
         # the side bar saves any figure at twice them, or as SVG)
         fig.add_tools(SaveTool(filename=f"pedimpact_{spec.key}"))
-        regions = self._region_strips[spec.key] = fig.add_glyph(
-            self.regions,
-            VStrip(x0="x0", x1="x1", fill_color="colour", fill_alpha=0.3, line_alpha=0),
+        layers = self.layers[spec.key] = Layers(fig)
+        layers.glyph("regions", self.regions, self._region_strip, later=True)
+        layers.glyph(
+            "strips",
+            self.bands,
+            lambda: VStrip(x0="x0", x1="x1", fill_color=SHADE, fill_alpha=0.3, line_alpha=0),
+            later=True,
         )
-        strips = fig.add_glyph(
-            self.bands, VStrip(x0="x0", x1="x1", fill_color=SHADE, fill_alpha=0.3, line_alpha=0)
-        )
-        inside = fig.add_glyph(self.inside, inside_car_strip())
+        layers.glyph("inside", self.inside, inside_car_strip, later=True)
         if spec.key == "wrap":
             fig.y_range.range_padding = 0.1
-            fig.add_glyph(self.zones, HSpan(y="y", line_color="#4D4D4D", line_dash="dotdash"))
+            layers.glyph(
+                "zones", self.zones, lambda: HSpan(y="y", line_color="#4D4D4D", line_dash="dotdash")
+            )
             # the zones named beside the frame, level with their lines: never on a curve
             zone_axis = LinearAxis(
                 ticker=self.zone_ticks,
@@ -382,10 +387,11 @@ class CurvePlots:
                 name="zone-axis",
             )
             fig.add_layout(zone_axis, "right")
-        spreads = [
-            fig.add_glyph(
+        for low, high, alpha, hatch, _ in SPREADS:
+            layers.glyph(
+                f"spread {low}",
                 self.spread,
-                VArea(
+                lambda low=low, high=high, alpha=alpha, hatch=hatch: VArea(
                     x="speed",
                     y1=spread_column(spec.key, low),
                     y2=spread_column(spec.key, high),
@@ -395,22 +401,28 @@ class CurvePlots:
                     hatch_color=CURRENT,
                     hatch_alpha=0.35,
                 ),
+                later=True,
             )
-            for low, high, alpha, hatch, _ in SPREADS
-        ]
-        pinned = fig.add_glyph(
+        layers.glyph(
+            "pins",
             self.pins,
-            MultiLine(xs="xs", ys=spec.key, line_color="colour", line_dash="dash", line_width=2.5),
+            lambda: MultiLine(
+                xs="xs", ys=spec.key, line_color="colour", line_dash="dash", line_width=2.5
+            ),
+            later=True,
         )
-        line = fig.add_glyph(
-            self.curve, Line(x="speed", y=spec.key, line_width=3.5, line_color=CURRENT)
+        line = layers.glyph(
+            "current",
+            self.curve,
+            lambda: Line(x="speed", y=spec.key, line_width=3.5, line_color=CURRENT),
         )
-        fig.add_glyph(
+        layers.glyph(
+            "marker",
             self.marker,
-            Scatter(x="speed", y=spec.key, size=13, fill_color=MARKER, line_color="white"),
+            lambda: Scatter(x="speed", y=spec.key, size=13, fill_color=MARKER, line_color="white"),
         )
         # never drawn; its two points hold the y range up when nothing else has a number
-        fig.add_glyph(self.extent, Scatter(x="speed", y=spec.key), visible=False)
+        layers.glyph("extent", self.extent, lambda: Scatter(x="speed", y=spec.key), visible=False)
         span = Span(dimension="height", line_color=MARKER, line_dash="dotted", line_width=2)
         fig.add_layout(span)
         self.spans.append(span)
@@ -438,25 +450,37 @@ class CurvePlots:
         # the key above the frames, where it covers no curve, each entry on one plot; the
         # pins' key is a list in the side bar (board.py)
         entries = {
-            LEGEND_PLOT: [("current", line), ("no head contact", strips), (INSIDE_LABEL, inside)],
-            REGION_LEGEND_PLOT: [({"field": "label"}, regions)],
-            SPREAD_LEGEND_PLOT: [
-                (label, area) for (*_, label), area in zip(SPREADS, spreads, strict=True)
+            LEGEND_PLOT: [
+                ("current", "current"),
+                ("no head contact", "strips"),
+                (INSIDE_LABEL, "inside"),
             ],
+            REGION_LEGEND_PLOT: [({"field": "label"}, "regions")],
+            SPREAD_LEGEND_PLOT: [(label, f"spread {low}") for low, _, _, _, label in SPREADS],
         }
         if spec.key in entries:
-            self.legends[spec.key] = row_legend(fig, entries[spec.key], "above")
+            self.legends[spec.key] = layers.key(row_legend(fig, [], "above"), entries[spec.key])
         # the entries the page shows once, in the other plots' keys: in a saved image only
         others = [item for key, group in entries.items() if key != spec.key for item in group]
-        saved_key = self.saved_keys[spec.key] = row_legend(fig, others, "below")
+        saved_key = self.saved_keys[spec.key] = layers.key(row_legend(fig, [], "below"), others)
         saved_key.update(visible=False, name=SAVED_KEY)
         # the pins' key (a list in the side bar on the page), shown in a saved image only
         # (dashboard/figure_export.js): each pin's swatch, number and label under the plot
-        pin_key = add_legend(fig, [({"field": "label"}, pinned)], "below")
+        pin_key = layers.key(add_legend(fig, [], "below"), [({"field": "label"}, "pins")])
         pin_key.update(visible=False, name=PIN_KEY)
         if spec.key == SPREAD_LEGEND_PLOT:
             self.spread_legend = self.legends[spec.key]
         return fig
+
+    def _region_alpha(self) -> float:
+        """The struck regions' strips' opacity: paler under the Monte Carlo bands, to read
+        them."""
+        return 0.15 if self._bands_shown else 0.3
+
+    def _region_strip(self) -> VStrip:
+        return VStrip(
+            x0="x0", x1="x1", fill_color="colour", fill_alpha=self._region_alpha(), line_alpha=0
+        )
 
     def show_penetration(self, curves: ImpactCurves, unit: str) -> None:
         """Hatch the speeds where the body passes into the car (none where `curves` leave
@@ -532,8 +556,10 @@ class CurvePlots:
         """Draw the Monte Carlo bands (model.uncertainty.bands, with wrap_distance and
         wrap_ratio), or none."""
         replace_data(self.spread, spread_columns(bands, unit, mode))
-        for strips in self._region_strips.values():  # paler under the bands, to read them
-            strips.glyph.fill_alpha = 0.3 if bands is None else 0.15
+        self._bands_shown = bands is not None
+        for layers in self.layers.values():
+            if layers["regions"] is not None:
+                layers["regions"].glyph.fill_alpha = self._region_alpha()
         self._show_legend_items()
 
     def show_pins(self, pins: list, unit: str, mode: str) -> None:
@@ -551,6 +577,8 @@ class CurvePlots:
         self._show_legend_items()
 
     def _show_legend_items(self) -> None:
+        for layers in self.layers.values():  # the renderers whose data have just come
+            layers.make_filled()
         for legend in self.saved_keys.values():
             show_drawn_items(legend)
         for legend in self.legends.values():
