@@ -15,11 +15,11 @@ from bokeh.models import (
     ColumnDataSource,
     CustomJS,
     DataRange1d,
+    HSpan,
     Line,
     MultiLine,
     Patch,
     Scatter,
-    Span,
 )
 from bokeh.plotting import figure
 
@@ -320,12 +320,8 @@ class SideView:
         style_figure(fig)
         fig.xaxis.axis_label = X_TITLE
         fig.yaxis.axis_label = "height (m)"
-        # the ground, under every glyph
-        fig.add_layout(
-            Span(
-                location=0, dimension="width", line_color="#555555", line_width=2, level="underlay"
-            )
-        )
+        ground = ColumnDataSource({"y": [0.0]})
+        layers.glyph("ground", ground, lambda: HSpan(y="y", line_color="#555555", line_width=2))
         layers.glyph(
             "car",
             self.car,

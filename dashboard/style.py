@@ -248,6 +248,18 @@ def _finite(value) -> bool:
     return bool(np.isfinite(values).any()) if values.size != 1 else bool(np.isfinite(values[0]))
 
 
+def finite_rows(column) -> np.ndarray:
+    """Per row of a coordinate column, whether it can be drawn (`_finite`), in one array
+    operation unless the rows are lists of different lengths (a multi-line's)."""
+    try:
+        values = np.asarray(column, dtype=float)
+    except ValueError:  # ragged
+        return np.array([_finite(value) for value in column], dtype=bool)
+    if values.ndim <= 1:
+        return np.isfinite(values.ravel())
+    return np.isfinite(values.reshape(len(values), -1)).any(axis=1)
+
+
 def drawn_rows(renderer) -> int:
     """How many rows of a glyph renderer's source it draws: 0 when hidden, else the rows
     whose coordinates (the fields of its glyph) are all finite."""
@@ -259,7 +271,9 @@ def drawn_rows(renderer) -> int:
         for name in COORDINATES
         if name in glyph.properties() and isinstance(spec := getattr(glyph, name), str)
     ]
-    return sum(all(_finite(v) for v in row) for row in zip(*columns, strict=True))
+    if not columns:
+        return 0
+    return int(np.logical_and.reduce([finite_rows(column) for column in columns]).sum())
 
 
 def show_drawn_items(legend) -> None:

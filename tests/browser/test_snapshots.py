@@ -17,6 +17,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from dashboard.plots import spread_columns
+
 SNAPSHOTS = Path(__file__).resolve().parents[1] / "snapshots"
 THRESHOLD = 48
 MAX_SHARE = 0.005
@@ -105,6 +107,11 @@ def compare_data(name: str, data: dict, update: bool) -> None:
         np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-12, err_msg=key)
 
 
+JS_HAS_MODEL = """
+(name) => Bokeh.documents.some((doc) => [...doc._all_models.values()].some((m) => m.name === name))
+"""
+
+
 def element_png(page, name: str) -> bytes:
     rect = page.page.evaluate(JS_RECT, name)
     assert rect, f"no element for {name}"
@@ -137,7 +144,10 @@ def test_snapshots(dashboard, request, state):
     curve, marker = page.source("curve"), page.source("marker")
     data = {f"curve.{k}": as_numbers(v) for k, v in curve.items()}
     data |= {f"marker.{k}": as_numbers(v) for k, v in marker.items()}
-    data |= {f"spread.{k}": as_numbers(v) for k, v in page.source("spread").items()}
+    # the bands' source is in the document once it has bands to draw (dashboard/layers.py)
+    drawn = page.page.evaluate(JS_HAS_MODEL, "spread")
+    spread = page.source("spread") if drawn else spread_columns(None, "m/s", "distance")
+    data |= {f"spread.{k}": as_numbers(v) for k, v in spread.items()}
     for frame in ANIMATION_FRAMES:
         page.page.evaluate(JS_FRAME, frame)
         page.settle()
