@@ -564,6 +564,10 @@ def arrival_benchmarks(
     return lines
 
 
+MODEL_TYPES_SHOWN = 16
+"""How many of the first view's model types the build section names, most first."""
+
+
 def build_benchmarks(profile: str | None = None) -> list[str]:
     """Markdown lines: one session's server time, phase by phase, against the bare Bokeh
     page's (benchmarks/arrival.py `build_cost`); with `profile`, the cProfile statistics of
@@ -599,11 +603,19 @@ def build_benchmarks(profile: str | None = None) -> list[str]:
         + "; ".join(
             f"{name} {share:.0%}"
             for name, share in where.items()
-            if name not in ("models", "renderers", "sources")
+            if name not in ("models", "renderers", "sources", "types")
         )
         + ". Each walk and the serialization read every property of every model, and Bokeh "
         "works out each default it reads anew (validated each time): the cost goes with the "
         "number of models, not with what the page computes.",
+        "- The first view's models by type: "
+        + ", ".join(f"{name} {count}" for name, count in where["types"][:MODEL_TYPES_SHOWN])
+        + f", {sum(count for _, count in where['types'][MODEL_TYPES_SHOWN:])} of "
+        f"{len(where['types']) - MODEL_TYPES_SHOWN} other types. A glyph renderer is four "
+        "models (renderer, view, filter, glyph) and a data source three (source, selection, "
+        "selection policy); the renderers that draw nothing in a first view (pins, Monte "
+        "Carlo bands, a profile's regions and hatching) are made when their data first come "
+        "(dashboard/layers.py).",
         "",
     ]
     if profile is not None:

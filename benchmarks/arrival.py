@@ -11,6 +11,7 @@ slider, five plots) in the same run, the baseline of the ratio.
 from __future__ import annotations
 
 import asyncio
+import collections
 import itertools
 import statistics
 import time
@@ -107,7 +108,8 @@ def build_cost(
     a loaded machine distorts less), the bare Bokeh page's, made and serialized; and where
     the first view goes: the shares of FIRST_VIEW_COSTS and of the physics (model/) in one
     more first view run under cProfile, and the number of Bokeh models, renderers and
-    sources of that view. With `profile`, its statistics are saved to that file."""
+    sources of that view and its models by type (name, count; most first). With `profile`,
+    its statistics are saved to that file."""
     import cProfile
     import pstats
 
@@ -193,6 +195,7 @@ def build_cost(
     where["models"] = len(models)
     where["renderers"] = sum(isinstance(model, GlyphRenderer) for model in models)
     where["sources"] = sum(isinstance(model, ColumnDataSource) for model in models)
+    where["types"] = collections.Counter(type(model).__name__ for model in models).most_common()
 
     def medians(which: int) -> dict[str, float]:
         return {
