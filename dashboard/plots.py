@@ -422,7 +422,9 @@ class CurvePlots:
             lambda: Scatter(x="speed", y=spec.key, size=13, fill_color=MARKER, line_color="white"),
         )
         # never drawn; its two points hold the y range up when nothing else has a number
-        layers.glyph("extent", self.extent, lambda: Scatter(x="speed", y=spec.key), visible=False)
+        layers.glyph(
+            "extent", self.extent, lambda: Scatter(x="speed", y=spec.key), later=True, visible=False
+        )
         span = Span(dimension="height", line_color=MARKER, line_dash="dotted", line_width=2)
         fig.add_layout(span)
         self.spans.append(span)
@@ -511,10 +513,14 @@ class CurvePlots:
             self._reference = curves
         elif self._reference is None:  # opened outside the model: the default inputs' ranges
             self._reference = ImpactModel().curves()
-        replace_data(self.extent, extent_columns(curves, self._reference, unit, mode))
+        empty = [key for key in KEYS if not np.isfinite(columns[key]).any()]
+        # the extent only when a plot has no number: else it adds nothing to the y ranges,
+        # and its renderers are not made (dashboard/layers.py)
+        extent = extent_columns(curves, self._reference, unit, mode)
+        replace_data(self.extent, extent if empty else {name: [] for name in extent})
         note = empty_note(curves)
         for key, label in self.notes.items():
-            label.update(text=note, visible=not np.isfinite(columns[key]).any())
+            label.update(text=note, visible=key in empty)
         self.show_marker(result, unit, mode, at)
         low, high = x_values(curves, unit)[[0, -1]]
         zones = zone_lines(mode, stature)

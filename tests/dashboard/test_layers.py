@@ -61,7 +61,7 @@ def drawn_sources(fig) -> set[str]:
 def test_the_default_first_view_leaves_out_what_it_does_not_draw(board):
     plots, view = board.plots, board.side_view
     for fig in plots.figures.values():
-        assert not {"pins", "spread", "regions"} & drawn_sources(fig)
+        assert not {"pins", "spread", "regions", "extent"} & drawn_sources(fig)
         for source in (plots.bands, plots.inside):  # drawn as soon as they hold rows
             assert (source.name in drawn_sources(fig)) == (len(source.data["x0"]) > 0)
     side = drawn_sources(view.figure)
