@@ -63,6 +63,11 @@ class Layers:
         """The renderer of this name, None while not made."""
         return self._made.get(name)
 
+    def unmade(self) -> dict[str, ColumnDataSource]:
+        """The renderers not made yet, by name: their sources (none of which holds rows
+        after `make_filled`)."""
+        return {name: source for name, (source, _) in self._later.items()}
+
     def key(self, legend: Legend, entries: list[tuple[str | dict, str]]) -> Legend:
         """Name in `legend` the renderers of `entries` ((label, renderer name) pairs), in that
         order: now those made, the others as they are made."""

@@ -23,7 +23,7 @@ from urllib.parse import parse_qsl
 
 import numpy as np
 import panel as pn
-from bokeh.models import Slider
+from bokeh.models import Legend, Slider
 from hypothesis import Phase, settings
 from hypothesis import strategies as st
 from hypothesis.stateful import (
@@ -38,6 +38,7 @@ from dashboard.car_shape import SECANT
 from dashboard.controls import DEFAULT_PRESET
 from dashboard.data_table import NO_VALUE
 from dashboard.describe import speed_text
+from dashboard.layers import has_rows
 from dashboard.plots import PLOTS, SCALES
 from dashboard.scenarios import SCENARIOS
 from dashboard.variability import HIDDEN_STATUS
@@ -191,6 +192,8 @@ INVARIANTS = {
     "wheels": "the drawn wheels are the modelled car's, under its surface and on the ground",
     "evidence": "the evidence boxes hold what the reconstruction uses, or it says why not",
     "url_rounding": "URL values are written at their widget's step",
+    "drawn": "every source that holds rows is drawn: no renderer made only when first needed "
+    "(dashboard/layers.py) is missing, and each key entry's renderer is in its figure",
     "url": "the URL opened in a new session gives the same inputs, unit, mode and car shape",
     "url_car": "... and, with a car profile, the same car inputs (mass, wheels...)",
     "url_widgets": "... and its widgets show the same",
@@ -587,6 +590,7 @@ class DashboardStates(RuleBasedStateMachine):
         self.check("wheels", self.wheels_fit)
         self.check("evidence", self.evidence_matches)
         self.check("url_rounding", self.url_rounded)
+        self.check("drawn", self.sources_drawn)
 
     # --- what the invariants check ------------------------------------------------------------
     def no_errors(self):
@@ -936,6 +940,15 @@ class DashboardStates(RuleBasedStateMachine):
             assert decimals(text) <= allowed, (
                 f"URL writes {name}={text} (step {steps[name]}), {self.where()}"
             )
+
+    def sources_drawn(self):
+        board = self.board
+        for layers in (*board.plots.layers.values(), board.side_view.layers):
+            filled = [name for name, source in layers.unmade().items() if has_rows(source)]
+            assert not filled, (filled, self.where())
+            for legend in layers.fig.select(type=Legend):
+                for item in legend.items:
+                    assert item.renderers[0] in layers.fig.renderers, (item.label, self.where())
 
     def same_state(self, other: Dashboard, part: str):
         board, where = self.board, self.where()
