@@ -296,6 +296,7 @@ def style_figure(fig) -> None:
     step."""
     fig.title.text_font = FONT
     models = figure_parts(fig)
+    no_overlap = None  # one policy for the figure's axes: one model fewer to build and send
     for axis in of_type(models, Axis):
         axis.axis_label_text_font = FONT
         axis.axis_label_text_font_style = "normal"
@@ -303,7 +304,8 @@ def style_figure(fig) -> None:
         # a tick label that would touch the one before is left out, not drawn over it (car
         # mass's 1000-5000 kg ran together on the narrow wrap-around plot)
         if isinstance(axis.major_label_policy, AllLabels):  # not one the figure chose
-            axis.major_label_policy = NoOverlap(min_distance=TICK_LABEL_GAP_PX)
+            no_overlap = no_overlap or NoOverlap(min_distance=TICK_LABEL_GAP_PX)
+            axis.major_label_policy = no_overlap
     apply_look(fig, NORMAL, models)
     fig.grid.grid_line_alpha = 0.4
     for fitted in (fig.x_range, fig.y_range):
