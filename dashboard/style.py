@@ -248,6 +248,18 @@ def _finite(value) -> bool:
     return bool(np.isfinite(values).any()) if values.size != 1 else bool(np.isfinite(values[0]))
 
 
+def finite_rows(column) -> np.ndarray:
+    """Per row of a coordinate column, whether it can be drawn (`_finite`), in one array
+    operation unless the rows are lists of different lengths (a multi-line's)."""
+    try:
+        values = np.asarray(column, dtype=float)
+    except ValueError:  # ragged
+        return np.array([_finite(value) for value in column], dtype=bool)
+    if values.ndim <= 1:
+        return np.isfinite(values.ravel())
+    return np.isfinite(values.reshape(len(values), -1)).any(axis=1)
+
+
 def drawn_rows(renderer) -> int:
     """How many rows of a glyph renderer's source it draws: 0 when hidden, else the rows
     whose coordinates (the fields of its glyph) are all finite."""
@@ -259,7 +271,9 @@ def drawn_rows(renderer) -> int:
         for name in COORDINATES
         if name in glyph.properties() and isinstance(spec := getattr(glyph, name), str)
     ]
-    return sum(all(_finite(v) for v in row) for row in zip(*columns, strict=True))
+    if not columns:
+        return 0
+    return int(np.logical_and.reduce([finite_rows(column) for column in columns]).sum())
 
 
 def show_drawn_items(legend) -> None:
@@ -282,6 +296,7 @@ def style_figure(fig) -> None:
     step."""
     fig.title.text_font = FONT
     models = figure_parts(fig)
+    no_overlap = None  # one policy for the figure's axes: one model fewer to build and send
     for axis in of_type(models, Axis):
         axis.axis_label_text_font = FONT
         axis.axis_label_text_font_style = "normal"
@@ -289,7 +304,8 @@ def style_figure(fig) -> None:
         # a tick label that would touch the one before is left out, not drawn over it (car
         # mass's 1000-5000 kg ran together on the narrow wrap-around plot)
         if isinstance(axis.major_label_policy, AllLabels):  # not one the figure chose
-            axis.major_label_policy = NoOverlap(min_distance=TICK_LABEL_GAP_PX)
+            no_overlap = no_overlap or NoOverlap(min_distance=TICK_LABEL_GAP_PX)
+            axis.major_label_policy = no_overlap
     apply_look(fig, NORMAL, models)
     fig.grid.grid_line_alpha = 0.4
     for fitted in (fig.x_range, fig.y_range):
