@@ -24,20 +24,17 @@ corner of the car (the base of a windscreen), the parabola between a line and th
 (a quadratic). These few candidates give the deepest point along the body exactly.
 
 Over time, on the secant line, `_line_search` finds the deepest pose by a branch and bound
-on cells of θ, every row in lock-step, proven to within CERTAIN. On a profile the depth is
-taken on a grid of TIME_STEPS poses (`_coarse`), for the rows whose grid maximum could be
-inside the car. On every car tried the body is deepest at an end of the flight: it starts
-touching the car's front at the primary impact and leaves it, then goes ever deeper until
-the head strikes. Where the grid's best poses all lie at the ends, and the exact depth is
-no deeper END_STEP of travel into the flight than at each end, the depth is that at the end
-(`_at_the_ends`, exact along the body against the whole boundary). The other rows are
-refined by a golden-section search in θ about the best poses, which uses the NEAREST pieces
-of the boundary to the grid's deepest point and, where the car turns back on itself, its
-nearest REFLEX corners, within the ball about that point in which no other piece can be
-nearer; at the θ found, the deepest point along the body is taken against the whole
-boundary (`_deepest_whole`), and its depth recomputed there. Both routes take the depth to
-be unimodal over the grid cells either side of a best pose: not proven, but checked against
-the integrated flight and against a dense sweep of poses (tests/model/test_penetration.py).
+on cells of θ, every row in lock-step, proven to within CERTAIN. On a profile,
+`_profile_search` takes the depth exactly along the body (`_deepest_whole`) at PROFILE_POSES
+poses; each grid pose at least as deep as its neighbours brackets a maximum over the cells
+either side of it, and a bracket that could hold a deeper point than the grid's deepest (a
+point of the body moves no faster than `_travel`) is searched: where it is at an end of the
+flight and the depth falls inwards from that end, the end is the deepest (on every car tried
+the body is deepest at an end of the flight: it starts touching the car's front at the
+primary impact, leaves it, then goes ever deeper until the head strikes); elsewhere by a
+golden-section search of the exact depth. Both take the depth unimodal within two cells of
+the grid: not proven, but checked against the integrated flight and against a dense sweep
+of poses (tests/model/test_penetration.py).
 """
 
 from __future__ import annotations
@@ -61,10 +58,9 @@ HIP_BAND = 0.08
 BODY_PARTS = ("legs", "hip", "torso")
 """Parts of the body's centreline named in the warning, from the feet up: legs below the
 hip band, hip within it, torso above it (up to the head centre)."""
-TIME_STEPS, REFINE_TIME_STEPS = 12, 24
-"""Poses of the grid in θ on a profile, from the primary impact to the head contact: of the
-grid that finds the rows deepest at an end of the flight, and of the finer one the other
-rows' golden-section search starts from."""
+PROFILE_POSES = 16
+"""Poses of the evenly spaced grid in θ on a profile, from the primary impact to the head
+contact, at which the depth is taken exactly along the body."""
 LINE_POSES = 10
 """Poses of the evenly spaced grid in θ on the secant line."""
 END_POSES, END_RATIO = 4, 0.1
@@ -79,43 +75,23 @@ OPEN_CELLS = 32
 """Most cells of θ one row keeps halving at once on the secant line, those of the highest
 bounds: where the depth is nearly the deepest over a stretch of θ, the bounds drop every
 cell only once they are very narrow, so many that the search would run out of memory."""
-BODY_STEPS, REFINE_BODY_STEPS = 8, 14
-"""Points along the body of the two grids on a profile (on the secant line the grid takes
-the deepest point along the body exactly)."""
-CHUNK = 2**17
-"""Numbers per array the profile's grid (`_coarse`) works on at once: arrays of a few MB
-cost twice as much per number as arrays that stay in the processor's caches."""
 BODY_INTERVALS = 16
 """Intervals along the body of the exact search against a profile's whole boundary."""
 END_STEP = CERTAIN
-"""On a profile, the body moves at most this far [m] between each end of the flight and
-the pose `_at_the_ends` compares it with."""
-GOLDEN_STEPS = 30
-"""Golden-section steps in θ about the best grid pose on a profile: the bracket shrinks
-by 0.618 each."""
-PROFILE_STARTS = 3
-"""On a profile, how many of the grid's best poses are refined (the deepest kept)."""
+"""On a profile, how far [m] the body moves between an end of the flight and the pose the
+end's bracket is probed at (`_profile_search`)."""
+GOLDEN_STEPS = 34
+"""Golden-section steps in θ over each bracket of a profile's grid: the bracket shrinks by
+0.618 each, to under 1e-7 of its width."""
 NEAREST, REFLEX = 4, 1
-"""Pieces of a profile's boundary, and reflex corners, the refinement works with."""
+"""Pieces of a profile's boundary, and reflex corners, the exact search along the body
+(`_deepest_whole`) first tries on each interval."""
 TOUCH = 1e-9
 """Depths below this [m] are taken as 0: the head centre itself is on the car at the head
 contact, and rounding puts it a few ulp inside."""
 _FAR = 50.0
 """Length [m] of the pieces standing for the rays and the ground: far beyond any body."""
 _INV_PHI = (math.sqrt(5.0) - 1.0) / 2.0
-_POSE_KEYS = ("cg_offset", "h", "feet", "head", "pitch", "bonnet_height")
-"""The coefficients of `flight_rows` the body's pose at θ = 0 depends on."""
-_FIRST_LAST = (slice(0, PROFILE_STARTS), slice(-PROFILE_STARTS, None))
-"""The grid's first and last PROFILE_STARTS poses (`_at_the_ends`)."""
-_FROM_THE_ENDS = tuple(
-    (
-        slice(first, first + step * PROFILE_STARTS, step),
-        slice(first, first + step * (PROFILE_STARTS + 1), step),
-    )
-    for first, step in ((0, 1), (-1, -1))
-)
-"""The grid's first and last PROFILE_STARTS poses from each end inwards, and the same with
-one more pose (`_at_the_ends`)."""
 
 
 @dataclass(frozen=True)
@@ -209,8 +185,8 @@ def _pieces(rows: dict, surface: ProfileSurface | None):
     points and steps (rows, pieces, 2) [m], each traversed with the car on its right: the
     ray up the front to the outline's first point, the outline (the secant line out to
     _FAR behind P0, or the profile), the ray down from its last point and the ground back to
-    the front; and the reflex corners (corners, 2) [m], where the car's inside meets two
-    pieces at more than 180°."""
+    the front; and the reflex corners (corners, 6) [m], where the car's inside meets two
+    pieces at more than 180°: each corner's point and the steps of the two pieces it joins."""
     n = rows["pitch"].shape[0]
     if surface is None:
         nominal = rows["alpha"] - rows["pitch"]
@@ -237,17 +213,20 @@ def _pieces(rows: dict, surface: ProfileSurface | None):
         1,
     )
     if surface is None:
-        return starts, steps, np.empty((0, 2))
+        return starts, steps, np.empty((0, 6))
     turning = steps[0, :-2]  # the pieces that end at an outline point, and the next ones
     following = steps[0, 1:-1]
     turn = turning[:, 0] * following[:, 1] - turning[:, 1] * following[:, 0]
-    return starts, steps, outline[0][turn > 0]  # a left turn with the car on the right
+    reflex = turn > 0  # a left turn with the car on the right
+    return starts, steps, np.concatenate([outline[0], turning, following], -1)[reflex]
 
 
 def _distances(point, starts, steps, corners):
     """Distance [m] of points (..., 2) to each piece (..., pieces) and corner, and whether
-    each nearest point lies inside its piece (not at an end). (In components: numpy sums
-    over an axis of two slowly.)"""
+    each nearest point lies inside its piece (not at an end) on the car's side, or, for a
+    corner, on the car's side of both pieces it joins (the side of a reflex corner whose
+    points can have it nearest; outside, a point as near an end of a piece as the corner is
+    no nearer to it). (In components: numpy sums over an axis of two slowly.)"""
     x, y = point[..., None, 0], point[..., None, 1]
     step_x, step_y = steps[..., 0], steps[..., 1]
     rel_x, rel_y = x - starts[..., 0], y - starts[..., 1]
@@ -258,9 +237,13 @@ def _distances(point, starts, steps, corners):
     inside = (raw > 0) & (raw < 1) & (side > 0)
     if corners.shape[-2] == 0:
         return to_piece, inside
-    to_corner = np.hypot(x - corners[..., 0], y - corners[..., 1])
+    rel_x, rel_y = x - corners[..., 0], y - corners[..., 1]
+    to_corner = np.hypot(rel_x, rel_y)
+    within = (rel_x * corners[..., 3] - rel_y * corners[..., 2] > 0) & (
+        rel_x * corners[..., 5] - rel_y * corners[..., 4] > 0
+    )
     distance = np.concatenate([to_piece, to_corner], -1)
-    inside = np.concatenate([inside, np.ones(to_corner.shape, bool)], -1)
+    inside = np.concatenate([inside, within], -1)
     return distance, inside
 
 
@@ -292,7 +275,7 @@ def _candidates(a, u, starts, steps, corners, low, high):
     found = [_crossing(alpha[..., j] - alpha[..., i], beta[..., i] - beta[..., j], span)]
     with np.errstate(divide="ignore", invalid="ignore"):
         if corners.shape[-2]:
-            w = a[..., None, :] - corners  # (..., corners, 2)
+            w = a[..., None, :] - corners[..., :2]  # (..., corners, 2)
             uw = (u[..., None, :] * w).sum(-1)
             ww = (w**2).sum(-1)
             al, be = alpha[..., :, None], beta[..., :, None]
@@ -318,30 +301,6 @@ def _crossing(numerator, denominator, span):
     out = np.full(numerator.shape, np.nan)
     np.divide(numerator, denominator, out=out, where=np.abs(numerator) < np.abs(denominator) * span)
     return out
-
-
-def _deepest_along(rows: dict, theta, starts, steps, corners, ball=None):
-    """(s [m], depth [m]) of the deepest point along the body at θ [rad] (rows, poses),
-    against these pieces and corners (rows, 1, k, 2); within `ball` (centre (rows, 1, 2),
-    radius (rows, 1)) of the car's own frame when given (depth −∞ where the body misses it)."""
-    x0, y0 = body_point(rows, theta, 0.0)
-    a = np.stack(_undived(rows, x0, y0), -1)
-    turned = theta + rows["pitch"]  # the body direction (sinθ, cosθ) turned by −Δα
-    u = np.stack([np.sin(turned), np.cos(turned)], -1)
-    low, high = np.broadcast_arrays(rows["feet"], rows["head"], theta)[:2]
-    if ball is not None:
-        centre, radius = ball
-        middle = ((centre - a) * u).sum(-1)
-        off2 = ((centre - a) ** 2).sum(-1) - middle**2
-        half = np.sqrt(np.maximum(radius**2 - off2, 0.0))
-        missed = off2 >= radius**2
-        low, high = np.maximum(low, middle - half), np.minimum(high, middle + half)
-        missed |= low > high
-        high = np.maximum(low, high)
-    s, depth = _best_candidate(a, u, starts, steps, corners, low, high)
-    if ball is not None:
-        depth = np.where(missed, -np.inf, depth)
-    return s, depth
 
 
 def _best_candidate(a, u, starts, steps, corners, low, high):
@@ -608,25 +567,6 @@ def _line_search(rows: dict, end):
     return np.where(inside, best, 0.0), at_theta, at_s
 
 
-def _coarse(rows: dict, surface, end, poses=TIME_STEPS, points=BODY_STEPS):
-    """Depth on a profile on the grid of `poses` poses (rows, poses), over `points` points
-    along the body, with the deepest point's s [m]; in parts of about CHUNK numbers per
-    array (rows × poses × points × segments)."""
-    theta = end[:, None] * np.linspace(0.0, 1.0, poses)
-    fraction = np.linspace(0.0, 1.0, points)
-    body = rows["feet"][:, None] + (rows["head"] - rows["feet"])[:, None] * fraction
-    s, values = np.empty(theta.shape), np.empty(theta.shape)
-    per_row = poses * points * len(surface.profile.points)
-    for part in np.array_split(np.arange(end.size), max(1, end.size * per_row // CHUNK)):
-        near = {k: v[part, None, None] for k, v in rows.items()}
-        x, y = body_point(near, theta[part, :, None], body[part, None])
-        depth = car_depth(near, surface, x, y)
-        index = depth.argmax(-1)
-        s[part] = np.take_along_axis(body[part, None, :], index[..., None], -1)[..., 0]
-        values[part] = np.take_along_axis(depth, index[..., None], -1)[..., 0]
-    return theta, s, values
-
-
 def _travel(rows: dict, end):
     """Bound on how fast [m/rad] any point of the body moves as θ runs over [0, end]."""
     return (
@@ -634,40 +574,6 @@ def _travel(rows: dict, end):
         + np.abs(rows["lift_arm"])
         + 2.0 * (rows["pull"] + rows["fall"]) * end
         + np.maximum(-rows["feet"], rows["head"])
-    )
-
-
-def _local(rows: dict, surface: ProfileSurface, theta, s, depth):
-    """The NEAREST pieces and REFLEX corners of the boundary to the body's
-    point s at θ (whose depth is `depth`), and the ball about it within which none of the
-    others can be nearer: (starts, steps, corners, (centre, radius)), in the car's own
-    frame, one row each."""
-    starts, steps, corners = _pieces(rows, surface)
-    point = np.stack(_undived(rows, *body_point(rows, theta, s)), -1)
-    to_piece, _ = _distances(point, starts, steps, np.empty((0, 2)))
-    order = np.argsort(to_piece, axis=-1)
-    near = order[:, :NEAREST]
-    if order.shape[-1] > NEAREST:
-        rest = np.take_along_axis(to_piece, order[:, NEAREST : NEAREST + 1], -1)[:, 0]
-    else:  # a boundary of NEAREST pieces or fewer: all are local, none other can be nearer
-        rest = np.full(point.shape[0], np.inf)
-    rows_index = np.arange(point.shape[0])[:, None]
-    local_starts, local_steps = starts[rows_index, near], steps[rows_index, near]
-    if corners.shape[0] > REFLEX:
-        to_corner = np.hypot(*(point[:, None, :] - corners).transpose(2, 0, 1))
-        corner_order = np.argsort(to_corner, axis=-1)
-        rest = np.minimum(rest, to_corner[rows_index[:, 0], corner_order[:, REFLEX]])
-        local_corners = corners[corner_order[:, :REFLEX]][:, None]
-    else:
-        local_corners = np.broadcast_to(corners, (point.shape[0], 1, *corners.shape))
-    # a point within r of this one is within |depth| + r of its nearest piece, and at least
-    # rest − r from every other piece: r = (rest − |depth|) / 2 keeps the nearest local
-    radius = np.maximum(0.5 * (rest - np.abs(depth)), 0.0)
-    return (
-        local_starts[:, None],
-        local_steps[:, None],
-        local_corners,
-        (point[:, None], radius[:, None]),
     )
 
 
@@ -692,28 +598,6 @@ def _golden_max(value, low, high, steps):
     pick = values.argmax(axis=0)
     columns = np.arange(low.size)
     return candidates[pick, columns], values[pick, columns]
-
-
-def _refine(near: dict, surface, grid, grid_s, values, pick, d_theta, end):
-    """(depth, θ, s) of the deepest point found on a profile by a golden-section search in θ
-    over the grid cells either side of the pose `pick` of each row; depth 0 where it is
-    outside."""
-    rows_index = np.arange(pick.size)
-    theta0, s0 = grid[rows_index, pick], grid_s[rows_index, pick]
-    local = _local(near, surface, theta0, s0, values[rows_index, pick])
-    column = _column(near)
-
-    def deepest_at(theta):
-        return _deepest_along(column, theta[:, None], *local)[1][:, 0]
-
-    low = np.maximum(0.0, theta0 - d_theta)
-    high = np.minimum(end, theta0 + d_theta)
-    theta, _ = _golden_max(deepest_at, low, high, GOLDEN_STEPS)
-    # the deepest point along the body at that θ, against every piece and corner
-    s, _ = _deepest_whole(near, surface, theta)
-    # the depth found, against the whole boundary
-    value = car_depth(near, surface, *body_point(near, theta, s))
-    return np.where(value > TOUCH, value, 0.0), theta, s
 
 
 def body_penetration(
@@ -743,121 +627,63 @@ def body_penetration(
 
 def _profile_search(rows: dict, surface: ProfileSurface, end):
     """(depth [m], θ [rad], s [m]) of the deepest point of the body inside the car over θ in
-    [0, end] on a profile, per row, for the rows whose grid maximum (`_coarse`) could be
-    inside the car: at an end of the flight where `_at_the_ends` finds the body deepest
-    there, else PROFILE_STARTS of the best poses of a finer grid refined by `_refine` (the
-    grid along the body can rank the poses wrongly, and the coarse one misses a short
-    deepest stretch of the flight, found by the finer one's golden-section search)."""
-    grid, grid_s, values = _coarse(rows, surface, end)
-    top = values.max(-1)
-    # within a grid cell a point of the body moves at most d_θ × travel, and the grid
-    # along the body misses at most half a cell
-    d_theta = end / (TIME_STEPS - 1)
-    slack = d_theta * _travel(rows, end) + 0.5 * (rows["head"] - rows["feet"]) / (BODY_STEPS - 1)
-    deepest = np.zeros(end.size)
-    at_theta, at_s = np.full(end.size, np.nan), np.full(end.size, np.nan)
-    row = np.nonzero(top > -slack)[0]
-    if row.size == 0:
-        return deepest, at_theta, at_s
-    near = _take(rows, row)
-    found, theta, s, at_an_end = _at_the_ends(near, surface, end[row], values[row])
-    taken = row[at_an_end]
-    deepest[taken], at_theta[taken], at_s[taken] = (part[at_an_end] for part in (found, theta, s))
-    row = row[~at_an_end]
-    if row.size == 0:
-        return deepest, at_theta, at_s
-    grid, grid_s, values = (np.empty((end.size, REFINE_TIME_STEPS)) for _ in range(3))
-    grid[row], grid_s[row], values[row] = _coarse(
-        _take(rows, row), surface, end[row], REFINE_TIME_STEPS, REFINE_BODY_STEPS
-    )
-    d_theta = end / (REFINE_TIME_STEPS - 1)
-    order = np.argsort(-values[row], axis=-1)[:, :PROFILE_STARTS]
-    each = np.repeat(row, PROFILE_STARTS)
-    found, theta, s = (
-        part.reshape(row.size, PROFILE_STARTS)
-        for part in _refine(
-            _take(rows, each),
-            surface,
-            grid[each],
-            grid_s[each],
-            values[each],
-            order.ravel(),
-            d_theta[each],
-            end[each],
-        )
-    )
-    index = np.arange(row.size)
-    pick = found.argmax(-1)
-    deepest[row] = found[index, pick]
-    at_theta[row], at_s[row] = theta[index, pick], s[index, pick]
-    return deepest, at_theta, at_s
+    [0, end] on a profile, per row.
 
-
-def _at_the_ends(rows: dict, surface: ProfileSurface, end, values):
-    """(depth [m], θ [rad], s [m], which) of the deepest point of the body at the two ends
-    of the flight, the primary impact θ = 0 and the head contact θ = end, and which rows
-    are taken to be deepest at one of them (the body is, on every car tried: it starts
-    touching the car's front and leaves it, then enters it ever deeper until the head
-    strikes).
-
-    A row is taken when the grid's best PROFILE_STARTS poses (`_coarse`, `values`), those
-    `_refine` would start from, all lie among its first or its last PROFILE_STARTS (none
-    two or more cells in from an end without the one between, and the grid falling away
-    from each end it starts from up to the pose after its furthest best one), and when
-    the exact depth along the body (`_deepest_along`) is no deeper END_STEP of travel into
-    the flight than at each end the grid starts from. With the depth unimodal over the grid
-    cells either side of each of those poses (as `_refine`'s golden-section search takes
-    it), it is then largest at that end, to within CERTAIN: across END_STEP of travel it
-    changes by at most that. The depth at θ = 0, needed only where the grid starts from it,
-    does not depend on the speed: it is found once per body and car.
+    The depth along the body is taken exactly (`_deepest_whole`) at PROFILE_POSES evenly
+    spaced poses. Within a cell of the grid the depth is at most the mean of its ends' plus
+    `_travel` × half the width (a point of the body moves no faster, and the depth changes
+    no faster). Each grid pose at least as deep as its neighbours brackets a maximum over
+    the cells either side of it; where their bound exceeds the deepest pose found (and 0)
+    by more than CERTAIN, a golden-section search of the exact depth over that bracket
+    finds its maximum (taking the depth unimodal within two cells of the grid). A row whose
+    every cell is bounded by 0 stays outside the car.
     """
-    starts = PROFILE_STARTS
-    best = np.sort(values, axis=-1)[:, -starts][:, None]
-    among = values >= best
-    which = ~among[:, starts:-starts].any(-1)
-    for part, wider in _FROM_THE_ENDS:
-        span = among[:, part]
-        # a pose two or more cells in from the end is known about only through the one
-        # between: it must be a best pose too; and the grid falls away from that end up to
-        # the pose after the furthest best one
-        furthest = np.where(span.any(-1), starts - 1 - np.argmax(span[:, ::-1], -1), -1)
-        falls = np.diff(values[:, wider], axis=-1) <= 0
-        needed = np.arange(starts) <= furthest[:, None]
-        which &= np.all(~span[:, 2:] | span[:, 1:-1], axis=-1) & np.all(falls | ~needed, -1)
-    # each end where the grid starts from it
-    checked = [np.nonzero(which & among[:, part].any(-1))[0] for part in _FIRST_LAST]
-    s0 = np.full(end.size, np.nan)
-    if checked[0].size:
-        start = _take(rows, checked[0])
-        pose = np.stack([start[name] for name in _POSE_KEYS], -1)
-        _, first, inverse = np.unique(pose, axis=0, return_index=True, return_inverse=True)
-        at_zero = _deepest_whole(_take(start, first), surface, np.zeros(first.size))[0]
-        s0[checked[0]] = at_zero[inverse.ravel()]
-    s1 = _deepest_whole(rows, surface, end)[0]
-    index = np.concatenate(checked)
-    if index.size:  # both ends in one stack of rows
-        near = _take(rows, index)
-        step = END_STEP / _travel(near, end[index])
-        at = np.concatenate([np.zeros(checked[0].size), end[checked[1]]])
-        s = np.concatenate([s0[checked[0]], s1[checked[1]]])
-        inward = np.where(np.arange(index.size) < checked[0].size, step, -step)
-        local = _local(near, surface, at, s, car_depth(near, surface, *body_point(near, at, s)))
-        depth = _deepest_along(_column(near), np.stack([at, at + inward], -1), *local)[1]
-        which[index[depth[:, 1] > depth[:, 0]]] = False
-    at_ends = np.stack([np.zeros(end.size), end])
-    along = np.stack([s0, s1])
-    with np.errstate(invalid="ignore"):
-        found = car_depth(rows, surface, *body_point(rows, at_ends, along))
-    found[0, np.isnan(s0)] = -np.inf  # θ = 0, where the grid does not start from it
-    pick = found.argmax(0)
-    column = np.arange(end.size)
-    deepest = found[pick, column]
-    return (
-        np.where(deepest > TOUCH, deepest, 0.0),
-        at_ends[pick, column],
-        along[pick, column],
-        which,
+    n = end.size
+    theta = end[:, None] * np.linspace(0.0, 1.0, PROFILE_POSES)
+    each = np.repeat(np.arange(n), PROFILE_POSES)
+    along, value = (
+        part.reshape(n, PROFILE_POSES)
+        for part in _deepest_whole(_take(rows, each), surface, theta.ravel())
     )
+    index = np.arange(n)
+    pick = value.argmax(1)
+    deepest, at_theta, at_s = value[index, pick], theta[index, pick], along[index, pick]
+    # each pose's bracket: the cells either side, bounded by the larger of their bounds
+    speed = _speed(rows, theta, np.s_[:, None]) + np.maximum(-rows["feet"], rows["head"])[:, None]
+    slack = 0.5 * np.maximum(speed[:, :-1], speed[:, 1:]) * (end / (PROFILE_POSES - 1))[:, None]
+    cell = 0.5 * (value[:, :-1] + value[:, 1:]) + slack
+    outside = np.full((n, 1), -np.inf)
+    cell = np.concatenate([outside, cell, outside], 1)
+    bound = np.maximum(cell[:, :-1], cell[:, 1:])
+    ahead = np.concatenate([outside, value[:, :-1]], 1)
+    behind = np.concatenate([value[:, 1:], outside], 1)
+    floor = np.maximum(deepest, 0.0)[:, None] + CERTAIN
+    row, pose = np.nonzero((value >= ahead) & (value >= behind) & (bound > floor))
+    # a bracket at an end of the flight whose depth falls inwards from it: largest there
+    at_an_end = (pose == 0) | (pose == PROFILE_POSES - 1)
+    if at_an_end.any():
+        ends, end_pose = row[at_an_end], pose[at_an_end]
+        step = END_STEP / speed[ends, end_pose]
+        probe = theta[ends, end_pose] + np.where(end_pose == 0, step, -step)
+        falls = _deepest_whole(_take(rows, ends), surface, probe)[1] <= value[ends, end_pose]
+        row = np.concatenate([row[~at_an_end], ends[~falls]])
+        pose = np.concatenate([pose[~at_an_end], end_pose[~falls]])
+    if row.size:
+        near = _take(rows, row)
+        low = theta[row, np.maximum(pose - 1, 0)]
+        high = theta[row, np.minimum(pose + 1, PROFILE_POSES - 1)]
+        found_theta, found = _golden_max(
+            lambda t: _deepest_whole(near, surface, t)[1], low, high, GOLDEN_STEPS
+        )
+        deeper = deepest.copy()
+        np.maximum.at(deeper, row, found)
+        won = (found > deepest[row]) & (found == deeper[row])
+        if won.any():
+            at_theta[row[won]] = found_theta[won]
+            at_s[row[won]] = _deepest_whole(_take(near, won), surface, found_theta[won])[0]
+        deepest = deeper
+    inside = deepest > TOUCH
+    return np.where(inside, deepest, 0.0), at_theta, at_s
 
 
 def penetration_steps(c: Collision, speeds, theta_hc, surface=None, chunks: int = 4):

@@ -210,16 +210,32 @@ def _car_depth_brute(c: Collision, surface: ProfileSurface | None, x: float, y: 
     return min(car, ground) if car > 0 and ground > 0 else -min(abs(car), abs(ground))
 
 
+LOCAL_MAXIMA = 3
+"""How many of the grid's deepest local maxima `flight_penetration` polishes, over time and
+along the body."""
+
+
+def _local_maxima(values) -> np.ndarray:
+    """Indices of the local maxima of a sequence (ends included, plateaus once each), the
+    largest first."""
+    padded = np.concatenate([[-np.inf], values, [-np.inf]])
+    peak = (values >= padded[:-2]) & (values > padded[2:])
+    index = np.nonzero(peak)[0]
+    return index[np.argsort(-values[index], kind="stable")]
+
+
 def flight_penetration(
     c: Collision,
     impact_speed: float,
     surface: ProfileSurface | None = None,
-    grid: tuple[int, int] = (160, 90),
+    grid: tuple[int, int] = (80, 48),
 ) -> FlightPenetration:
     """How deep the body's centreline (feet to head centre) passes into the car between the
     primary impact and the head contact, both from `simulate_flight`: the depth by
-    `profile_gap` on a grid of times × points along the body, then the best grid cell
-    polished by nested bounded scalar searches (scipy `minimize_scalar`)."""
+    `profile_gap` on a grid of times × points along the body, the best along the body at
+    each time polished by a bounded scalar search (scipy `minimize_scalar`) about each of
+    the LOCAL_MAXIMA deepest local maxima of the grid along it, and the best over time by
+    one about each of theirs over time."""
     flight = simulate_flight(c, impact_speed, surface=surface)
     if not flight.contact:
         return FlightPenetration(math.nan, math.nan, math.nan)
@@ -248,23 +264,33 @@ def flight_penetration(
 
     times = np.linspace(0.0, flight.time, grid[0])
     along = np.linspace(feet, head, grid[1])
-    values = np.array([[depth(t, s) for s in along] for t in times])
-    i, j = np.unravel_index(values.argmax(), values.shape)
     d_t, d_s = times[1] - times[0], along[1] - along[0]
-    s_range = (max(feet, along[j] - 2 * d_s), min(head, along[j] + 2 * d_s))
 
     def deepest_along(t: float):
-        best = minimize_scalar(
-            lambda s: -depth(t, s), bounds=s_range, method="bounded", options={"xatol": 1e-11}
-        )
-        ends = [(-depth(t, s), s) for s in s_range]
-        return min([(best.fun, best.x), *ends])
+        """(−depth, s) of the deepest point along the body at t: the grid along it, then
+        each of its LOCAL_MAXIMA best local maxima polished by a bounded scalar search."""
+        values = np.array([depth(t, s) for s in along])
+        found = [(-values.max(), along[values.argmax()])]
+        for j in _local_maxima(values)[:LOCAL_MAXIMA]:
+            bounds = (max(feet, along[j] - d_s), min(head, along[j] + d_s))
+            best = minimize_scalar(
+                lambda s: -depth(t, s), bounds=bounds, method="bounded", options={"xatol": 1e-11}
+            )
+            found.append((best.fun, best.x))
+        return min(found)
 
-    t_range = (max(0.0, times[i] - d_t), min(flight.time, times[i] + d_t))
-    best = minimize_scalar(
-        lambda t: deepest_along(t)[0], bounds=t_range, method="bounded", options={"xatol": 1e-12}
-    )
-    value, t = min([(best.fun, best.x), *((deepest_along(t)[0], t) for t in t_range)])
+    per_time = np.array([deepest_along(t)[0] for t in times])
+    found = []
+    for i in _local_maxima(-per_time)[:LOCAL_MAXIMA]:
+        t_range = (max(0.0, times[i] - d_t), min(flight.time, times[i] + d_t))
+        best = minimize_scalar(
+            lambda t: deepest_along(t)[0],
+            bounds=t_range,
+            method="bounded",
+            options={"xatol": 1e-12},
+        )
+        found += [(best.fun, best.x), *((deepest_along(t)[0], t) for t in t_range)]
+    value, t = min(found)
     value, s = deepest_along(t)
     if -value <= TOUCH:
         return FlightPenetration(0.0, math.nan, math.nan)

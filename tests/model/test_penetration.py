@@ -16,9 +16,10 @@ from model.penetration import (
     HIP_BAND,
     HIP_JOINT,
     WARNING_DEPTH,
-    _deepest_along,
+    _best_candidate,
     _pieces,
     _travel,
+    _undived,
     body_part,
     body_point,
     car_depth,
@@ -301,10 +302,11 @@ def test_a_subnormal_dive_overflows_nothing_and_changes_nothing(car):
         if car is not None:  # the candidates against every piece, as the frames took them
             rows = flight_rows(model.collision(), np.full(theta.size, 5.0))
             starts, steps, corners = _pieces(rows, model.surface())
-            every = np.broadcast_to(corners, (theta.size, 1, *corners.shape))
-            column = {name: value[:, None] for name, value in rows.items()}
-            pieces = (starts[:, None], steps[:, None], every)
-            along = _deepest_along(column, theta[:, None], *pieces)[1][:, 0]
+            every = np.broadcast_to(corners, (theta.size, *corners.shape))
+            a = np.stack(_undived(rows, *body_point(rows, theta, 0.0)), -1)
+            turned = theta + rows["pitch"]
+            u = np.stack([np.sin(turned), np.cos(turned)], -1)
+            along = _best_candidate(a, u, starts, steps, every, rows["feet"], rows["head"])[1]
             inside = along > 0
             np.testing.assert_allclose(along[inside], depth[inside], atol=1e-12)
     expected = pose_depth(still.collision(), 5.0, theta, still.surface())
@@ -344,14 +346,15 @@ def test_the_secant_lines_search_finds_the_deepest_of_a_dense_sweep_of_poses(inp
 @st.composite
 def car_profiles(draw):
     """A car profile: one bumper point ahead of and below the bonnet leading edge P0, then
-    1 to 6 points rearwards, rising or falling at up to 40° (a random bonnet, windscreen and
-    roof); the model's bonnet angles rule out some (`model_on`)."""
+    1 to 6 points rearwards, rising or falling at up to 40° or flat (a random bonnet,
+    windscreen and roof); the model's bonnet angles rule out some (`model_on`)."""
     from model.profile import CarProfile
 
     p0 = draw(st.floats(0.5, 1.1))
     front = (draw(st.floats(-0.2, 0.0)), draw(st.floats(0.1, p0 - 0.05)))
     steps = draw(st.lists(st.floats(0.1, 1.2), min_size=1, max_size=6))
-    slopes = draw(st.lists(st.floats(-0.3, 0.84), min_size=len(steps), max_size=len(steps)))
+    slope = st.floats(-0.3, 0.84) | st.just(0.0)  # flat bonnets too, of several pieces
+    slopes = draw(st.lists(slope, min_size=len(steps), max_size=len(steps)))
     heights = np.maximum(p0 + np.cumsum(np.multiply(slopes, steps)), 0.05)
     rear = np.stack([np.cumsum(steps), heights], 1)
     points = np.concatenate([[front, (0.0, p0)], rear])
@@ -470,3 +473,54 @@ def test_a_body_that_goes_deeper_again_after_the_impact_agrees_with_the_integrat
     )
     model = ImpactModel(profile=profile, pedestrian_height=1.0, braking=0.0)
     assert assert_agrees(model, np.array([2.0])) == 1
+
+
+GRID_MISSES = [
+    # deepest at the head contact (0.0288 m); the grid, 8 and 14 points along the body,
+    # missed the kink there and took a mid-flight maximum of 0.0238 m
+    ([(-0.08, 0.75), (0.0, 0.5), (0.62, 0.5), (1.24, 0.5)], 1.15, 7.85, 3.6),
+    # 7.4 mm deep a fifth into the flight; every grid pose seemed outside: 0 m found
+    ([(-0.065, 0.6), (0.0, 0.5), (0.48, 0.5), (1.2, 0.5), (1.9, 0.5), (2.2, 0.5)], 1.13, 0.0, 11.0),
+    # a second maximum mid-flight just deeper than the grid's best: 0.1535 of 0.1545 m
+    ([(-0.13, 0.15), (0.0, 0.78), (0.86, 1.49)], 1.9, 0.0, 17.0),
+]
+
+
+@pytest.mark.parametrize(("points", "stature", "braking", "speed"), GRID_MISSES)
+def test_the_grid_misranking_poses_along_the_body_agrees_with_the_integrated_flight(
+    points, stature, braking, speed
+):
+    """Regression (found by a long run of the dense sweep of poses on flat bonnets, front
+    impacts): the grid over the flight sampled the body at a few points, which can miss
+    the deepest point along it by far more than the depths compared, so the golden-section
+    search started from the wrong poses, up to 5 mm short. The grid takes the depth exactly
+    along the body now."""
+    from model.profile import CarProfile
+
+    profile = CarProfile(np.array(points), ("bumper",) + ("bonnet",) * (len(points) - 2))
+    model = ImpactModel(
+        profile=profile, pedestrian_height=stature, orientation="front", braking=braking
+    )
+    assert assert_agrees(model, np.array([speed])) == 1
+
+
+def test_a_point_outside_as_near_a_reflex_corner_as_to_its_pieces_is_outside():
+    """Regression (found by the property test against the integrated flight, run long): on
+    a bonnet that rises by 0.4 nm behind 0.83 m (a reflex corner of nearly 180°), a point of
+    the body above the car was as near that corner as to the end of a piece, and a corner
+    counted as inside wherever it was nearest: the frames' depth was 0.054 m too deep at
+    18 m/s, and the search on the exact grid took it. A corner counts only on the car's
+    side of both pieces it joins."""
+    from model.profile import CarProfile
+
+    points = [(-0.126, 0.529), (0.0, 0.695), (0.83, 0.695), (1.23, 0.695 + 4e-10), (3.54, 0.695)]
+    profile = CarProfile(np.array(points), ("bumper",) + ("bonnet",) * 3)
+    model = ImpactModel(profile=profile, pedestrian_height=1.555, orientation="front", braking=7.85)
+    speed, collision = 18.0, model.collision()
+    theta = np.linspace(0.0, model.curves([speed]).theta[0], 41)
+    exact = pose_depth(collision, speed, theta, model.surface())
+    rows = {k: v[:, None] for k, v in flight_rows(collision, np.full(theta.size, speed)).items()}
+    along = np.linspace(rows["feet"][0, 0], rows["head"][0, 0], 20001)
+    sampled = car_depth(rows, model.surface(), *body_point(rows, theta[:, None], along)).max(1)
+    assert np.all(exact <= sampled + (along[1] - along[0]))
+    assert assert_agrees(model, np.array([speed])) == 1
