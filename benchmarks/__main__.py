@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks.baseline import FlightLoopSurface, first_contact_loop, sample_rows
+from benchmarks.penetration import SWEEP_SPEED, SWEEP_VALUES
 from dashboard.internals import SWITCH
 from model import ImpactModel
 from model.batch import solve_batch
@@ -203,8 +204,6 @@ def batch_benchmark() -> tuple[float, float]:
     return batch, loop * BATCH / sample
 
 
-SWEEP_VALUES = np.linspace(1.2, 2.0, 500)
-"""The swept pedestrian heights [m]: 500 values."""
 SWEEP_LOOP = 25
 """Values of the sweep's baseline loop (every 20th of the 500), scaled to 500."""
 
@@ -218,7 +217,7 @@ def drivers_benchmarks() -> list[tuple[str, float, float, str]]:
     few = SWEEP_VALUES[:: SWEEP_VALUES.size // SWEEP_LOOP]
     for car in (None, PROFILE):
         where = "secant line" if car is None else f"`{car}` profile"
-        inputs = ImpactModel(impact_speed=11.1, profile=car and load_profile(car)).inputs()
+        inputs = ImpactModel(impact_speed=SWEEP_SPEED, profile=car and load_profile(car)).inputs()
         model = ImpactModel(**inputs)
 
         def loop(values, inputs=inputs):
@@ -753,7 +752,8 @@ def main() -> None:
             "Baseline, measured in the same run: a Python loop of `ImpactModel(**row).solve()`",
             f"over the same input sets (for the sweep, timed on {SWEEP_LOOP} of the 500 values",
             "and scaled; for the sensitivity, each acting input at its span's two ends and its",
-            "two difference points). At 11.1 m/s. Times are medians.",
+            f"two difference points). At {SWEEP_SPEED:g} m/s. Times are medians of the wall time",
+            "(the penetration section times the same sweep in CPU time).",
             "",
             "| what | pedimpact | baseline loop | speed-up | target |",
             "|---|---|---|---|---|",

@@ -1,7 +1,9 @@
 """What `body_penetration` costs: `curves()` with it against the same evaluation without it
 (`model.solution.evaluate(..., penetration=False)`), on the secant line and on car profiles,
 and `sweep()` against the same batch without it (`solve_batch(False, ...)`), timed in turn in
-the same run (``python -m benchmarks penetration``)."""
+the same run (``python -m benchmarks penetration``). The sweep is the drivers benchmark's
+(SWEEP_VALUES at SWEEP_SPEED); that one reports the median wall time, this one the median CPU
+time of this process, which on a shared machine leaves out the time other processes take."""
 
 from __future__ import annotations
 
@@ -19,8 +21,11 @@ from model.solution import evaluate
 CARS = (None, "saloon_1980s", "suv")
 """The secant line, the default profile and the profile the body enters most."""
 REPEATS = 21
-SWEPT = ("pedestrian_height", np.linspace(1.0, 2.1, 500))
-"""The sweep timed: 500 values of one input (its target: at most 5 ms on the secant line)."""
+SWEEP_VALUES = np.linspace(1.2, 2.0, 500)
+"""The swept pedestrian heights [m]: 500 values (the sweep's target: at most 5 ms on the
+secant line). The drivers benchmark times the same sweep."""
+SWEEP_SPEED = 11.1
+"""Impact speed [m/s] of the sweeps timed here and in the drivers benchmark."""
 
 
 def _interleaved(first, second, repeats: int = REPEATS) -> tuple[float, float]:
@@ -64,9 +69,9 @@ def penetration_benchmarks() -> list[str]:
             f"| `curves()`, {name} | {without * 1e3:.2f} ms | {with_it * 1e3:.2f} ms | "
             f"{with_it / without:.1f}× |"
         )
-    name, values = SWEPT
+    name, values = "pedestrian_height", SWEEP_VALUES
     for car in CARS[:2]:
-        model = ImpactModel(profile=car and load_profile(car))
+        model = ImpactModel(impact_speed=SWEEP_SPEED, profile=car and load_profile(car))
         held = model.inputs()
         with_it, without = _interleaved(
             lambda m=model: m.sweep(name, values),

@@ -414,36 +414,43 @@ def _line_terms(rows: dict, theta):
     return np.stack(np.broadcast_arrays(*offsets)), np.stack(np.broadcast_arrays(*slopes))
 
 
-def _crossings(offsets, slopes, low, high, pairs=None):
-    """The ends `low`, `high` and the points s where two of the lines offsets + slopes s
-    (lines first) cross, each pair of `pairs` (index arrays; every pair when None), clipped
-    to [low, high]; (2 + pairs, ...). Parallel lines give an end (no crossing, nor an
-    overflow warning)."""
-    i, j = np.triu_indices(offsets.shape[0], 1) if pairs is None else pairs
+def _crossing_at(offsets, slopes, i, j, low, high):
+    """Where the lines i and j of offsets + slopes s cross, clipped to [low, high]; parallel
+    lines give an end (no crossing, nor an overflow warning)."""
     with np.errstate(all="ignore"):
         cross = (offsets[j] - offsets[i]) / (slopes[i] - slopes[j])
-    low, high = np.broadcast_arrays(low, high, cross[0])[:2]
-    return np.concatenate([low[None], high[None], np.fmax(np.fmin(cross, high), low)])
+    return np.fmax(np.fmin(cross, high), low)
 
 
-_OTHERS = tuple(
-    np.array(pair)
-    for pair in zip(
-        *((i, j) for i in range(6) for j in range(i + 1, 6) if i % 3 != j % 3), strict=True
-    )
-)
+def _largest(value, candidates):
+    """(s, value(s)) of the largest value(s) over the candidates s, the first of equals.
+    (One candidate at a time: numpy works on a stack of broadcast arrays slowly.)"""
+    best_s, best = candidates[0], value(candidates[0])
+    for s in candidates[1:]:
+        found = value(s)
+        better = found > best
+        best, best_s = np.where(better, found, best), np.where(better, s, best_s)
+    return best_s, best
+
+
+_OTHERS = tuple((i, j) for i in range(6) for j in range(i + 1, 6) if i % 3 != j % 3)
 """Pairs of the six lines of `_cell_bound` (three functions at two poses) that belong to
 different functions."""
 
 
 def _line_best(offsets, slopes, low, high):
-    """(s, value) of the largest over s in [low, high] of the least of the lines
+    """(s, value) of the largest over s in [low, high] of the least of the three lines
     offsets + slopes s (lines first): a piecewise linear, concave function, largest at an
     end or where two lines cross."""
-    s = _crossings(offsets, slopes, low, high)
-    values = (offsets[:, None] + slopes[:, None] * s).min(0)
-    pick = values.argmax(0)[None]
-    return np.take_along_axis(s, pick, 0)[0], np.take_along_axis(values, pick, 0)[0]
+    (a0, a1, a2), (b0, b1, b2) = offsets, slopes
+    low, high = np.broadcast_arrays(low, high, a0)[:2]
+    crossings = [
+        _crossing_at(offsets, slopes, i, j, low, high) for i, j in ((0, 1), (0, 2), (1, 2))
+    ]
+    return _largest(
+        lambda s: np.minimum(np.minimum(a0 + b0 * s, a1 + b1 * s), a2 + b2 * s),
+        [low, high, *crossings],
+    )
 
 
 def _deepest_along_line(rows: dict, theta):
@@ -464,12 +471,22 @@ def _cell_bound(start, stop, low, high, bend):
     over s of a least of three convex functions (each the larger of two lines), at an end
     or where lines of two different functions cross.
     """
-    offsets, slopes = (np.concatenate([a, b]) for a, b in zip(start, stop, strict=True))
-    s = _crossings(offsets, slopes, low, high, _OTHERS)
-    at = [
-        np.maximum(offsets[i] + slopes[i] * s, offsets[i + 3] + slopes[i + 3] * s) for i in range(3)
-    ]
-    return np.minimum(np.minimum(at[0], at[1]), at[2]).max(0) + bend
+    offsets, slopes = ([*a, *b] for a, b in zip(start, stop, strict=True))
+    crossings = [_crossing_at(offsets, slopes, i, j, low, high) for i, j in _OTHERS]
+
+    def value(s):
+        at = [
+            np.maximum(offsets[i] + slopes[i] * s, offsets[i + 3] + slopes[i + 3] * s)
+            for i in range(3)
+        ]
+        return np.minimum(np.minimum(at[0], at[1]), at[2])
+
+    return _largest(value, [low, high, *crossings])[1] + bend
+
+
+def _keep(cells: dict, chosen) -> dict:
+    """The cells `chosen` (a mask or indices along the last axis of each array)."""
+    return {name: part[..., chosen] for name, part in cells.items()}
 
 
 def _speed(rows: dict, theta, row):
@@ -513,24 +530,27 @@ def _line_search(rows: dict, end):
     best, at_theta, at_s = value[index, pick], theta[index, pick], along[index, pick]
     reach = np.maximum(-rows["feet"], rows["head"])
     bend = 2.0 * np.hypot(rows["pull"], rows["fall"]) + reach
-    # the cells: each row's, between neighbouring poses
-    row = np.repeat(index, fraction.size - 1)
-    low, high = theta[:, :-1].ravel(), theta[:, 1:].ravel()
-    low_value, high_value = value[:, :-1].ravel(), value[:, 1:].ravel()
-    low_terms = [part[:, :, :-1].reshape(3, -1) for part in terms]
-    high_terms = [part[:, :, 1:].reshape(3, -1) for part in terms]
+    speed = _speed(rows, theta, np.s_[:, None])
+    # the cells, each row's between neighbouring poses: the θ, depth, c.g. speed and terms
+    # (`_line_terms`) at their two ends, cells along the last axis
+    ends = {"theta": theta, "value": value, "speed": speed, "terms": np.stack(terms)}
+    cells = {"row": np.repeat(index, fraction.size - 1)}
+    for name, part in ends.items():
+        cells["low_" + name] = part[..., :-1].reshape(*part.shape[:-2], -1)
+        cells["high_" + name] = part[..., 1:].reshape(*part.shape[:-2], -1)
     for _ in range(BISECTIONS):
-        width = high - low
+        row, width = cells["row"], cells["high_theta"] - cells["low_theta"]
+        travel = np.maximum(cells["low_speed"], cells["high_speed"]) + reach[row]
+        mean = 0.5 * (cells["low_value"] + cells["high_value"])
+        cells = _keep(cells, mean + 0.5 * travel * width > np.maximum(best, 0.0)[row] + CERTAIN)
+        row, width = cells["row"], cells["high_theta"] - cells["low_theta"]
         floor = np.maximum(best, 0.0)[row] + CERTAIN
-        travel = np.maximum(_speed(rows, low, row), _speed(rows, high, row)) + reach[row]
-        open_ = 0.5 * (low_value + high_value + travel * width) > floor
-        bound = np.full(row.size, -np.inf)
-        bound[open_] = _cell_bound(
-            [part[:, open_] for part in low_terms],
-            [part[:, open_] for part in high_terms],
-            rows["feet"][row[open_]],
-            rows["head"][row[open_]],
-            bend[row[open_]] * width[open_] ** 2 / 8.0,
+        bound = _cell_bound(
+            cells["low_terms"],
+            cells["high_terms"],
+            rows["feet"][row],
+            rows["head"][row],
+            bend[row] * width**2 / 8.0,
         )
         open_ = bound > floor
         if not open_.any():
@@ -540,11 +560,9 @@ def _line_search(rows: dict, end):
             rank = np.empty(row.size, int)
             rank[order] = np.arange(row.size) - np.searchsorted(row[order], row[order])
             open_ &= rank < OPEN_CELLS
-        row, low, high = row[open_], low[open_], high[open_]
-        low_value, high_value = low_value[open_], high_value[open_]
-        low_terms = [part[:, open_] for part in low_terms]
-        high_terms = [part[:, open_] for part in high_terms]
-        middle = 0.5 * (low + high)
+        cells = _keep(cells, open_)
+        row = cells["row"]
+        middle = 0.5 * (cells["low_theta"] + cells["high_theta"])
         near = _take(rows, row)
         middle_terms = _line_terms(near, middle)
         middle_s, middle_value = _line_best(*middle_terms, near["feet"], near["head"])
@@ -553,16 +571,17 @@ def _line_search(rows: dict, end):
         won = (middle_value > best[row]) & (middle_value == deeper[row])
         at_theta[row[won]], at_s[row[won]] = middle[won], middle_s[won]
         best = deeper
-        row = np.concatenate([row, row])
-        low, high = np.concatenate([low, middle]), np.concatenate([middle, high])
-        low_value = np.concatenate([low_value, middle_value])
-        high_value = np.concatenate([middle_value, high_value])
-        low_terms = [
-            np.concatenate([a, m], 1) for a, m in zip(low_terms, middle_terms, strict=True)
-        ]
-        high_terms = [
-            np.concatenate([m, b], 1) for m, b in zip(middle_terms, high_terms, strict=True)
-        ]
+        at_middle = {
+            "theta": middle,
+            "value": middle_value,
+            "speed": _speed(rows, middle, row),
+            "terms": np.stack(middle_terms),
+        }
+        split = {"row": np.concatenate([row, row])}
+        for name, part in at_middle.items():
+            split["low_" + name] = np.concatenate([cells["low_" + name], part], -1)
+            split["high_" + name] = np.concatenate([part, cells["high_" + name]], -1)
+        cells = split
     inside = best > TOUCH
     return np.where(inside, best, 0.0), at_theta, at_s
 
