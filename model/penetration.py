@@ -75,6 +75,9 @@ OPEN_CELLS = 32
 """Most cells of θ one row keeps halving at once on the secant line, those of the highest
 bounds: where the depth is nearly the deepest over a stretch of θ, the bounds drop every
 cell only once they are very narrow, so many that the search would run out of memory."""
+WHOLE_POSES = 1024
+"""Most poses `_deepest_whole` works on at once: larger arrays leave the processor's caches
+and cost more per number."""
 BODY_INTERVALS = 16
 """Intervals along the body of the exact search against a profile's whole boundary."""
 END_STEP = CERTAIN
@@ -230,15 +233,24 @@ def _distances(point, starts, steps, corners):
     x, y = point[..., None, 0], point[..., None, 1]
     step_x, step_y = steps[..., 0], steps[..., 1]
     rel_x, rel_y = x - starts[..., 0], y - starts[..., 1]
-    raw = (rel_x * step_x + rel_y * step_y) / (step_x * step_x + step_y * step_y)
-    fraction = np.clip(raw, 0.0, 1.0)
-    to_piece = np.hypot(rel_x - fraction * step_x, rel_y - fraction * step_y)
-    side = rel_x * step_y - rel_y * step_x  # > 0: the car's side
+    # in place where it can be: these are the largest arrays of the search on a profile
+    raw = rel_x * step_x
+    raw += rel_y * step_y
+    raw *= 1.0 / (step_x * step_x + step_y * step_y)
+    side = rel_x * step_y  # > 0: the car's side
+    side -= rel_y * step_x
     inside = (raw > 0) & (raw < 1) & (side > 0)
+    fraction = np.minimum(np.maximum(raw, 0.0, out=raw), 1.0, out=raw)
+    rel_x -= fraction * step_x  # the gap to the nearest point of the piece
+    rel_y -= fraction * step_y
+    rel_x *= rel_x
+    rel_y *= rel_y
+    rel_x += rel_y
+    to_piece = np.sqrt(rel_x, out=rel_x)
     if corners.shape[-2] == 0:
         return to_piece, inside
     rel_x, rel_y = x - corners[..., 0], y - corners[..., 1]
-    to_corner = np.hypot(rel_x, rel_y)
+    to_corner = np.sqrt(rel_x * rel_x + rel_y * rel_y)
     within = (rel_x * corners[..., 3] - rel_y * corners[..., 2] > 0) & (
         rel_x * corners[..., 5] - rel_y * corners[..., 4] > 0
     )
@@ -332,6 +344,10 @@ def _deepest_whole(rows: dict, surface: ProfileSurface, theta):
     above U (proven per interval, else all of them), and `_candidates` among those give the
     deepest point of the interval exactly.
     """
+    if theta.size > WHOLE_POSES:  # in parts whose arrays stay in the processor's caches
+        parts = np.array_split(np.arange(theta.size), -(-theta.size // WHOLE_POSES))
+        found = [_deepest_whole(_take(rows, part), surface, theta[part]) for part in parts]
+        return tuple(np.concatenate(column) for column in zip(*found, strict=True))
     starts, steps, corners = _pieces(rows, surface)
     a = np.stack(_undived(rows, *body_point(rows, theta, 0.0)), -1)
     turned = theta + rows["pitch"]  # the body direction (sinθ, cosθ) turned by −Δα
