@@ -39,6 +39,7 @@ of poses (tests/model/test_penetration.py).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -449,11 +450,6 @@ def _largest(value, candidates):
     return best_s, best
 
 
-_OTHERS = tuple((i, j) for i in range(6) for j in range(i + 1, 6) if i % 3 != j % 3)
-"""Pairs of the six lines of `_cell_bound` (three functions at two poses) that belong to
-different functions."""
-
-
 def _line_best(offsets, slopes, low, high):
     """(s, value) of the largest over s in [low, high] of the least of the three lines
     offsets + slopes s (lines first): a piecewise linear, concave function, largest at an
@@ -477,25 +473,30 @@ def _deepest_along_line(rows: dict, theta):
     return _line_best(*_line_terms(rows, theta), low, high)
 
 
-def _cell_bound(start, stop, low, high, bend):
+def _cell_bound(start, stop, low, high, bend, functions=(0, 1, 2)):
     """Upper bound [m] on the depth on the secant line over the poses θ in a cell [a, b],
-    from the three functions' terms at a and at b (`_line_terms`, (3, cells) each).
+    from the three functions' terms at a and at b (`_line_terms`, (2, 3, cells) each), or
+    from those of `functions` only (a looser bound: the least of fewer).
 
     For each point s, each function f_i(θ, s) is smooth in θ with |∂²f_i/∂θ²| ≤ `bend`, so
     over the cell it is at most the larger of its two end values plus bend (b − a)² / 8
     (included in `bend` here), and the depth at most the least over i of those: the largest
-    over s of a least of three convex functions (each the larger of two lines), at an end
-    or where lines of two different functions cross.
+    over s of a least of convex functions (each the larger of two lines), at an end or where
+    lines of two different functions cross.
     """
-    offsets, slopes = ([*a, *b] for a, b in zip(start, stop, strict=True))
-    crossings = [_crossing_at(offsets, slopes, i, j, low, high) for i, j in _OTHERS]
+    k = len(functions)
+    offsets, slopes = (
+        [*a[list(functions)], *b[list(functions)]] for a, b in zip(start, stop, strict=True)
+    )
+    pairs = [(i, j) for i in range(2 * k) for j in range(i + 1, 2 * k) if i % k != j % k]
+    crossings = [_crossing_at(offsets, slopes, i, j, low, high) for i, j in pairs]
 
     def value(s):
         at = [
-            np.maximum(offsets[i] + slopes[i] * s, offsets[i + 3] + slopes[i + 3] * s)
-            for i in range(3)
+            np.maximum(offsets[i] + slopes[i] * s, offsets[i + k] + slopes[i + k] * s)
+            for i in range(k)
         ]
-        return np.minimum(np.minimum(at[0], at[1]), at[2])
+        return functools.reduce(np.minimum, at)
 
     return _largest(value, [low, high, *crossings])[1] + bend
 
@@ -547,13 +548,17 @@ def _line_search(rows: dict, end):
     reach = np.maximum(-rows["feet"], rows["head"])
     bend = 2.0 * np.hypot(rows["pull"], rows["fall"]) + reach
     speed = _speed(rows, theta, np.s_[:, None])
-    # the cells, each row's between neighbouring poses: the θ, depth, c.g. speed and terms
-    # (`_line_terms`) at their two ends, cells along the last axis
+    # the cells, each row's between neighbouring poses, that the Lipschitz bound leaves: the
+    # θ, depth, c.g. speed and terms (`_line_terms`) at their two ends, cells along the last
+    # axis
+    travel = np.maximum(speed[:, :-1], speed[:, 1:]) + reach[:, None]
+    mean = 0.5 * (value[:, :-1] + value[:, 1:])
+    floor = np.maximum(best, 0.0)[:, None] + CERTAIN
+    row, low = np.nonzero(mean + 0.5 * travel * np.diff(theta, axis=1) > floor)
     ends = {"theta": theta, "value": value, "speed": speed, "terms": np.stack(terms)}
-    cells = {"row": np.repeat(index, fraction.size - 1)}
+    cells = {"row": row}
     for name, part in ends.items():
-        cells["low_" + name] = part[..., :-1].reshape(*part.shape[:-2], -1)
-        cells["high_" + name] = part[..., 1:].reshape(*part.shape[:-2], -1)
+        cells["low_" + name], cells["high_" + name] = part[..., row, low], part[..., row, low + 1]
     for _ in range(BISECTIONS):
         row, width = cells["row"], cells["high_theta"] - cells["low_theta"]
         travel = np.maximum(cells["low_speed"], cells["high_speed"]) + reach[row]
@@ -561,13 +566,12 @@ def _line_search(rows: dict, end):
         cells = _keep(cells, mean + 0.5 * travel * width > np.maximum(best, 0.0)[row] + CERTAIN)
         row, width = cells["row"], cells["high_theta"] - cells["low_theta"]
         floor = np.maximum(best, 0.0)[row] + CERTAIN
-        bound = _cell_bound(
-            cells["low_terms"],
-            cells["high_terms"],
-            rows["feet"][row],
-            rows["head"][row],
-            bend[row] * width**2 / 8.0,
-        )
+        terms = (cells["low_terms"], cells["high_terms"], rows["feet"][row], rows["head"][row])
+        curving = bend[row] * width**2 / 8.0
+        # first against the front face and the secant line only: most cells end there
+        bound = _cell_bound(*terms, curving, (0, 1))
+        closer = bound > floor
+        bound[closer] = _cell_bound(*(part[..., closer] for part in terms), curving[closer])
         open_ = bound > floor
         if not open_.any():
             break
