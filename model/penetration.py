@@ -59,7 +59,7 @@ HIP_BAND = 0.08
 BODY_PARTS = ("legs", "hip", "torso")
 """Parts of the body's centreline named in the warning, from the feet up: legs below the
 hip band, hip within it, torso above it (up to the head centre)."""
-PROFILE_POSES = 16
+PROFILE_POSES = 12
 """Poses of the evenly spaced grid in θ on a profile, from the primary impact to the head
 contact, at which the depth is taken exactly along the body."""
 LINE_POSES = 10
