@@ -12,7 +12,7 @@ from bokeh.layouts import row
 from bokeh.models import Button, CustomJS, Select
 
 from .design import PROJECT_STYLE
-from .plots import PIN_KEY, SAVED_KEY
+from .plots import PIN_KEY, SAVED_KEY, TOOLBAR_SAVE
 
 EXPORT_JS = Path(__file__).with_name("figure_export.js").read_text(encoding="utf-8")
 """The browser's save of one figure (dashboard/figure_export.js)."""
@@ -44,7 +44,8 @@ def file_name(what: str, link: str, extension: str) -> str:
 class FigureExport:
     """A menu of the figures and two buttons, PNG and SVG: the browser saves the chosen
     figure at once, with nothing sent to the server. `figures`: the Bokeh figure of each
-    FIGURES name."""
+    FIGURES name. A figure's own toolbar button TOOLBAR_SAVE saves that figure as the PNG
+    button does, under the same name: Bokeh's own save tool drew the plot's own key only."""
 
     def __init__(self, figures: dict):
         self.choice = Select(
@@ -65,17 +66,27 @@ class FigureExport:
                 name=f"export-{extension}",
                 stylesheets=[PROJECT_STYLE],
             )
-            args = {
-                "figures": figures,
-                "choice": self.choice,
-                "format": extension,
-                "saved_keys": [PIN_KEY, SAVED_KEY],
-            }
-            button.js_on_event("button_click", CustomJS(args=args, code=EXPORT_JS))
+            button.js_on_event("button_click", self._saving(figures, extension))
             self.buttons[extension] = button
+        for name, fig in figures.items():
+            for tool in fig.toolbar.tools:
+                if tool.name == TOOLBAR_SAVE:
+                    tool.callback = self._saving({name: fig}, "png", name)
         self.layout = row(
             self.choice, *self.buttons.values(), sizing_mode="stretch_width", align="end"
         )
+
+    def _saving(self, figures: dict, extension: str, chosen: str | None = None) -> CustomJS:
+        """The browser's save (EXPORT_JS) of one of `figures` as `extension`: the figure
+        named `chosen`, or the menu's choice."""
+        args = {
+            "figures": figures,
+            "choice": self.choice,
+            "chosen": chosen,
+            "format": extension,
+            "saved_keys": [PIN_KEY, SAVED_KEY],
+        }
+        return CustomJS(args=args, code=EXPORT_JS)
 
     def name_inputs(self, link: str) -> None:
         """Name the files after the inputs of this link."""

@@ -1,6 +1,7 @@
 // Saves one figure of the page for slides (dashboard/exports.py): a CustomJS body with args
-// figures (name -> figure), choice (the Select of the figure), format ('png' or 'svg'),
-// saved_keys (the names of the legends shown in a saved image only).
+// figures (name -> figure), choice (the Select of the figure), chosen (the name of the
+// figure to save, for a figure's own toolbar button; null: the Select's), format ('png' or
+// 'svg'), saved_keys (the names of the legends shown in a saved image only).
 // PNG at SCALE times the screen's pixels (BokehJS exports at window.devicePixelRatio, which
 // is raised for the export only), SVG as vectors; saved at once, no prompt, under the name
 // file_name of dashboard/exports.py gives: pedimpact_WHAT_INPUTS.EXT, INPUTS being the part
@@ -8,7 +9,8 @@
 // are pins, and with the entries the page names once in the other plots' keys (its lines'
 // key: the current curve, the grey bands, the hatching, the regions struck, the bands).
 const SCALE = 2
-const figure = figures[choice.value]
+const what = chosen ?? choice.value
+const figure = figures[what]
 const view = figure == null ? null : Bokeh.index.find_one(figure)
 if (view == null) return
 // The pins' key and the other plots' entries (dashboard/plots.py PIN_KEY and SAVED_KEY),
@@ -40,7 +42,7 @@ const painted = () => new Promise((done) => requestAnimationFrame(() => requestA
 for (const key of keys) key.visible = true
 for (const legend of unseen) legend.visible = false
 const inputs = choice.tags.length ? choice.tags[0] : "default"
-const name = `pedimpact_${choice.value}_${inputs}.${format}`
+const name = `pedimpact_${what}_${inputs}.${format}`
 ;(keys.length ? painted() : Promise.resolve()).then(saved).then((layer) => layer.to_blob()).then((blob) => {
   const link = document.createElement("a")
   link.href = URL.createObjectURL(blob)

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 from bokeh.models import (
     ColumnDataSource,
+    CustomAction,
     CustomJSTickFormatter,
     FixedTicker,
     HoverTool,
@@ -19,7 +20,6 @@ from bokeh.models import (
     Node,
     NoOverlap,
     Range1d,
-    SaveTool,
     Scatter,
     Span,
     VArea,
@@ -93,6 +93,8 @@ that each plot's band above its frame holds few entries and, wrapped, takes few 
 KEYBOARD_TOOLS = "pan,wheel_zoom,box_zoom,reset,zoom_in,zoom_out"
 """The tools of a plot: pan and the zooms by pointer, and zoom in, zoom out and reset as
 buttons the keyboard presses too (docs/accessibility.md)."""
+TOOLBAR_SAVE = "toolbar-save"
+"""Name of each plot's toolbar button that saves it (dashboard/exports.py FigureExport)."""
 PIN_KEY = "pin-key"
 """Name of each plot's legend of the pins, which only a saved image shows."""
 SAVED_KEY = "saved-key"
@@ -355,9 +357,9 @@ class CurvePlots:
             output_backend="canvas",
             name=f"plot-{spec.key}",
         )
-        # the toolbar's save names its file instead of asking (a PNG at the screen's pixels;
-        # the side bar saves any figure at twice them, or as SVG)
-        fig.add_tools(SaveTool(filename=f"pedimpact_{spec.key}"))
+        # the toolbar's save: the side bar's PNG export of this plot, with every key its
+        # lines need (dashboard/exports.py gives it its action)
+        fig.add_tools(CustomAction(icon="save", description="Save", name=TOOLBAR_SAVE))
         regions = self._region_strips[spec.key] = fig.add_glyph(
             self.regions,
             VStrip(x0="x0", x1="x1", fill_color="colour", fill_alpha=0.3, line_alpha=0),

@@ -1,20 +1,23 @@
 """In the browser, the sizes a class reads: the four plots' data areas at 1366 × 768 in both
 modes with no scroll, legends beside the frames (never over a curve or the side view's
-clock), the zone labels apart, the pins' key in a saved plot, the presenting look on the
-other tabs' plots."""
+clock), the zone labels apart, the pins' key in a saved plot (by the side bar's export and
+by the plot's own toolbar), the presenting look on the other tabs' plots."""
 
 from __future__ import annotations
 
+import io
 from itertools import pairwise
 from xml.etree import ElementTree
 
 import pytest
+from PIL import Image
 
+from dashboard.plots import PLOTS as PLOT_SPECS
 from dashboard.plots import SAVED_KEY
 from dashboard.style import look_for
 
 from .conftest import VIEWPORT
-from .test_classroom import download
+from .test_classroom import JS_SIZE, download
 from .test_presenting import JS_BOXES, open_at, shared_at
 
 JS_FRAMES = """() => {
@@ -197,6 +200,63 @@ def test_a_saved_plot_names_every_line_it_draws(dashboard, choice, figure):
     _, svg = download(page, lambda: page.page.locator(".bk-btn", has_text="⬇ SVG").first.click())
     texts = {node.text for node in ElementTree.fromstring(svg).iter() if node.text}
     assert wanted <= texts, (wanted - texts, texts)
+    page.settle()
+    hidden = page.page.evaluate(
+        """(name) => Array.from(Bokeh.documents[0]._all_models.values())
+             .filter((m) => m.name === name).map((m) => m.visible)""",
+        SAVED_KEY,
+    )
+    assert len(hidden) == len(PLOTS) and not any(hidden), "hidden again on the page"
+    assert page.console_errors == []
+
+
+JS_WATCH_SAVE = """(name) => {
+  // from now on, the labels of the entries a figure's shown keys hold when it is exported
+  const view = Bokeh.index.find_one(window.__pedimpactModel(name))
+  const own = view.export.bind(view)
+  window.__pedimpactSaved = null
+  view.export = (...args) => {
+    const labels = []
+    for (const legend of [...view.model.above, ...view.model.below, ...view.model.right]) {
+      if (legend.type !== 'Legend' || !legend.visible) continue
+      for (const entry of view.renderer_views.get(legend).entries)
+        if (entry.item.visible) labels.push(entry.label)
+    }
+    window.__pedimpactSaved = {labels, format: args[0]}
+    return own(...args)
+  }
+}"""
+
+
+@pytest.mark.parametrize(
+    ("choice", "figure"), [("when-t_hc", "plot-t_hc"), ("where-C_h", "plot-C_h")]
+)
+def test_the_toolbars_save_gives_the_whole_key_and_names_its_file(dashboard, choice, figure):
+    """Before: Bokeh's own save tool saved a plot with its own key only, so a t_hc or C_h
+    image had no key for its lines (the keys are shared among the plots), and under the
+    plot's key alone. It saves as the side bar's PNG export does, no prompt."""
+    page = dashboard.open("?car=Small+hatchback&bands=true&bands_samples=500")
+    page.wait_for_rows("spread", "speed", 120_000)
+    page.wait_for_rows("car-regions", "label")
+    page.page.wait_for_function(
+        "() => window.__pedimpactModel('export-choice').tags[0] !== 'default'"
+    )
+    page.settle()
+    wanted = set(page.page.evaluate(JS_SHOWN_ENTRIES, PLOTS))  # every key the page shows
+    assert "current" in wanted and len(wanted) >= 4, wanted
+    width, height = page.page.evaluate(JS_SIZE, figure)
+    page.page.evaluate(JS_WATCH_SAVE, figure)
+    title = next(spec.title for spec in PLOT_SPECS if f"plot-{spec.key}" == figure)
+    save = page.page.get_by_role("button", name=f"Save ({title})", exact=True)
+    if not save.is_visible():  # in the toolbar's "⋯" menu
+        page.page.get_by_role("button", name=f"More tools ({title})", exact=True).click()
+        save = page.page.get_by_role("menuitem", name=f"Save ({title})", exact=True)
+    name, png = download(page, save.click)
+    inputs = page.page.evaluate("() => window.__pedimpactModel('export-choice').tags[0]")
+    assert name == f"pedimpact_{choice}_{inputs}.png", name
+    saved = page.page.evaluate("() => window.__pedimpactSaved")
+    assert saved["format"] == "png" and wanted <= set(saved["labels"]), (wanted, saved)
+    assert Image.open(io.BytesIO(png)).size == (round(2 * width), round(2 * height))
     page.settle()
     hidden = page.page.evaluate(
         """(name) => Array.from(Bokeh.documents[0]._all_models.values())

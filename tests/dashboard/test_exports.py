@@ -6,13 +6,23 @@ import string
 
 import numpy as np
 import pytest
+from bokeh.models import CustomAction, SaveTool
+from bokeh.plotting import figure
 from hypothesis import given
 from hypothesis import strategies as st
 from PIL import Image
 
 from dashboard.animation import FRAMES
 from dashboard.animation_file import FRAME_MS, SCALE, Canvas, animation_gif, file_frames
-from dashboard.exports import MAX_INPUT_CHARS, file_name, inputs_in_name
+from dashboard.exports import (
+    EXPORT_JS,
+    FIGURES,
+    MAX_INPUT_CHARS,
+    FigureExport,
+    file_name,
+    inputs_in_name,
+)
+from dashboard.plots import PIN_KEY, SAVED_KEY, TOOLBAR_SAVE, CurvePlots
 from dashboard.style import CURRENT
 from model import ImpactModel
 
@@ -61,3 +71,21 @@ def test_the_gif_plays_the_flight_and_ends_at_the_head_contact(inputs):
         for a in np.linspace(0, 2 * np.pi, 12, endpoint=False)
     ]  # fmt: skip
     assert all(np.abs(p - blue).max() < 40 for p in ring)
+
+
+def test_each_plots_toolbar_saves_it_through_the_export_with_its_keys():
+    """Bokeh's own save tool drew a plot with its own key only (the keys are shared among
+    the plots): each plot's toolbar Save is the export's PNG save of that plot."""
+    plots = CurvePlots().figures.values()
+    figures = dict(zip(FIGURES, [figure(), *plots], strict=True))  # the side view has no tools
+    export = FigureExport(figures)
+    for name, fig in list(figures.items())[1:]:
+        assert not any(isinstance(tool, SaveTool) for tool in fig.toolbar.tools), name
+        saves = [tool for tool in fig.toolbar.tools if tool.name == TOOLBAR_SAVE]
+        assert len(saves) == 1 and isinstance(saves[0], CustomAction), name
+        callback = saves[0].callback
+        assert callback.code == EXPORT_JS
+        assert callback.args["figures"] == {name: fig}
+        assert callback.args["chosen"] == name and callback.args["format"] == "png"
+        assert callback.args["choice"] is export.choice  # its tags name the inputs
+        assert set(callback.args["saved_keys"]) == {PIN_KEY, SAVED_KEY}
