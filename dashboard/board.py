@@ -49,7 +49,7 @@ from .plots import WRAP_MODES, CurvePlots, zones_hold
 from .readout import readout_html, warnings_html
 from .reconstruction import ReconstructionTab
 from .scenarios import SCENARIOS, Scenario, Setting
-from .style import PIN_COLOURS, PIN_DASHES, TEXT_STEPS, apply_look, look_for
+from .style import PIN_COLOURS, PIN_DASHES, TEXT_STEPS, Look, apply_look, look_for
 from .tickbox import TickBox
 from .units import DEFAULT_UNIT, SPEED_UNITS, speed_in
 from .variability import SETTLE_MS, Variability
@@ -66,7 +66,7 @@ COLLISION_CSS = (
     """
 :host {
   display: grid !important; grid-template-columns: minmax(0, 1fr); align-content: start;
-  grid-template-areas: "side" "readout" "plots"; gap: 0 10px;
+  grid-template-areas: "side" "readout" "plots"; gap: 0 COLUMN_GAPpx;
 }
 .pi-side {
   grid-area: side; height: max(var(--pi-side-height), 40vh) !important;
@@ -76,7 +76,7 @@ COLLISION_CSS = (
   grid-area: readout; width: auto !important; height: auto !important; min-height: 27em;
 }
 .pi-plots { grid-area: plots; }
-@container collision (min-width: 860px) {
+@container collision (min-width: WIDE_TAB) {
   :host {
     grid-template-columns: minmax(0, 1fr) var(--pi-readout-width);
     height: 100% !important; min-height: 0 !important;
@@ -90,10 +90,13 @@ COLLISION_CSS = (
 """
 ).replace("SIDE_CONTAINER", SIDE_CONTAINER)
 """The collision tab's grid: the side view over the four plots and the readout in a column
-at their right, the plots getting what the side view's smallest height leaves; in a narrow
-tab (a zoomed browser, a phone) the three under one another, the readout at least 27 em tall
-(its panes measure no height of their own there, so without it the row was 0 px). Sized by
-the look's CSS properties (dashboard/style.py, Look.layout_css)."""
+at their right, the plots getting what the side view's smallest height leaves; in a tab
+narrower than WIDE_TAB (a zoomed browser, a phone) the three under one another, the readout
+at least 27 em tall (its panes measure no height of their own there, so without it the row
+was 0 px). Sized by the look's CSS properties (dashboard/style.py, Look.layout_css), and
+WIDE_TAB by the look (`for_look`)."""
+COLUMN_GAP = 10
+"""Pixels between the readout's column and the side view and plots."""
 COLLISION_CONTAINER = {"container-type": "inline-size", "container-name": "collision"}
 """The collision tab's box, whose width COLLISION_CSS queries."""
 PLOTS_CSS = """
@@ -101,7 +104,7 @@ PLOTS_CSS = """
   display: grid !important; grid-template-columns: minmax(0, 1fr);
   grid-template-rows: repeat(4, var(--pi-plot-height));
 }
-@container collision (min-width: 860px) {
+@container collision (min-width: WIDE_TAB) {
   :host {
     grid-template-columns: repeat(2, minmax(0, 1fr));
     grid-template-rows: repeat(2, minmax(var(--pi-plot-height), 1fr));
@@ -110,6 +113,20 @@ PLOTS_CSS = """
 """
 """The four plots: two a row beside the readout, one a row in a narrow tab (COLLISION_CSS),
 each at least the look's plot height."""
+
+
+def wide_tab(look: Look) -> float:
+    """The narrowest collision tab [px] that holds the readout's column beside two plots of
+    the look's smallest plot width: in presenting mode at 150 % zoom of 1366 × 768 the 860 px
+    of the desk's look left each plot 240 px, and cut their titles."""
+    return look.readout_width + COLUMN_GAP + 2 * look.plot_width
+
+
+def for_look(css: str, look: Look) -> str:
+    """COLLISION_CSS or PLOTS_CSS for a look: its WIDE_TAB and COLUMN_GAP filled in."""
+    return css.replace("WIDE_TAB", f"{wide_tab(look):.0f}px").replace("COLUMN_GAP", str(COLUMN_GAP))
+
+
 PHONE_HIDDEN_TABS_CSS = on_phone('[style*="visibility: hidden"] { display: none !important; }')
 """On a phone, the tabs not shown out of the layout (Panel only makes them invisible), so that
 their width cannot widen the page's one column."""
@@ -746,7 +763,7 @@ class Dashboard(param.Parameterized):
             ),
             sizing_mode="stretch_both",
             css_classes=["pi-plots"],
-            stylesheets=[PLOTS_CSS],
+            stylesheets=[for_look(PLOTS_CSS, self.look())],
         )
         # The warning lies over the foot of the readout, never below it: shown only without
         # head contact at the current speed, it hides the head-contact rows, empty then, and
@@ -765,12 +782,12 @@ class Dashboard(param.Parameterized):
             sizing_mode="stretch_both",
             css_classes=["pi-side"],
         )
-        grid = pn.Column(
+        grid = self.collision_grid = pn.Column(
             side,
             self.readout_column,
             self.plot_grid,
             sizing_mode="stretch_both",
-            stylesheets=[COLLISION_CSS],
+            stylesheets=[for_look(COLLISION_CSS, self.look())],
         )
         collision = pn.Column(grid, sizing_mode="stretch_both", styles=COLLISION_CONTAINER)
         reconstruct = pn.Column(sizing_mode="stretch_both", stylesheets=[PHONE_COLUMN_CSS])
@@ -841,6 +858,8 @@ class Dashboard(param.Parameterized):
             for part in (self.sidebar_column, self.template.header[0]):
                 part.styles = {**part.styles, **look.css()}
             self.tabs.styles = {**self.tabs.styles, **look.css(), **look.layout_css()}
+            self.collision_grid.stylesheets = [for_look(COLLISION_CSS, look)]
+            self.plot_grid.stylesheets = [for_look(PLOTS_CSS, look)]
         self._show_text_buttons()
 
     def open_about(self, *_events) -> None:

@@ -85,10 +85,14 @@ class Look:
     plot_height: int
     """Smallest height of each of the four plots [px], title and axis included: at 1366 ×
     768 the side view and the four plots fill the window with no scroll."""
+    plot_width: float
+    """Smallest width of each of the four plots [px] when two stand side by side at the
+    readout's left, its title whole beside its y axis (dashboard/board.py `wide_tab`)."""
 
     def scaled(self, factor: float) -> "Look":
-        """The same look with all text and the readout's column `factor` times larger."""
-        sizes = ("text", "tick", "axis", "title", "legend", "label", "readout_width")
+        """The same look with all text, the readout's column and the plots' smallest width
+        `factor` times larger."""
+        sizes = ("text", "tick", "axis", "title", "legend", "label", "readout_width", "plot_width")
         return replace(self, **{name: round(getattr(self, name) * factor) for name in sizes})
 
     def css(self) -> dict[str, str]:
@@ -118,6 +122,7 @@ NORMAL = Look(
     y_ticks=4,
     side_height=216,
     plot_height=220,
+    plot_width=250,
 )
 """The page at a desk: no text under 14 px."""
 PRESENTING = Look(
@@ -132,6 +137,7 @@ PRESENTING = Look(
     y_ticks=3,
     side_height=262,
     plot_height=193,
+    plot_width=330,  # "Where: head contact C_h" in 18 px bold is 253 px
 )
 """The page projected in a lecture hall: no text under 18 px, ticks 16 px or more."""
 TEXT_STEPS = (1.0, 1.15, 1.3, 1.5)

@@ -1,7 +1,7 @@
 """In the browser, at 1366 × 768 with the browser at 100, 125 and 150 % zoom, at a desk and in
 presenting mode: the side view holds the whole car and the pedestrian's whole flight, the
-What-drives-it tab keeps every plot's frame usable with no label cut or on another, and the
-t_hc plot reads in the readout's unit.
+four plots' titles are whole and their texts apart, the What-drives-it tab keeps every plot's
+frame usable with no label cut or on another, and the t_hc plot reads in the readout's unit.
 
 Browser zoom z is a viewport of 1366/z × 768/z CSS pixels drawn at z device pixels each
 (tests/browser/test_presenting.py says why)."""
@@ -12,7 +12,15 @@ from itertools import combinations
 
 import pytest
 
-from .test_keys import DRIVERS, JS_LAYOUT, assert_keyed_clear, inside, open_at, title_fits
+from .test_keys import (
+    DRIVERS,
+    JS_LAYOUT,
+    PLOTS,
+    assert_keyed_clear,
+    inside,
+    open_at,
+    title_fits,
+)
 from .test_presenting import overlap
 
 ZOOMS = [
@@ -122,13 +130,38 @@ def test_the_drivers_tab_keeps_every_frame_usable_and_its_labels_whole(
             assert title_fits(found[name]), (size, query, name, found[name]["title"])
             for axis in found[name]["axes"]:  # an upright title along the frame's height
                 assert axis["length"] <= axis["room"], (size, query, name, axis)
-            drawn = page.page.evaluate(JS_SVG_TEXTS, name)
-            image = {"left": 0, "right": drawn["width"], "top": 0, "bottom": drawn["height"]}
-            assert len(drawn["boxes"]) >= 4, drawn
-            for box in drawn["boxes"]:
-                assert inside(box, image), ("cut", size, query, name, box)
-            for a, b in combinations(drawn["boxes"], 2):
-                assert not overlap(a, b), ("on another", size, query, name, a, b)
+            assert_texts_whole_and_apart(page, name, (size, query))
+        assert page.console_errors == []
+    finally:
+        context.close()
+
+
+def assert_texts_whole_and_apart(page, name: str, case) -> list[dict]:
+    """Every upright text the figure draws (titles, tick labels, labels) inside its image and
+    off the others; their boxes."""
+    drawn = page.page.evaluate(JS_SVG_TEXTS, name)
+    image = {"left": 0, "right": drawn["width"], "top": 0, "bottom": drawn["height"]}
+    assert len(drawn["boxes"]) >= 4, drawn
+    for box in drawn["boxes"]:
+        assert inside(box, image), ("cut", case, name, box)
+    for a, b in combinations(drawn["boxes"], 2):
+        assert not overlap(a, b), ("on another", case, name, a, b)
+    return drawn["boxes"]
+
+
+@pytest.mark.parametrize(("size", "query"), ZOOMS)
+def test_the_plots_titles_are_whole_and_their_texts_apart(browser, server, size, query):
+    """Before: presenting at 150 % zoom, the four plots, two a row beside the readout's
+    column, were 240 px wide and cut every title ("Where: head con"); the wrap plot's x-axis
+    title, wider than its 36 px frame, ran off its figure."""
+    context, page = open_at(browser, server, size, query)
+    try:
+        found = page.page.evaluate(JS_LAYOUT, list(PLOTS))["found"]
+        for name in PLOTS:
+            assert title_fits(found[name]), (size, query, name, found[name])
+            boxes = assert_texts_whole_and_apart(page, name, (size, query))
+            title = found[name]["title"]["text"]
+            assert [box["text"] for box in boxes].count(title) == 1, (size, query, name, boxes)
         assert page.console_errors == []
     finally:
         context.close()
