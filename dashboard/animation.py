@@ -78,9 +78,36 @@ X_RANGE, Y_RANGE = (-1.3, 3.7), (-0.5, 2.45)
 """Metres the side view shows at least; Bokeh widens one of them to the frame's aspect
 (match_aspect), so that both axes keep the same scale and a circle stays round. Below the
 ground, a strip for the contact label."""
-LABEL_STRIP = (X_RANGE[0] + 0.08, -0.06)
-"""Where the contact label sits [m]: its left end and its top, in the strip below the ground,
-where no body part, wheel or curve is ever drawn."""
+LABEL_X = X_RANGE[0] + 0.08
+"""Where the contact label's left end sits [m]: in the strip below the ground, where no body
+part, wheel or curve is ever drawn, LABEL_GAP under the ground."""
+LABEL_GAP = 3
+"""Pixels between the ground and the top of the contact label."""
+STRIP_SIZES = 1.6
+"""Height of the strip below the ground, in contact label font sizes: LABEL_GAP, the label's
+line (1.2 sizes) and a gap to the frame's edge, whatever the frame's scale (STRIP_JS)."""
+STRIP_JS = f"""
+// The lowest point the side view's y range must hold so that the strip below the ground is
+// STRIP_SIZES label sizes tall at the scale the frame gives (match_aspect: the span that
+// fits the frame sets the scale, the other is widened about its middle), with the corners
+// (X_RANGE, Y_RANGE, the scene) held as well
+const view = Bokeh.index.find_one(fig)
+if (view == null) return
+const {{width, height}} = view.frame.bbox
+const size = label.text_font_size
+const strip = {STRIP_SIZES} * parseFloat(typeof size === 'string' ? size : size.value)
+const xs = corners.data.x, ys = corners.data.y
+const across = Math.max(...xs) - Math.min(...xs), top = Math.max(...ys)
+let low = Math.min(...ys)
+if (width > 0 && height > 2 * strip) {{  // else a frame too short for a scene (text at 150 %)
+  const by_height = -strip * top / (height - strip)  // the y span sets the scale
+  const by_width = across * (height - 2 * strip) / width - top  // the x span sets it
+  low = Math.min(low, (top - by_height) * width / height >= across ? by_height : by_width)
+}}
+if (bottom.data.y[0] !== low) bottom.data = {{x: [0], y: [low]}}
+"""
+"""Sets the `bottom` source's one point (which the side view's ranges fit, with the corners)
+as the figure's frame, its corners or the label's size change."""
 SCENE_MARGIN = 0.15
 """Metres the side view keeps clear beyond the car and the flight when they reach past
 X_RANGE or Y_RANGE (scene_extent)."""
@@ -310,7 +337,11 @@ class SideView:
         # the ranges fit these two unseen corners, widened to the frame's aspect
         self.corners = ColumnDataSource({"x": list(X_RANGE), "y": list(Y_RANGE)}, name="corners")
         box = fig.add_glyph(self.corners, Scatter(x="x", y="y", size=0, fill_alpha=0, line_alpha=0))
-        fig.x_range.renderers = fig.y_range.renderers = [box]
+        # and the bottom that leaves the contact label its strip below the ground (STRIP_JS)
+        self.bottom = ColumnDataSource({"x": [0.0], "y": [Y_RANGE[0]]}, name="strip-bottom")
+        self.bottom.syncable = False  # set in the browser, for its frame; the server never reads it
+        low = fig.add_glyph(self.bottom, Scatter(x="x", y="y", size=0, fill_alpha=0, line_alpha=0))
+        fig.x_range.renderers = fig.y_range.renderers = [box, low]
         style_figure(fig)
         fig.xaxis.axis_label = X_TITLE
         fig.yaxis.axis_label = "height (m)"
@@ -385,9 +416,9 @@ class SideView:
                 fill_color=MARKER,
             ),
         )  # fmt: skip
-        fig.add_glyph(
+        contact = fig.add_glyph(
             self.contact,
-            label_glyph(x=LABEL_STRIP[0], y=LABEL_STRIP[1], text_baseline="top", text_color=MARKER),
+            label_glyph(x=LABEL_X, y=0, y_offset=LABEL_GAP, text_baseline="top", text_color=MARKER),
         )
         fig.add_glyph(
             self.clock,
@@ -412,6 +443,12 @@ class SideView:
         self.phone_legend.stylesheets = [*self.phone_legend.stylesheets, UNDER_KEY_CSS]
         title = CustomJS(args={"axis": fig.xaxis[0], "title": X_TITLE}, code=PHONE_TITLE_JS)
         fig.js_on_change("outer_width", title)
+        args = {"fig": fig, "corners": self.corners, "bottom": self.bottom}
+        strip = CustomJS(args=args | {"label": contact.glyph}, code=STRIP_JS)
+        fig.js_on_change("inner_width", strip)
+        fig.js_on_change("inner_height", strip)
+        self.corners.js_on_change("data", strip)
+        contact.glyph.js_on_change("text_font_size", strip)
         return fig
 
     def show(
@@ -508,7 +545,7 @@ NO_CONTACT_SCENE = {
 
 def contact_label(x: float, y: float, text: str) -> dict:
     """The `contact` source: the contact point [m], marked where it is, and its label, drawn
-    in the strip below the ground (LABEL_STRIP)."""
+    in the strip below the ground (LABEL_X, STRIP_JS)."""
     return {"x": [x], "y": [y], "text": [text]}
 
 

@@ -9,7 +9,7 @@ zoom (it keeps the CSS viewport and only renders more device pixels).
 
 import pytest
 
-from dashboard.animation import LABEL_STRIP
+from dashboard.animation import LABEL_X, STRIP_SIZES
 from dashboard.style import look_for
 
 from .conftest import VIEWPORT
@@ -217,9 +217,9 @@ def test_the_side_view_keeps_one_scale_and_its_contact_label_inside(browser, ser
         text = page.source("contact")["text"][0]
         label = page.page.evaluate(JS_TEXT_WIDTH, [text, f"{look_for(False, 0).label}px"])
         px_per_m = width / (x1 - x0)
-        assert x0 <= LABEL_STRIP[0] and LABEL_STRIP[0] + label / px_per_m <= x1, (text, view)
+        assert x0 <= LABEL_X and LABEL_X + label / px_per_m <= x1, (text, view)
         # the strip below the ground holds the label's line: nothing else is drawn there
-        assert (0 - y0) * px_per_m >= 1.4 * look_for(False, 0).label, view
+        assert (0 - y0) * px_per_m >= STRIP_SIZES * look_for(False, 0).label - 0.5, view
     finally:
         context.close()
 

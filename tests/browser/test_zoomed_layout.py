@@ -165,3 +165,42 @@ def test_the_plots_titles_are_whole_and_their_texts_apart(browser, server, size,
         assert page.console_errors == []
     finally:
         context.close()
+
+
+JS_GROUND = """() => {
+  // the side view's frame and the ground's height in it (figure pixels)
+  const view = Bokeh.index.find_one(window.__pedimpactModel('animation'))
+  const {left, right, top, bottom} = view.frame.bbox
+  return {frame: {left, right, top, bottom}, ground: view.frame.y_scale.compute(0)}
+}"""
+
+
+@pytest.mark.parametrize(
+    ("size", "query"),
+    [
+        *ZOOMS,
+        ("zoom-150", "?car=Small+hatchback&present=true&text=1"),
+        ("zoom-125", "?present=true&text=3"),
+    ],
+)
+def test_the_contact_label_lies_under_the_ground_inside_the_frame(browser, server, size, query):
+    """Before: presenting at 150 % zoom the strip under the ground was 0.5 m, 21 px, at the
+    frame's scale, and the 18 px label ran past the frame's foot onto the x-axis ticks; at a
+    desk at 150 % it ended 1.5 px above them. The strip is now STRIP_SIZES label sizes at any
+    scale."""
+    context, page = open_at(browser, server, size, query)
+    try:
+        text = page.source("contact")["text"][0]
+        scene = page.page.evaluate(JS_GROUND)
+        boxes = page.page.evaluate(JS_SVG_TEXTS, "animation")["boxes"]
+        (label,) = [box for box in boxes if box["text"] == text]
+        frame = scene["frame"]
+        assert inside(label, frame), (size, query, label, frame)
+        assert label["bottom"] <= frame["bottom"] - 2, ("on the ticks", size, query, label, frame)
+        for box in boxes:  # the tick labels, the clock (the key the page leaves out is off it)
+            assert box is label or not overlap(label, box), (size, query, label, box)
+        # under the ground, where nothing else is drawn: off the car, its wheels and the body
+        assert label["top"] >= scene["ground"] + 1, (size, query, label, scene)
+        assert page.console_errors == []
+    finally:
+        context.close()
