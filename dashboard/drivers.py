@@ -148,9 +148,28 @@ STACKED_PLOT_CSS = stacked(
     " flex: none !important; }"
 )
 """Under the tornado, the statures plot its own height."""
-PHONE_TEXT_CSS = on_phone(":host, :host > div { height: auto !important; flex: none; }")
-"""On a phone, an HTML pane as tall as its text, which takes more lines there (a pane's height
-is on its box and on the box's content)."""
+TEXT_HEIGHT_CSS = ":host, :host > div { height: auto !important; flex: none; }"
+"""An HTML pane as tall as its text (a pane's height is on its box and on the box's content)."""
+PHONE_TEXT_CSS = on_phone(TEXT_HEIGHT_CSS)
+"""On a phone, an HTML pane as tall as its text, which takes more lines there."""
+BARS_NOTE = (
+    f"Bars: the output's change as each input moves {SPAN} below (light) and above "
+    "(dark) its value, the others held; e: the local elasticity d ln y / d ln x. "
+    "Inputs that cannot act here are left out; a row without head contact at one "
+    "end comes last."
+)
+"""What the tornado's bars show, under it."""
+
+
+def status_html(message: str) -> str:
+    """The tornado's status, `message`, over an unseen copy of BARS_NOTE: the box is as tall
+    as the note whatever it says (a shorter message moves no plot), at any text size."""
+    return (
+        "<div style='display: grid'>"
+        f"<div style='grid-area: 1 / 1'>{message}</div>"
+        f"<div style='grid-area: 1 / 1; visibility: hidden' aria-hidden='true'>{BARS_NOTE}</div>"
+        "</div>"
+    )
 
 
 def input_label(name: str) -> str:
@@ -257,18 +276,34 @@ def statures_html(table: StaturesTable, speed_unit: str = DEFAULT_UNIT) -> str:
     )
 
 
+POINT_LABEL_GAP = (8, 2)
+"""Pixels from a point of the statures plot to its label: beside it, and above or below it."""
+
+
 def statures_columns(table: StaturesTable) -> tuple[dict, dict]:
     """(points, fit line) columns of the statures plot: t_hc [ms] against WAD [m] for the
-    statures with head contact, and the fitted line across their WADs."""
+    statures with head contact, and the fitted line across their WADs. Each point's label
+    runs from it towards the middle of the WADs, so that it stays inside the frame (at the
+    right of the rightmost point, "male 95th" ran past the frame), and lies on the side of
+    the point away from the line (`align`, `dx`, `baseline`, `dy`)."""
     contact = [row for row in table.rows if row["head_contact"]]
     wad = np.array([row["wrap_distance"] for row in contact], float)
+    t_hc = np.array([row["t_hc"] * 1e3 for row in contact], float)
+    fit = table.fit
+    fitted = math.isfinite(fit.slope)
+    right = wad > (wad.min() + wad.max()) / 2 if wad.size else np.zeros(0, bool)
+    above = t_hc > (fit.slope * wad + fit.intercept) * 1e3 if fitted else np.zeros(wad.size, bool)
+    beside, over = POINT_LABEL_GAP
     points = {
         "x": wad,
-        "y": np.array([row["t_hc"] * 1e3 for row in contact], float),
+        "y": t_hc,
         "text": [SHORT_NAMES[row["stature"]] for row in contact],
+        "align": np.where(right, "right", "left").tolist(),
+        "dx": np.where(right, -beside, beside).astype(float),
+        "baseline": np.where(above, "bottom", "top").tolist(),
+        "dy": np.where(above, -over, over).astype(float),
     }
-    fit = table.fit
-    if math.isnan(fit.slope):
+    if not fitted:
         return points, {"x": [], "y": []}
     ends = np.array([wad.min() - 0.05, wad.max() + 0.05])
     return points, {"x": ends, "y": (fit.slope * ends + fit.intercept) * 1e3}
@@ -308,11 +343,14 @@ class DriversTab(param.Parameterized):
             {k: [] for k in ("label", "low", "high", "zero", "ends", "at", "elasticity")},
             name="tornado",
         )
-        self.points = ColumnDataSource({"x": [], "y": [], "text": []}, name="statures-points")
+        self.points = ColumnDataSource(
+            {name: [] for name in ("x", "y", "text", "align", "dx", "baseline", "dy")},
+            name="statures-points",
+        )
         self.fit_line = ColumnDataSource({"x": [], "y": []}, name="statures-fit")
-        self.status = pn.pane.HTML(  # of fixed height: its text changing moves no plot
-            "", css_classes=["note"], margin=(0, 10), height=72, sizing_mode="stretch_width",
-            name="drivers-status", stylesheets=[PHONE_TEXT_CSS],
+        self.status = pn.pane.HTML(  # as tall as the bars' note: its 72 px lost a line
+            status_html(""), css_classes=["note"], margin=(0, 10), sizing_mode="stretch_width",
+            name="drivers-status", stylesheets=[TEXT_HEIGHT_CSS],
         )  # fmt: skip
         self.statures = pn.pane.HTML(
             "", stylesheets=[TABLE_CSS, PHONE_TEXT_CSS, STACKED_TEXT_CSS],
@@ -351,7 +389,7 @@ class DriversTab(param.Parameterized):
             return
         self._pending_key = key
         self.tornado_pane.styles = OUT_OF_DATE
-        self.status.object = f"Ranking the inputs by their effect on {self.output}…"
+        self.status.object = status_html(f"Ranking the inputs by their effect on {self.output}…")
         self.job.start(
             sensitivity_steps(inputs, self.output),
             lambda ranked: self._show_ranked(ranked, key),
@@ -383,16 +421,11 @@ class DriversTab(param.Parameterized):
         fig.title.text = tornado_title(ranked, self.unit)
         fig.xaxis.axis_label = f"change of {ranked.output} ({unit})"  # the span is in the title
         self.tornado_pane.styles = UP_TO_DATE
-        self.status.object = (
-            f"Bars: the output's change as each input moves {SPAN} below (light) and above "
-            "(dark) its value, the others held; e: the local elasticity d ln y / d ln x. "
-            "Inputs that cannot act here are left out; a row without head contact at one "
-            "end comes last."
-        )
+        self.status.object = status_html(BARS_NOTE)
 
     def _failed(self, message: str) -> None:
         self._pending_key = None
-        self.status.object = f"⚠ No ranking: {message}"
+        self.status.object = status_html(f"⚠ No ranking: {html.escape(message)}")
 
     def _update_statures(self) -> None:
         inputs = self.model.inputs()
@@ -521,7 +554,13 @@ class DriversTab(param.Parameterized):
         )  # fmt: skip
         fig.add_glyph(
             self.points,
-            label_glyph(text_font_size="13px", x_offset=8, y_offset=-4, text_baseline="top"),
+            label_glyph(
+                text_font_size="13px",
+                x_offset="dx",
+                y_offset="dy",
+                text_align="align",
+                text_baseline="baseline",
+            ),
         )
         add_legend(fig, [("stature", dots), ("least-squares line", line)])
         style_figure(fig)

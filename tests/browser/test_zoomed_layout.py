@@ -12,6 +12,8 @@ from itertools import combinations
 
 import pytest
 
+from dashboard.drivers import SHORT_NAMES
+
 from .test_keys import (
     DRIVERS,
     JS_LAYOUT,
@@ -112,7 +114,9 @@ def test_the_drivers_tab_keeps_every_frame_usable_and_its_labels_whole(
     browser, server, size, query
 ):
     """Before: at 125 % zoom the tab's two columns squeezed the tornado's frame to 18 px
-    beside its inputs' names and the statures plot to 80 px high."""
+    beside its inputs' names and the statures plot to 80 px high; presenting at 1366 × 768
+    the note under the tornado, in a box 72 px high, lost its last line, and the statures
+    plot's "male 95th" ran past its frame."""
     context, page = open_at(browser, server, size, query)
     try:
         page.page.get_by_text("What drives it", exact=True).click()
@@ -130,10 +134,36 @@ def test_the_drivers_tab_keeps_every_frame_usable_and_its_labels_whole(
             assert title_fits(found[name]), (size, query, name, found[name]["title"])
             for axis in found[name]["axes"]:  # an upright title along the frame's height
                 assert axis["length"] <= axis["room"], (size, query, name, axis)
-            assert_texts_whole_and_apart(page, name, (size, query))
+            boxes = assert_texts_whole_and_apart(page, name, (size, query))
+            if name == "statures-figure":  # the points' labels inside the frame
+                figure = found[name]["figure"]
+                x, y = figure["left"], figure["top"]  # the boxes are in the figure's pixels
+                frame = {"left": frame["left"] - x, "right": frame["right"] - x,
+                         "top": frame["top"] - y, "bottom": frame["bottom"] - y}  # fmt: skip
+                labels = [box for box in boxes if box["text"] in SHORT_NAMES.values()]
+                assert len(labels) >= 3, boxes
+                for label in labels:
+                    assert inside(label, frame), ("off the frame", size, query, label, frame)
+        note = page.page.get_by_text("Bars: the output's change", exact=False).first
+        boxes = note.evaluate(JS_TEXT_BOXES)
+        assert len(boxes) >= 3, boxes
+        for box in boxes:
+            assert box["scroll"] <= box["client"] + 1, ("cut", size, query, box)
         assert page.console_errors == []
     finally:
         context.close()
+
+
+JS_TEXT_BOXES = """(text) => {
+  // a text's element and the boxes around it up to its pane's (the shadow root's host): the
+  // height of what each holds against its own
+  const boxes = []
+  for (let el = text; el != null; el = el.parentElement ?? el.getRootNode().host) {
+    boxes.push({tag: el.tagName, scroll: el.scrollHeight, client: el.clientHeight})
+    if (el.getRootNode() !== text.getRootNode()) break  // the pane's own box
+  }
+  return boxes
+}"""
 
 
 def assert_texts_whole_and_apart(page, name: str, case) -> list[dict]:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from dashboard.board import COLLISION_TAB, DRIVERS_TAB
-from dashboard.drivers import DriversTab, statures_html, tornado_columns
+from dashboard.drivers import DriversTab, statures_columns, statures_html, tornado_columns
 from model import ImpactModel
 from model.profile_io import load_profile
 from model.sensitivity import sensitivity
@@ -115,3 +115,22 @@ def test_the_tab_shows_speeds_in_the_side_bars_unit(board):
     metres = list(tab.tornado.data["high"])
     board.speed_unit = "mph"
     assert np.allclose(tab.tornado.data["high"], metres)
+
+
+@pytest.mark.parametrize(
+    "inputs", [{}, {"bonnet_angle": 20.0}, {"car_mass": 2500.0, "braking": 7.85}]
+)
+def test_each_stature_label_runs_towards_the_middle_on_the_side_away_from_the_line(inputs):
+    """Before: every label ran right of its point, and the rightmost point's ("male 95th")
+    past the frame in presenting mode."""
+    points, _ = statures_columns(statures_table(ImpactModel(**inputs).inputs()))
+    x, y = np.asarray(points["x"]), np.asarray(points["y"])
+    assert x.size >= 3, points
+    middle = (x.min() + x.max()) / 2
+    dx = np.asarray(points["dx"])
+    assert np.all((x - middle) * dx <= 0) and np.all(dx != 0), points  # towards the middle
+    assert points["align"] == ["right" if d < 0 else "left" for d in dx], points
+    slope, intercept = np.polyfit(x, y, 1)  # the least-squares line, found again
+    above = y > slope * x + intercept
+    assert points["baseline"] == ["bottom" if a else "top" for a in above], points
+    assert np.all(np.sign(points["dy"]) == np.where(above, -1, 1)), points  # up, or down
