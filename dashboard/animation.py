@@ -91,9 +91,8 @@ STRIP_JS = f"""
 // STRIP_SIZES label sizes tall at the scale the frame gives (match_aspect: the span that
 // fits the frame sets the scale, the other is widened about its middle), with the corners
 // (X_RANGE, Y_RANGE, the scene) held as well
-const view = Bokeh.index.find_one(fig)
-if (view == null) return
-const {{width, height}} = view.frame.bbox
+const width = fig.inner_width, height = fig.inner_height  // the frame's, set at each layout
+if (width == null || height == null) return
 const size = label.text_font_size
 const strip = {STRIP_SIZES} * parseFloat(typeof size === 'string' ? size : size.value)
 const xs = corners.data.x, ys = corners.data.y
