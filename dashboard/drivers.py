@@ -23,6 +23,7 @@ from bokeh.models import (
     FactorRange,
     HoverTool,
     Range1d,
+    SaveTool,
     Span,
 )
 from bokeh.plotting import figure
@@ -87,6 +88,11 @@ SHORT_NAMES = {
     "95th percentile male": "male 95th",
 }
 """Point labels of the statures plot."""
+SAVED_NAMES = {
+    "tornado-figure": "pedimpact_what-drives-it_ranking",
+    "statures-figure": "pedimpact_what-drives-it_statures",
+}
+"""The name of the PNG each figure's toolbar Save gives (without it BokehJS asks for one)."""
 LOW_COLOUR, HIGH_COLOUR = OKABE_ITO["sky"], OKABE_ITO["vermillion"]
 UP_TO_DATE = {"opacity": "1"}
 """The tornado's look once recomputed (an empty dict would leave the dimming in the page)."""
@@ -493,7 +499,7 @@ class DriversTab(param.Parameterized):
             x_range=Range1d(-1, 1),
             height=300,
             sizing_mode="stretch_both",
-            tools="save",
+            tools=[SaveTool(filename=SAVED_NAMES["tornado-figure"])],  # named: no prompt
             toolbar_location="right",
             name="tornado-figure",
             html_attributes=figure_labels("Inputs ranked by their effect"),
@@ -539,7 +545,7 @@ class DriversTab(param.Parameterized):
             y_range=Range1d(0, 1),
             height=260,
             sizing_mode="stretch_both",
-            tools="save",
+            tools=[SaveTool(filename=SAVED_NAMES["statures-figure"])],
             toolbar_location="right",
             x_axis_label="WAD (m)",
             y_axis_label="t_hc (ms)",

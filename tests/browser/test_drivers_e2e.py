@@ -1,4 +1,5 @@
-"""The What-drives-it tab in the browser: it follows a slider, and its CSVs download."""
+"""The What-drives-it tab in the browser: it follows a slider, its CSVs download, and its
+figures' toolbars save them under their names."""
 
 import csv
 import io
@@ -6,10 +7,12 @@ from pathlib import Path
 
 import pytest
 
+from dashboard.drivers import SAVED_NAMES
 from model import ImpactModel
 from model.sensitivity import sensitivity
 from model.statures import statures_table
 
+from .test_classroom import download as saved
 from .test_dashboard_e2e import as_float
 
 
@@ -53,3 +56,24 @@ def test_the_tab_follows_a_slider_and_its_csvs_download(dashboard):
     statures = rows_of(text)
     assert float(statures[2]["t_hc [s]"]) == pytest.approx(table.rows[2]["t_hc"], rel=1e-9)
     assert not page.console_errors and not page.console_warnings
+
+
+@pytest.mark.parametrize(
+    ("figure", "accessible_name"),
+    [
+        ("tornado-figure", "Inputs ranked by their effect"),
+        ("statures-figure", "Test-protocol statures: t_hc against WAD"),
+    ],
+)
+def test_the_toolbars_save_names_its_file_without_asking(dashboard, figure, accessible_name):
+    """Before: Bokeh's save tool, given no file name, asked for one."""
+    page = dashboard.open()
+    page.page.get_by_text("What drives it", exact=True).click()
+    page.page.wait_for_function(
+        "() => window.__pedimpactModel('tornado-figure').y_range.factors.length > 0"
+    )
+    page.settle()
+    save = page.page.get_by_role("button", name=f"Save ({accessible_name})", exact=True)
+    name, png = saved(page, save.click)
+    assert name == f"{SAVED_NAMES[figure]}.png" and png.startswith(b"\x89PNG"), name
+    assert page.console_errors == []

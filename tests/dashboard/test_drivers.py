@@ -7,9 +7,16 @@ import math
 
 import numpy as np
 import pytest
+from bokeh.models import SaveTool
 
 from dashboard.board import COLLISION_TAB, DRIVERS_TAB
-from dashboard.drivers import DriversTab, statures_columns, statures_html, tornado_columns
+from dashboard.drivers import (
+    SAVED_NAMES,
+    DriversTab,
+    statures_columns,
+    statures_html,
+    tornado_columns,
+)
 from model import ImpactModel
 from model.profile_io import load_profile
 from model.sensitivity import sensitivity
@@ -134,3 +141,11 @@ def test_each_stature_label_runs_towards_the_middle_on_the_side_away_from_the_li
     above = y > slope * x + intercept
     assert points["baseline"] == ["bottom" if a else "top" for a in above], points
     assert np.all(np.sign(points["dy"]) == np.where(above, -1, 1)), points  # up, or down
+
+
+def test_the_figures_toolbar_saves_name_their_files():
+    """Before: the toolbar's Save asked for a file name (Bokeh's save tool without one)."""
+    tab = DriversTab(ImpactModel())
+    for fig in (tab.tornado_figure, tab.statures_figure):
+        (save,) = [tool for tool in fig.toolbar.tools if isinstance(tool, SaveTool)]
+        assert save.filename == SAVED_NAMES[fig.name] and save.filename.startswith("pedimpact_")
