@@ -1,7 +1,7 @@
 """In the browser, at 1366 × 768 with the browser at 100, 125 and 150 % zoom, at a desk and in
 presenting mode: the side view holds the whole car and the pedestrian's whole flight, the
-What-drives-it tab keeps every plot's frame usable with no label cut or on another, and the
-t_hc plot reads in the readout's unit.
+four plots' titles are whole and their texts apart, the What-drives-it tab keeps every plot's
+frame usable with no label cut or on another, and the t_hc plot reads in the readout's unit.
 
 Browser zoom z is a viewport of 1366/z × 768/z CSS pixels drawn at z device pixels each
 (tests/browser/test_presenting.py says why)."""
@@ -12,7 +12,17 @@ from itertools import combinations
 
 import pytest
 
-from .test_keys import DRIVERS, JS_LAYOUT, assert_keyed_clear, inside, open_at, title_fits
+from dashboard.drivers import SHORT_NAMES
+
+from .test_keys import (
+    DRIVERS,
+    JS_LAYOUT,
+    PLOTS,
+    assert_keyed_clear,
+    inside,
+    open_at,
+    title_fits,
+)
 from .test_presenting import overlap
 
 ZOOMS = [
@@ -104,7 +114,9 @@ def test_the_drivers_tab_keeps_every_frame_usable_and_its_labels_whole(
     browser, server, size, query
 ):
     """Before: at 125 % zoom the tab's two columns squeezed the tornado's frame to 18 px
-    beside its inputs' names and the statures plot to 80 px high."""
+    beside its inputs' names and the statures plot to 80 px high; presenting at 1366 × 768
+    the note under the tornado, in a box 72 px high, lost its last line, and the statures
+    plot's "male 95th" ran past its frame."""
     context, page = open_at(browser, server, size, query)
     try:
         page.page.get_by_text("What drives it", exact=True).click()
@@ -122,13 +134,103 @@ def test_the_drivers_tab_keeps_every_frame_usable_and_its_labels_whole(
             assert title_fits(found[name]), (size, query, name, found[name]["title"])
             for axis in found[name]["axes"]:  # an upright title along the frame's height
                 assert axis["length"] <= axis["room"], (size, query, name, axis)
-            drawn = page.page.evaluate(JS_SVG_TEXTS, name)
-            image = {"left": 0, "right": drawn["width"], "top": 0, "bottom": drawn["height"]}
-            assert len(drawn["boxes"]) >= 4, drawn
-            for box in drawn["boxes"]:
-                assert inside(box, image), ("cut", size, query, name, box)
-            for a, b in combinations(drawn["boxes"], 2):
-                assert not overlap(a, b), ("on another", size, query, name, a, b)
+            boxes = assert_texts_whole_and_apart(page, name, (size, query))
+            if name == "statures-figure":  # the points' labels inside the frame
+                figure = found[name]["figure"]
+                x, y = figure["left"], figure["top"]  # the boxes are in the figure's pixels
+                frame = {"left": frame["left"] - x, "right": frame["right"] - x,
+                         "top": frame["top"] - y, "bottom": frame["bottom"] - y}  # fmt: skip
+                labels = [box for box in boxes if box["text"] in SHORT_NAMES.values()]
+                assert len(labels) >= 3, boxes
+                for label in labels:
+                    assert inside(label, frame), ("off the frame", size, query, label, frame)
+        note = page.page.get_by_text("Bars: the output's change", exact=False).first
+        boxes = note.evaluate(JS_TEXT_BOXES)
+        assert len(boxes) >= 3, boxes
+        for box in boxes:
+            assert box["scroll"] <= box["client"] + 1, ("cut", size, query, box)
+        assert page.console_errors == []
+    finally:
+        context.close()
+
+
+JS_TEXT_BOXES = """(text) => {
+  // a text's element and the boxes around it up to its pane's (the shadow root's host): the
+  // height of what each holds against its own
+  const boxes = []
+  for (let el = text; el != null; el = el.parentElement ?? el.getRootNode().host) {
+    boxes.push({tag: el.tagName, scroll: el.scrollHeight, client: el.clientHeight})
+    if (el.getRootNode() !== text.getRootNode()) break  // the pane's own box
+  }
+  return boxes
+}"""
+
+
+def assert_texts_whole_and_apart(page, name: str, case) -> list[dict]:
+    """Every upright text the figure draws (titles, tick labels, labels) inside its image and
+    off the others; their boxes."""
+    drawn = page.page.evaluate(JS_SVG_TEXTS, name)
+    image = {"left": 0, "right": drawn["width"], "top": 0, "bottom": drawn["height"]}
+    assert len(drawn["boxes"]) >= 4, drawn
+    for box in drawn["boxes"]:
+        assert inside(box, image), ("cut", case, name, box)
+    for a, b in combinations(drawn["boxes"], 2):
+        assert not overlap(a, b), ("on another", case, name, a, b)
+    return drawn["boxes"]
+
+
+@pytest.mark.parametrize(("size", "query"), ZOOMS)
+def test_the_plots_titles_are_whole_and_their_texts_apart(browser, server, size, query):
+    """Before: presenting at 150 % zoom, the four plots, two a row beside the readout's
+    column, were 240 px wide and cut every title ("Where: head con"); the wrap plot's x-axis
+    title, wider than its 36 px frame, ran off its figure."""
+    context, page = open_at(browser, server, size, query)
+    try:
+        found = page.page.evaluate(JS_LAYOUT, list(PLOTS))["found"]
+        for name in PLOTS:
+            assert title_fits(found[name]), (size, query, name, found[name])
+            boxes = assert_texts_whole_and_apart(page, name, (size, query))
+            title = found[name]["title"]["text"]
+            assert [box["text"] for box in boxes].count(title) == 1, (size, query, name, boxes)
+        assert page.console_errors == []
+    finally:
+        context.close()
+
+
+JS_GROUND = """() => {
+  // the side view's frame and the ground's height in it (figure pixels)
+  const view = Bokeh.index.find_one(window.__pedimpactModel('animation'))
+  const {left, right, top, bottom} = view.frame.bbox
+  return {frame: {left, right, top, bottom}, ground: view.frame.y_scale.compute(0)}
+}"""
+
+
+@pytest.mark.parametrize(
+    ("size", "query"),
+    [
+        *ZOOMS,
+        ("zoom-150", "?car=Small+hatchback&present=true&text=1"),
+        ("zoom-125", "?present=true&text=3"),
+    ],
+)
+def test_the_contact_label_lies_under_the_ground_inside_the_frame(browser, server, size, query):
+    """Before: presenting at 150 % zoom the strip under the ground was 0.5 m, 21 px, at the
+    frame's scale, and the 18 px label ran past the frame's foot onto the x-axis ticks; at a
+    desk at 150 % it ended 1.5 px above them. The strip is now STRIP_SIZES label sizes at any
+    scale."""
+    context, page = open_at(browser, server, size, query)
+    try:
+        text = page.source("contact")["text"][0]
+        scene = page.page.evaluate(JS_GROUND)
+        boxes = page.page.evaluate(JS_SVG_TEXTS, "animation")["boxes"]
+        (label,) = [box for box in boxes if box["text"] == text]
+        frame = scene["frame"]
+        assert inside(label, frame), (size, query, label, frame)
+        assert label["bottom"] <= frame["bottom"] - 2, ("on the ticks", size, query, label, frame)
+        for box in boxes:  # the tick labels, the clock (the key the page leaves out is off it)
+            assert box is label or not overlap(label, box), (size, query, label, box)
+        # under the ground, where nothing else is drawn: off the car, its wheels and the body
+        assert label["top"] >= scene["ground"] + 1, (size, query, label, scene)
         assert page.console_errors == []
     finally:
         context.close()
