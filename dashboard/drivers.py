@@ -39,7 +39,13 @@ from model.sensitivity import (
     sensitivity_steps,
 )
 from model.solution import OUTPUT_DESCRIPTIONS, OUTPUT_UNITS
-from model.statures import PROTOCOL_SPEED, StaturesTable, statures_table
+from model.statures import (
+    MEASURED_GAP,
+    MODEL_CLAIM,
+    PROTOCOL_SPEED,
+    StaturesTable,
+    statures_table,
+)
 
 from .data_table import scroll_box
 from .describe import figure_labels
@@ -270,15 +276,19 @@ def statures_html(table: StaturesTable, speed_unit: str = DEFAULT_UNIT) -> str:
         f"<div title='{html.escape(w)}'>⚠ {html.escape(w.split('. ')[0])}.</div>"
         for w in table.warnings
     )
-    note = html.escape(table.note)
+    # what the figures are and how far from measured ones, always shown; the measured
+    # figures and the reasons on opening it (the plot under it keeps its height)
+    claim = html.escape(MODEL_CLAIM + table.comparison)
+    gap = html.escape(MEASURED_GAP)
     return (
         f"<div style='font-size: 14px'>{caption}</div>"
         f"{scroll_box('The test-protocol statures table')}"
         f"<table class='statures'>{head}{''.join(rows)}</table></div>"
         f"<div style='font-size: 14px; margin-top: 2px'>{line}</div>"
-        f"<div style='font-size: 13px'>{warnings}</div>"
-        f"<div class='model-note' style='font-size: 13px; margin-top: 4px; padding: 3px 6px; "
-        f"background: #FFF4D6; border-left: 4px solid {OKABE_ITO['orange']}'>{note}</div>"
+        f"<div style='font-size: 14px'>{warnings}</div>"
+        f"<div class='model-note' style='font-size: 14px; margin-top: 4px; padding: 3px 6px; "
+        f"background: #FFF4D6; border-left: 4px solid {OKABE_ITO['orange']}'>"
+        f"<details><summary>{claim}</summary>{gap}</details></div>"
     )
 
 

@@ -38,15 +38,17 @@ MEASURED_WAD = 2.2
 """Wrap-around distance [m] of the full-scale tests MODEL_NOTE cites."""
 COMPARED_STATURE = "50th percentile male"
 """The stature whose figures `compared_with_tests` sets beside the tests'."""
-MODEL_NOTE = (
-    "These are the single-segment rigid-body model's figures, not a human-body model's. "
-    "Full-scale tests with post-mortem human subjects struck at 40 km/h by a generic saloon "
-    f"front report head contact about {1000 * MEASURED_T_HC[0]:.0f}-"
-    f"{1000 * MEASURED_T_HC[1]:.0f} ms after the first (leg) contact and a WAD of about "
-    f"{MEASURED_WAD:g} m (IRCOBI 2015, paper IRC-15-49, as summarised): on a saloon front "
-    "this model's head strike comes later and nearer the car's front, because it gives the "
-    "primary impact no time and does not wrap the legs around the front."
+MODEL_CLAIM = "These are the single-segment rigid-body model's figures, not a human-body model's."
+"""The first sentence of MODEL_NOTE: what the figures are."""
+MEASURED_GAP = (
+    "Full-scale tests (post-mortem human subjects, a generic saloon front, 40 km/h; IRCOBI "
+    "2015, paper IRC-15-49, read from a summary) gave head contact about "
+    f"{1000 * MEASURED_T_HC[0]:.0f}-{1000 * MEASURED_T_HC[1]:.0f} ms after the leg contact "
+    f"and a WAD of about {MEASURED_WAD:g} m. This model's head strike comes later and nearer "
+    "the front: it gives the primary impact no time and does not wrap the legs round the front."
 )
+"""The rest of MODEL_NOTE: the measured figures and why the model's differ."""
+MODEL_NOTE = f"{MODEL_CLAIM} {MEASURED_GAP}"
 """The plain statement every statures output carries (with `compared_with_tests`)."""
 ROW_OUTPUTS = ("t_hc", "wrap_distance", "C_h", "V_t", "theta_deg")
 """The numeric outputs of each row, besides the stature's height and mass."""
@@ -67,12 +69,14 @@ class StatureFit:
 class StaturesTable:
     """One row per stature (dicts: 'stature', 'pedestrian_height' [m], 'pedestrian_mass'
     [kg], the ROW_OUTPUTS in SI units, 'region', 'status', 'head_contact'), the line fit,
-    the impact speed [m/s], a sentence per stature without head contact, and MODEL_NOTE."""
+    the impact speed [m/s], a sentence per stature without head contact, `comparison` (the
+    sentence of `compared_with_tests`) and `note`, MODEL_NOTE followed by it."""
 
     impact_speed: float
     rows: list[dict]
     fit: StatureFit
     warnings: list[str] = field(default_factory=list)
+    comparison: str = ""
     note: str = MODEL_NOTE
 
     def to_dict(self) -> dict:
@@ -87,11 +91,12 @@ class StaturesTable:
         }
 
 
-def compared_with_tests(rows: list[dict]) -> str:
+def compared_with_tests(rows: list[dict], impact_speed: float) -> str:
     """How far the COMPARED_STATURE's figures in `rows` lie from the full-scale tests'
-    (MEASURED_T_HC, MEASURED_WAD), in one sentence; "" without its head contact."""
+    (MEASURED_T_HC, MEASURED_WAD), in one sentence; "" without its head contact, or when the
+    statures are struck at another speed than the tests' PROTOCOL_SPEED [m/s]."""
     row = next(row for row in rows if row["stature"] == COMPARED_STATURE)
-    if not row["head_contact"]:
+    if not row["head_contact"] or not math.isclose(impact_speed, PROTOCOL_SPEED):
         return ""
     t_hc, wrap = row["t_hc"], row["wrap_distance"]
     low, high = (1000 * (t_hc - measured) for measured in MEASURED_T_HC)
@@ -104,9 +109,8 @@ def compared_with_tests(rows: list[dict]) -> str:
     reach = MEASURED_WAD - wrap
     distance = f"{abs(reach):.2f} m {'shorter' if reach > 0 else 'longer'}"
     return (
-        f" For the {COMPARED_STATURE} here the model gives head contact at "
-        f"{1000 * t_hc:.0f} ms and a WAD of {wrap:.2f} m: {timing} and {distance} than "
-        "the tests'."
+        f" Here the {COMPARED_STATURE}'s head contact at {1000 * t_hc:.0f} ms and WAD of "
+        f"{wrap:.2f} m are {timing} and {distance} than the tests'."
     )
 
 
@@ -155,10 +159,12 @@ def statures_table(inputs: dict, impact_speed: float = PROTOCOL_SPEED) -> Statur
     fit = line_fit([r["wrap_distance"] for r in contact], [r["t_hc"] for r in contact])
     if len(contact) < 2:
         warnings.append("Fewer than two statures have head contact: no line is fitted.")
+    comparison = compared_with_tests(rows, impact_speed)
     return StaturesTable(
         impact_speed=float(impact_speed),
         rows=rows,
         fit=fit,
         warnings=warnings,
-        note=MODEL_NOTE + compared_with_tests(rows),
+        comparison=comparison,
+        note=MODEL_NOTE + comparison,
     )

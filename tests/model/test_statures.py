@@ -118,7 +118,8 @@ def test_the_note_holds_on_the_saloons_the_model_strikes_later_and_nearer(car):
 def test_the_note_says_how_far_the_figures_lie_from_the_tests():
     """The note gives the 50th percentile male's own figures (solved here one at a time,
     not through the table's batch) and their distance from the tests' 135-141 ms and
-    2.2 m; without his head contact it says nothing more than MODEL_NOTE."""
+    2.2 m; without his head contact, or at another speed than the tests', it says nothing
+    more than MODEL_NOTE."""
     from model.statures import MODEL_NOTE, PROTOCOL_SPEED
 
     male = ImpactModel(pedestrian_height=1.753, pedestrian_mass=78.2).solve(PROTOCOL_SPEED)
@@ -129,3 +130,5 @@ def test_the_note_says_how_far_the_figures_lie_from_the_tests():
     assert f"{2.2 - male.wrap_distance:.2f} m shorter" in note
     high_front = ImpactModel(bonnet_height=1.6).inputs()  # above his c.g.: no contact
     assert statures_table(high_front).note == MODEL_NOTE
+    # the tests were at 40 km/h: struck at another speed the figures are not set beside them
+    assert statures_table(ImpactModel().inputs(), impact_speed=8.0).note == MODEL_NOTE
