@@ -200,6 +200,13 @@ def test_a_saved_plot_names_every_line_it_draws(dashboard, choice, figure):
     _, svg = download(page, lambda: page.page.locator(".bk-btn", has_text="⬇ SVG").first.click())
     texts = {node.text for node in ElementTree.fromstring(svg).iter() if node.text}
     assert wanted <= texts, (wanted - texts, texts)
+    assert_saved_keys_hidden(page)
+    assert page.console_errors == []
+
+
+def assert_saved_keys_hidden(page):
+    """The saved plots' keys (SAVED_KEY), shown only while a plot is exported, are hidden
+    again on the page, one per plot."""
     page.settle()
     hidden = page.page.evaluate(
         """(name) => Array.from(Bokeh.documents[0]._all_models.values())
@@ -207,7 +214,6 @@ def test_a_saved_plot_names_every_line_it_draws(dashboard, choice, figure):
         SAVED_KEY,
     )
     assert len(hidden) == len(PLOTS) and not any(hidden), "hidden again on the page"
-    assert page.console_errors == []
 
 
 JS_WATCH_SAVE = """(name) => {
@@ -257,11 +263,5 @@ def test_the_toolbars_save_gives_the_whole_key_and_names_its_file(dashboard, cho
     saved = page.page.evaluate("() => window.__pedimpactSaved")
     assert saved["format"] == "png" and wanted <= set(saved["labels"]), (wanted, saved)
     assert Image.open(io.BytesIO(png)).size == (round(2 * width), round(2 * height))
-    page.settle()
-    hidden = page.page.evaluate(
-        """(name) => Array.from(Bokeh.documents[0]._all_models.values())
-             .filter((m) => m.name === name).map((m) => m.visible)""",
-        SAVED_KEY,
-    )
-    assert len(hidden) == len(PLOTS) and not any(hidden), "hidden again on the page"
+    assert_saved_keys_hidden(page)
     assert page.console_errors == []
