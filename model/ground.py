@@ -67,6 +67,5 @@ def head_ground_angle(c: Collision, omega, radius=0.0, until=MAX_ANGLE) -> np.nd
         middle = 0.5 * (lower + upper)
         down = _height(coefficients, middle) <= 0
         upper, lower = np.where(down, middle, upper), np.where(down, lower, middle)
-    upper = upper[:, 0]
-    angle[scan] = upper
+    angle[scan] = upper[:, 0]
     return angle.reshape(shape)

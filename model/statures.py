@@ -70,14 +70,18 @@ class StaturesTable:
     """One row per stature (dicts: 'stature', 'pedestrian_height' [m], 'pedestrian_mass'
     [kg], the ROW_OUTPUTS in SI units, 'region', 'status', 'head_contact'), the line fit,
     the impact speed [m/s], a sentence per stature without head contact, `comparison` (the
-    sentence of `compared_with_tests`) and `note`, MODEL_NOTE followed by it."""
+    sentence of `compared_with_tests`) and `note`."""
 
     impact_speed: float
     rows: list[dict]
     fit: StatureFit
     warnings: list[str] = field(default_factory=list)
     comparison: str = ""
-    note: str = MODEL_NOTE
+
+    @property
+    def note(self) -> str:
+        """MODEL_NOTE followed by the `comparison`."""
+        return MODEL_NOTE + self.comparison
 
     def to_dict(self) -> dict:
         """{'impact_speed', 'rows', 'fit': {'slope', 'intercept', 'r2'}, 'warnings', 'note'}."""
@@ -159,12 +163,10 @@ def statures_table(inputs: dict, impact_speed: float = PROTOCOL_SPEED) -> Statur
     fit = line_fit([r["wrap_distance"] for r in contact], [r["t_hc"] for r in contact])
     if len(contact) < 2:
         warnings.append("Fewer than two statures have head contact: no line is fitted.")
-    comparison = compared_with_tests(rows, impact_speed)
     return StaturesTable(
         impact_speed=float(impact_speed),
         rows=rows,
         fit=fit,
         warnings=warnings,
-        comparison=comparison,
-        note=MODEL_NOTE + comparison,
+        comparison=compared_with_tests(rows, impact_speed),
     )
